@@ -1,0 +1,156 @@
+#include "cli_options.h"
+
+#include "r3d/image/color.h"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace cli {
+namespace {
+
+using r3d::UsageError;
+
+std::vector<double> numbers(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  const char* p = text.c_str();
+  while (*p) {
+    char* end = nullptr;
+    const double v = std::strtod(p, &end);
+    if (end == p || !std::isfinite(v)) throw UsageError(option + ": '" + text + "' is not a list of numbers");
+    out.push_back(v);
+    p = end;
+    if (*p == ',') {
+      ++p;
+      if (!*p) throw UsageError(option + ": '" + text + "' ends with a comma");
+    } else if (*p) {
+      throw UsageError(option + ": '" + text + "' is not a list of numbers");
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void add_render_options(CLI::App& cmd, RenderArgs& a, bool image_output) {
+  cmd.add_option("scene", a.scene, "scene or mesh file (.stl .obj .off .ply)")->required();
+  cmd.add_option("-o,--output", a.output,
+                 image_output ? "output image (.png .jpg .tif .exr)" : "output (.pov .stl .off .obj .ply)")
+      ->required();
+  cmd.add_option("--imgsize", a.imgsize, "W,H in pixels (default 800,600)");
+  cmd.add_option("--camera", a.camera, "ex,ey,ez,cx,cy,cz or OpenSCAD's tx,ty,tz,rx,ry,rz,dist");
+  cmd.add_option("--view", a.view, "iso|front|back|left|right|top|bottom");
+  cmd.add_flag("--viewall", a.viewall, "fit the view to the scene");
+  cmd.add_flag("--autocenter", a.autocenter, "look at the centre of the scene");
+  cmd.add_option("--projection", a.projection, "perspective|parallel (or p|o)");
+  cmd.add_option("--fov", a.fov, "vertical field of view, degrees");
+  cmd.add_option("--shading", a.shading, "flat|gouraud|phong|wireframe|hidden-line");
+  cmd.add_option("--aa", a.aa, "N: N x N supersampling");
+  cmd.add_option("--background", a.background, "colour (#rrggbb, name, r,g,b linear) or transparent");
+  cmd.add_option("--color", a.color, "R,G,B linear 0..1: the object colour");
+  cmd.add_option("--light", a.light, "DX,DY,DZ: direction towards a white directional light");
+  cmd.add_option("--threads", a.threads, "worker threads (0 = all); the output is the same");
+  cmd.add_flag("--scanline", a.scanline, "bounded-memory band rendering (same pixels)");
+  if (image_output) cmd.add_option("--aov", a.aov_spec, "depth=F.exr,id=F.png,normal=F.exr");
+  cmd.add_flag("-q,--quiet", a.quiet, "print no warnings");
+}
+
+void add_diff_options(CLI::App& cmd, DiffArgs& a) {
+  cmd.add_option("a", a.a, "first image")->required();
+  cmd.add_option("b", a.b, "second image")->required();
+  cmd.add_option("--mask-edges", a.mask_edges, "id image: pixels near id changes are not compared");
+  cmd.add_option("--edge-band", a.edge_band, "width in pixels of the excluded band (default 2 with --mask-edges)");
+  cmd.add_option("--threshold", a.threshold, "per-channel tolerance in 1/255 (default 2)");
+  cmd.add_option("--allowed", a.allowed_fraction, "fraction of compared pixels that may fail (default 0)");
+  cmd.add_option("--allowed-coverage", a.allowed_coverage, "fraction of pixels whose coverage may differ");
+  cmd.add_option("--diff-image", a.diff_output, "write a difference image");
+  cmd.add_flag("--json", a.json, "print the metrics as JSON");
+}
+
+r3d::RenderOptions render_options(const RenderArgs& a) {
+  r3d::RenderOptions o;
+  const auto size = numbers(a.imgsize, "--imgsize");
+  if (size.size() != 2 || size[0] < 1 || size[1] < 1 || size[0] != std::floor(size[0]) ||
+      size[1] != std::floor(size[1]) || size[0] > 65536 || size[1] > 65536)
+    throw UsageError("--imgsize: expected W,H as two positive integers, got '" + a.imgsize + "'");
+  o.width = int(size[0]);
+  o.height = int(size[1]);
+  if (a.aa < 1 || a.aa > 16) throw UsageError("--aa: expected 1..16, got " + std::to_string(a.aa));
+  o.aa = a.aa;
+  o.threads = a.threads;
+  o.scanline = a.scanline;
+  if (!a.camera.empty()) {
+    o.view.camera = r3d::camera_from_values(numbers(a.camera, "--camera"));
+    if (!o.view.camera)
+      throw UsageError("--camera: expected ex,ey,ez,cx,cy,cz or tx,ty,tz,rx,ry,rz,dist, got '" + a.camera + "'");
+  }
+  if (!a.view.empty()) {
+    if (!r3d::named_view_direction(a.view))
+      throw UsageError("--view: unknown view '" + a.view + "' (iso front back left right top bottom)");
+    o.view.named_view = a.view;
+  }
+  o.view.viewall = a.viewall;
+  o.view.autocenter = a.autocenter;
+  if (!a.projection.empty()) {
+    if (a.projection == "perspective" || a.projection == "p") o.view.projection = r3d::Projection::perspective;
+    else if (a.projection == "parallel" || a.projection == "o" || a.projection == "ortho")
+      o.view.projection = r3d::Projection::parallel;
+    else throw UsageError("--projection: expected perspective or parallel, got '" + a.projection + "'");
+  }
+  if (a.fov) {
+    if (!(*a.fov > 0 && *a.fov < 180)) throw UsageError("--fov: expected degrees in (0, 180)");
+    o.view.fov = *a.fov;
+  }
+  if (!a.shading.empty()) {
+    o.shading = r3d::parse_shading(a.shading);
+    if (!o.shading)
+      throw UsageError("--shading: expected flat, gouraud, phong, wireframe or hidden-line, got '" + a.shading + "'");
+  }
+  if (!a.background.empty()) {
+    if (a.background == "transparent") {
+      o.transparent = true;
+    } else {
+      auto c = r3d::parse_color(a.background);
+      if (!c) throw UsageError("--background: cannot read colour '" + a.background + "'");
+      o.background = *c;
+    }
+  }
+  return o;
+}
+
+AovPaths parse_aov(const std::string& spec) {
+  AovPaths out;
+  std::size_t start = 0;
+  while (start < spec.size()) {
+    std::size_t end = spec.find(',', start);
+    if (end == std::string::npos) end = spec.size();
+    const std::string item = spec.substr(start, end - start);
+    const auto eq = item.find('=');
+    const std::string name = item.substr(0, eq), path = eq == std::string::npos ? "" : item.substr(eq + 1);
+    if (path.empty()) throw UsageError("--aov: expected name=file, got '" + item + "'");
+    if (name == "depth") out.depth = path;
+    else if (name == "id") out.id = path;
+    else if (name == "normal") out.normal = path;
+    else throw UsageError("--aov: unknown output '" + name + "' (depth, id, normal)");
+    start = end + 1;
+  }
+  return out;
+}
+
+void apply_scene_overrides(const RenderArgs& a, r3d::Scene& scene) {
+  if (!a.color.empty()) {
+    const auto c = numbers(a.color, "--color");
+    if (c.size() != 3 || *std::min_element(c.begin(), c.end()) < 0 || *std::max_element(c.begin(), c.end()) > 1)
+      throw UsageError("--color: expected R,G,B in 0..1, got '" + a.color + "'");
+    for (auto& o : scene.objects) o.material.color = glm::vec4(float(c[0]), float(c[1]), float(c[2]), 1.0f);
+  }
+  if (!a.light.empty()) {
+    const auto d = numbers(a.light, "--light");
+    if (d.size() != 3 || (d[0] == 0 && d[1] == 0 && d[2] == 0))
+      throw UsageError("--light: expected a non-zero direction DX,DY,DZ, got '" + a.light + "'");
+    r3d::Light l;
+    l.direction = {d[0], d[1], d[2]};
+    scene.lights = {l};
+  }
+}
+
+}  // namespace cli

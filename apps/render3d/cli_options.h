@@ -1,0 +1,43 @@
+// The command line's options and their translation into library options.
+#pragma once
+
+#include "r3d/render/renderer.h"
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+namespace cli {
+
+struct AovPaths { std::string depth, id, normal; };
+
+struct RenderArgs {
+  std::string scene, output;
+  std::string imgsize = "800,600";
+  std::string camera, view, projection, shading, background, aov_spec, color, light;
+  bool viewall = false, autocenter = false, quiet = false, scanline = false;
+  std::optional<double> fov;
+  int aa = 1;
+  unsigned threads = 0;
+};
+
+struct DiffArgs {
+  std::string a, b, mask_edges, diff_output;
+  double threshold = 2.0;  // in 1/255 units
+  double allowed_fraction = 0.0, allowed_coverage = 0.0;
+  int edge_band = 0;
+  bool json = false;
+};
+
+void add_render_options(CLI::App& cmd, RenderArgs& args, bool image_output);
+void add_diff_options(CLI::App& cmd, DiffArgs& args);
+
+// Throws r3d::UsageError (exit 2) for malformed values.
+r3d::RenderOptions render_options(const RenderArgs& args);
+// --aov depth=F.exr,id=F.png,normal=F.exr
+AovPaths parse_aov(const std::string& spec);
+// --color and --light.
+void apply_scene_overrides(const RenderArgs& args, r3d::Scene& scene);
+
+}  // namespace cli

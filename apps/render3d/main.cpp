@@ -1,0 +1,158 @@
+// The render3d command-line tool: a thin layer over the library (SPEC §3).
+#include "cli_options.h"
+
+#include "r3d/core/error.h"
+#include "r3d/export/pov_writer.h"
+#include "r3d/image/compare.h"
+#include "r3d/io/image_io.h"
+#include "r3d/io/mesh_io.h"
+#include "r3d/io/scene_io.h"
+#include "r3d/render/renderer.h"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace r3d;
+
+// Removes what this run wrote when a later step fails, so no partial result is left behind.
+struct OutputGuard {
+  std::vector<std::string> written;
+  bool committed = false;
+  ~OutputGuard() {
+    if (committed) return;
+    std::error_code ec;
+    for (const auto& p : written) std::filesystem::remove(p, ec);
+  }
+};
+
+LoadResult load(const std::string& path, const cli::RenderArgs& args) {
+  LoadResult r = load_scene_file(path);
+  cli::apply_scene_overrides(args, r.scene);
+  if (!args.quiet)
+    for (const auto& w : r.warnings) std::cerr << w << "\n";
+  return r;
+}
+
+int run_render(const cli::RenderArgs& args) {
+  RenderOptions opt = cli::render_options(args);
+  const cli::AovPaths aovs = cli::parse_aov(args.aov_spec);
+  opt.want_depth = !aovs.depth.empty();
+  opt.want_id = !aovs.id.empty();
+  opt.want_normal = !aovs.normal.empty();
+  if (!is_writable_image_path(args.output))
+    throw UsageError("cannot write '" + args.output + "': unsupported image format (use .png .jpg .tif .exr)");
+  const LoadResult loaded = load(args.scene, args);
+  const RenderResult result = render(loaded.scene, opt);
+  const cli::AovPaths aov = cli::parse_aov(args.aov_spec);
+  OutputGuard guard;
+  auto write_aov = [&](const std::string& path, const Image& im, bool data) {
+    if (path.empty()) return;
+    data ? write_data_image(im, path) : write_image(im, path);
+    guard.written.push_back(path);
+  };
+  write_aov(aov.depth, result.depth, true);
+  write_aov(aov.id, result.id, true);
+  write_aov(aov.normal, result.normal, true);
+  write_image(result.color, args.output);
+  guard.committed = true;
+  return 0;
+}
+
+int run_export(const cli::RenderArgs& args) {
+  const RenderOptions opt = cli::render_options(args);
+  const std::string ext = std::filesystem::path(args.output).extension().string();
+  if (ext != ".pov" && !is_mesh_path(args.output))
+    throw UsageError("cannot export to '" + args.output + "': use .pov .stl .off .obj .ply");
+  const LoadResult loaded = load(args.scene, args);
+  if (ext == ".pov") {
+    write_pov(loaded.scene, opt, args.output);
+  } else {
+    Mesh all;
+    for (const auto& o : loaded.scene.objects) all.append(*o.mesh);
+    write_mesh(all, args.output);
+  }
+  return 0;
+}
+
+int run_diff(const cli::DiffArgs& args) {
+  const Image a = read_image(args.a), b = read_image(args.b);
+  CompareOptions opt;
+  opt.threshold = float(args.threshold / 255.0);
+  opt.allowed_fraction = args.allowed_fraction;
+  opt.allowed_coverage = args.allowed_coverage;
+  opt.edge_band = args.edge_band;
+  Image ids;
+  if (!args.mask_edges.empty()) {
+    ids = read_data_image(args.mask_edges);
+    opt.ids = &ids;
+    if (args.edge_band == 0) opt.edge_band = 2;
+  }
+  const CompareResult r = compare_images(a, b, opt);
+  std::cout << (args.json ? r.json() : r.summary()) << "\n";
+  if (!args.diff_output.empty()) write_image(r.diff, args.diff_output);
+  return r.pass ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // `render` may be omitted: `render3d model.stl -o out.png`.
+  std::vector<std::string> words(argv + 1, argv + argc);
+  const std::vector<std::string> commands{"render", "export", "diff", "views", "edit"};
+  if (!words.empty() && words[0][0] != '-' &&
+      std::find(commands.begin(), commands.end(), words[0]) == commands.end())
+    words.insert(words.begin(), "render");
+
+  CLI::App app{"render3d: CPU 3D rendering of meshes and scenes", "render3d"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "render3d 0.1.0");
+  cli::RenderArgs render_args, export_args;
+  cli::DiffArgs diff_args;
+  auto* render_cmd = app.add_subcommand("render", "render a scene or mesh file to an image");
+  cli::add_render_options(*render_cmd, render_args, true);
+  auto* export_cmd = app.add_subcommand("export", "write a mesh or the equivalent POV-Ray scene");
+  cli::add_render_options(*export_cmd, export_args, false);
+  auto* diff_cmd = app.add_subcommand("diff", "compare two images; exit 1 when over tolerance");
+  cli::add_diff_options(*diff_cmd, diff_args);
+
+  try {
+    std::reverse(words.begin(), words.end());
+    app.parse(words);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << (app.get_subcommands().empty() ? app.help() : app.get_subcommands()[0]->help());
+    return 0;
+  } catch (const CLI::CallForVersion&) {
+    std::cout << "render3d 0.1.0\n";
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "render3d: error: " << e.what() << "\n";
+    std::cerr << "run 'render3d --help' for usage\n";
+    return 2;
+  }
+
+  try {
+    if (render_cmd->parsed()) return run_render(render_args);
+    if (export_cmd->parsed()) return run_export(export_args);
+    if (diff_cmd->parsed()) return run_diff(diff_args);
+    std::cerr << "render3d: error: this command is not available yet\n";
+    return 2;
+  } catch (const Error& e) {
+    std::cerr << (e.loc().known() ? "" : "render3d: ") << e.formatted() << "\n";
+    return e.exit_code();
+  } catch (const std::bad_alloc&) {
+    std::cerr << "render3d: error: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "render3d: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

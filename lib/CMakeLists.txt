@@ -1,0 +1,39 @@
+# The render3d library. Sources are listed per module, in dependency order (docs/pipeline.md).
+set(R3D_SOURCES
+  r3d/core/error.cpp r3d/core/thread_pool.cpp
+  r3d/image/image.cpp r3d/image/color.cpp r3d/image/compare.cpp
+  r3d/geometry/mesh.cpp r3d/geometry/normals.cpp r3d/geometry/edges.cpp
+  r3d/scene/camera.cpp r3d/scene/material.cpp r3d/scene/scene.cpp
+  r3d/raster/clip.cpp r3d/raster/rasterizer.cpp
+  r3d/shading/lighting.cpp
+  r3d/render/view.cpp r3d/render/renderer.cpp
+  r3d/io/atomic_file.cpp r3d/io/image_io.cpp r3d/io/mesh_io.cpp r3d/io/scene_io.cpp
+  r3d/export/pov_writer.cpp
+)
+add_library(render3d ${R3D_SOURCES})
+add_library(render3d::render3d ALIAS render3d)
+target_include_directories(render3d PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(render3d PUBLIC cxx_std_20)
+# Same floating point on every build: no fused multiply-add contraction.
+target_compile_options(render3d PRIVATE -Wall -Wextra -ffp-contract=off)
+# glm is in public headers; the rest stays private.
+target_link_libraries(render3d PUBLIC glm::glm Threads::Threads
+  PRIVATE OpenMeshCore OpenImageIO::OpenImageIO fmt::fmt)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS render3d EXPORT render3dTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY r3d DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(EXPORT render3dTargets NAMESPACE render3d:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/render3d)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/render3dConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/render3dConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/render3d)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/render3dConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/render3dConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/render3dConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/render3d)

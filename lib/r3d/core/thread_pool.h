@@ -1,0 +1,18 @@
+// A fixed pool of worker threads running index-parallel loops.
+// Results never depend on the number of threads: work is split into items whose outputs are
+// independent, and each item is computed the same way whichever thread takes it.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+
+namespace r3d {
+
+// Number of threads to use for `requested` (0 = all hardware threads).
+unsigned resolve_threads(unsigned requested);
+
+// Calls fn(i) for every i in [0, count) on up to `threads` threads (0 = all), and returns when
+// all calls are done. The first exception thrown by fn is rethrown here.
+void parallel_for(std::size_t count, unsigned threads, const std::function<void(std::size_t)>& fn);
+
+}  // namespace r3d

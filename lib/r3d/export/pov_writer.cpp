@@ -1,0 +1,101 @@
+#include "r3d/export/pov_writer.h"
+
+#include "r3d/io/atomic_file.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+
+namespace r3d {
+namespace {
+
+std::string vec(const vec3& v) { return fmt::format("<{:.10g},{:.10g},{:.10g}>", v.x, v.y, v.z); }
+
+void write_object(std::string& out, const Object& obj, Shading shading) {
+  const Mesh& m = *shading_mesh(obj, shading);
+  const Material& mat = obj.material;
+  out += fmt::format("// {}\nmesh2 {{\n  vertex_vectors {{ {}", obj.name.empty() ? "object" : obj.name,
+                     m.positions.size());
+  for (const auto& p : m.positions) out += ",\n    " + vec(p);
+  out += "\n  }\n";
+  // POV-Ray interpolates mesh2 normals per pixel, which is Phong shading (it has no Gouraud);
+  // without normals it shades with the face normal, which is flat shading.
+  const bool smooth = (shading == Shading::phong || shading == Shading::gouraud) && m.has_normals();
+  if (smooth) {
+    out += fmt::format("  normal_vectors {{ {}", m.normals.size());
+    for (const auto& n : m.normals) out += ",\n    " + vec(n);
+    out += "\n  }\n";
+  }
+  out += fmt::format("  face_indices {{ {}", m.triangles.size());
+  for (const auto& t : m.triangles) out += fmt::format(",\n    <{},{},{}>", t.x, t.y, t.z);
+  out += "\n  }\n";
+  out += fmt::format("  pigment {{ rgbt <{:.9g},{:.9g},{:.9g},{:.9g}> }}\n", mat.color.r, mat.color.g,
+                     mat.color.b, 1.0f - mat.color.a);
+  // The seed's lighting model term by term: ambient Ka*C (ambient_light 1), Lambert diffuse
+  // Kd*C*(N.L), untinted specular Ks*(N.H)^n with roughness = 1/n.
+  out += fmt::format("  finish {{ ambient {:.9g} diffuse {:.9g} specular {:.9g} roughness {:.9g} }}\n",
+                     mat.ambient, mat.diffuse, mat.specular, 1.0 / mat.shininess);
+  out += "  no_shadow\n}\n";
+}
+
+}  // namespace
+
+std::string pov_scene(const Scene& scene, const RenderOptions& opt) {
+  const double aspect = double(opt.width) / opt.height;
+  const Camera cam = resolve_camera(scene, opt.view, aspect);
+  std::string out;
+  out += "// Written by render3d export: the same triangles, camera, lights and finish as\n";
+  out += fmt::format("// `render3d render` at {}x{}. Render with:\n", opt.width, opt.height);
+  out += fmt::format("//   povray +I<this file> +O<out.png> +W{} +H{} -D -A +UA +FN\n", opt.width, opt.height);
+  out += "#version 3.7;\nglobal_settings { assumed_gamma 1.0 max_trace_level 1 ambient_light rgb 1 }\n";
+  if (opt.transparent) out += "background { rgbt <0,0,0,1> }\n";
+  else
+    out += fmt::format("background {{ rgbt <{:.9g},{:.9g},{:.9g},{:.9g}> }}\n", opt.background.r,
+                       opt.background.g, opt.background.b, 1.0f - opt.background.a);
+
+  // The camera as explicit vectors, no look_at: POV-Ray's ray through image coordinates
+  // (u, v) in [-1/2, 1/2] is direction + u*right + v*up, which is exactly our projection.
+  const mat4 view = view_matrix(cam);
+  const vec3 right(view[0][0], view[1][0], view[2][0]);
+  const vec3 up(view[0][1], view[1][1], view[2][1]);
+  const vec3 fwd = -vec3(view[0][2], view[1][2], view[2][2]);
+  if (cam.projection == Projection::parallel) {
+    const double h = cam.height_at_center(), w = h * aspect;
+    // Rays start on the plane through the eye; the fitted eye is outside the scene.
+    out += fmt::format("camera {{ orthographic location {} direction {} right {} up {} }}\n",
+                       vec(cam.eye), vec(fwd), vec(right * w), vec(up * h));
+  } else {
+    const double h = 2 * std::tan(radians(cam.fov) / 2), w = h * aspect;
+    out += fmt::format("camera {{ perspective location {} direction {} right {} up {} }}\n",
+                       vec(cam.eye), vec(fwd), vec(right * w), vec(up * h));
+  }
+  const double far = std::max(1.0, scene.bounds().empty() ? 1.0 : scene.bounds().radius()) * 1e4;
+  for (const auto& l : resolve_lights(scene, cam)) {
+    const vec3 c = l.color * l.intensity;
+    if (l.kind == Light::Kind::directional) {
+      const vec3 d = glm::normalize(l.direction);
+      out += fmt::format("light_source {{ {} color rgb {} parallel point_at {} }}\n",
+                         vec(cam.center + d * far), vec(c), vec(cam.center));
+    } else {
+      out += fmt::format("light_source {{ {} color rgb {} }}\n", vec(l.position), vec(c));
+    }
+  }
+  for (const auto& obj : scene.objects) {
+    if (!obj.mesh || obj.mesh->triangles.empty()) continue;
+    write_object(out, obj, opt.shading.value_or(obj.material.shading));
+  }
+  return out;
+}
+
+void write_pov(const Scene& scene, const RenderOptions& options, const std::string& path) {
+  const std::string text = pov_scene(scene, options);
+  write_atomically(path, [&](const std::string& temp) {
+    std::ofstream f(temp, std::ios::binary);
+    f << text;
+    f.close();
+    if (!f) throw IoError("cannot write '" + path + "'");
+  });
+}
+
+}  // namespace r3d

@@ -1,0 +1,45 @@
+// The triangle mesh every module exchanges: flat arrays, world units.
+#pragma once
+
+#include "r3d/math/types.h"
+
+#include <string>
+#include <vector>
+
+namespace r3d {
+
+struct Mesh {
+  std::vector<vec3> positions;
+  // Unit vertex normals, one per position, or empty when the mesh carries none.
+  std::vector<vec3> normals;
+  // Counter-clockwise seen from outside (right-handed), indices into positions.
+  std::vector<uvec3> triangles;
+
+  std::size_t vertex_count() const { return positions.size(); }
+  std::size_t triangle_count() const { return triangles.size(); }
+  bool has_normals() const { return !normals.empty() && normals.size() == positions.size(); }
+  Bounds bounds() const;
+  // Applies an affine transform to positions and (inverse-transpose) normals.
+  void transform(const mat4& m);
+  // Appends another mesh.
+  void append(const Mesh& other);
+  // Unit normal of triangle t from its positions (zero for a degenerate triangle).
+  vec3 face_normal(std::size_t t) const;
+};
+
+// Topological facts OpenMesh tells us about a mesh.
+struct MeshTopology {
+  bool closed = false;       // every edge has two faces and the surface is oriented
+  std::size_t boundary_edges = 0;
+  std::size_t rejected_faces = 0;  // faces OpenMesh could not add (non-manifold, degenerate)
+};
+
+MeshTopology analyze_topology(const Mesh& mesh);
+
+// Returns the mesh with area-weighted vertex normals computed through OpenMesh's halfedge
+// structure. Around each vertex, faces meeting across an edge whose dihedral angle exceeds
+// crease_degrees get separate normals (the vertex is split). crease_degrees >= 180 never splits;
+// 0 gives one normal per face (flat).
+Mesh with_vertex_normals(const Mesh& mesh, double crease_degrees = 30.0);
+
+}  // namespace r3d

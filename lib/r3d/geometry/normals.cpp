@@ -1,0 +1,134 @@
+// Vertex normals and topology through OpenMesh's halfedge structure.
+#include "r3d/geometry/mesh.h"
+
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+#include <cmath>
+#include <iostream>
+
+namespace r3d {
+namespace {
+
+struct Traits : OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+};
+using OmMesh = OpenMesh::TriMesh_ArrayKernelT<Traits>;
+
+// Builds the OpenMesh view of the mesh. faces[i] is the OpenMesh face of triangle i, or
+// invalid when OpenMesh refused it (a non-manifold edge or vertex, or a repeated index).
+OmMesh build(const Mesh& mesh, std::vector<OmMesh::FaceHandle>& faces) {
+  OmMesh om;
+  om.reserve(mesh.positions.size(), mesh.triangles.size() * 3 / 2, mesh.triangles.size());
+  for (const auto& p : mesh.positions) om.add_vertex(OmMesh::Point(p.x, p.y, p.z));
+  faces.resize(mesh.triangles.size());
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    const auto& t = mesh.triangles[i];
+    if (t.x == t.y || t.y == t.z || t.x == t.z) continue;
+    // OpenMesh prints to std::cerr when it refuses a face; muting it keeps the CLI's stderr clean.
+    std::streambuf* old = std::cerr.rdbuf(nullptr);
+    faces[i] = om.add_face(OmMesh::VertexHandle(int(t.x)), OmMesh::VertexHandle(int(t.y)),
+                           OmMesh::VertexHandle(int(t.z)));
+    std::cerr.rdbuf(old);
+  }
+  return om;
+}
+
+}  // namespace
+
+MeshTopology analyze_topology(const Mesh& mesh) {
+  std::vector<OmMesh::FaceHandle> faces;
+  OmMesh om = build(mesh, faces);
+  MeshTopology topo;
+  for (const auto& f : faces) topo.rejected_faces += !f.is_valid();
+  for (const auto& e : om.edges()) topo.boundary_edges += e.is_boundary();
+  topo.closed = !mesh.triangles.empty() && topo.rejected_faces == 0 && topo.boundary_edges == 0;
+  return topo;
+}
+
+Mesh with_vertex_normals(const Mesh& mesh, double crease_degrees) {
+  std::vector<OmMesh::FaceHandle> faces;
+  OmMesh om = build(mesh, faces);
+
+  // Area-weighted face normals (the cross product's length is twice the area).
+  std::vector<vec3> weighted(mesh.triangles.size());
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    const auto& t = mesh.triangles[i];
+    weighted[i] = glm::cross(mesh.positions[t.y] - mesh.positions[t.x],
+                             mesh.positions[t.z] - mesh.positions[t.x]);
+  }
+  std::vector<int> triangle_of(om.n_faces(), -1);
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    if (faces[i].is_valid()) triangle_of[faces[i].idx()] = int(i);
+
+  const double cos_crease = std::cos(radians(std::min(crease_degrees, 180.0)));
+  auto unit = [](vec3 v) { double l = glm::length(v); return l > 0 ? v / l : v; };
+  // Faces on both sides of halfedge h meet smoothly when neither is missing and their
+  // dihedral angle is within the crease angle.
+  auto smooth_across = [&](OmMesh::HalfedgeHandle h) {
+    if (om.is_boundary(om.edge_handle(h))) return false;
+    if (crease_degrees >= 180.0) return true;
+    vec3 a = unit(weighted[triangle_of[om.face_handle(h).idx()]]);
+    vec3 b = unit(weighted[triangle_of[om.opposite_face_handle(h).idx()]]);
+    return glm::dot(a, b) >= cos_crease;
+  };
+
+  Mesh out;
+  out.triangles.resize(mesh.triangles.size());
+  // For every corner (halfedge pointing into the vertex), walk the fan of faces around the
+  // vertex in both directions until a crease or a boundary, and give the corner the
+  // normalised sum of their area-weighted normals. Corners of one smooth fan share a vertex.
+  std::vector<int> corner_vertex(om.n_halfedges(), -1);
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    if (!faces[i].is_valid()) {
+      // A face OpenMesh refused keeps its own flat normal.
+      const auto& t = mesh.triangles[i];
+      vec3 n = unit(weighted[i]);
+      for (int k = 0; k < 3; ++k) {
+        out.triangles[i][k] = std::uint32_t(out.positions.size());
+        out.positions.push_back(mesh.positions[t[k]]);
+        out.normals.push_back(n);
+      }
+      continue;
+    }
+    const auto& tri = mesh.triangles[i];
+    for (int c = 0; c < 3; ++c) {
+      // The halfedge of this face that points into vertex tri[c].
+      OmMesh::HalfedgeHandle in;
+      for (auto h : om.fh_range(faces[i]))
+        if (om.to_vertex_handle(h).idx() == int(tri[c])) in = h;
+      if (corner_vertex[in.idx()] < 0) {
+        std::vector<OmMesh::HalfedgeHandle> fan{in};
+        vec3 sum = weighted[i];
+        // Rotate one way: across the edge (in) to the neighbouring face.
+        auto h = in;
+        while (smooth_across(h)) {
+          h = om.prev_halfedge_handle(om.opposite_halfedge_handle(h));
+          if (h == in) break;
+          fan.push_back(h);
+          sum += weighted[triangle_of[om.face_handle(h).idx()]];
+        }
+        if (h != in) {
+          // And the other way, across the face's outgoing edge.
+          h = in;
+          for (;;) {
+            auto out_edge = om.next_halfedge_handle(h);
+            if (!smooth_across(out_edge)) break;
+            h = om.opposite_halfedge_handle(out_edge);
+            if (h == in) break;
+            fan.push_back(h);
+            sum += weighted[triangle_of[om.face_handle(h).idx()]];
+          }
+        }
+        const int v = int(out.positions.size());
+        out.positions.push_back(mesh.positions[tri[c]]);
+        out.normals.push_back(unit(sum));
+        for (auto f : fan) corner_vertex[f.idx()] = v;
+      }
+      out.triangles[i][c] = std::uint32_t(corner_vertex[in.idx()]);
+    }
+  }
+  return out;
+}
+
+}  // namespace r3d

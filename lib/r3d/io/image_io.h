@@ -1,0 +1,29 @@
+// Image files through OpenImageIO. 8-bit and 16-bit formats are sRGB encoded with straight
+// alpha; EXR (and other float formats) stay linear with premultiplied alpha.
+#pragma once
+
+#include "r3d/image/image.h"
+
+#include <string>
+
+namespace r3d {
+
+// Writes a linear, premultiplied image (1, 3 or 4 channels). A 1-channel image is written as
+// is (linear) when the format is float, else sRGB. The file appears only when complete.
+// Throws IoError.
+void write_image(const Image& image, const std::string& path);
+
+// Writes raw values without colour encoding: ids and other data images (PNG: 16-bit).
+void write_data_image(const Image& image, const std::string& path);
+
+// Reads an image as linear float, premultiplied, keeping its channel count.
+// 8/16-bit files are taken as sRGB, float files as linear. Throws IoError.
+Image read_image(const std::string& path);
+
+// Reads raw values: integer formats give their integer codes (ids), float formats as stored.
+Image read_data_image(const std::string& path);
+
+// Whether OpenImageIO can write this file name's format.
+bool is_writable_image_path(const std::string& path);
+
+}  // namespace r3d

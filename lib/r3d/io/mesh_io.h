@@ -1,0 +1,24 @@
+// Mesh files (STL, OBJ, OFF, PLY) through OpenMesh.
+#pragma once
+
+#include "r3d/geometry/mesh.h"
+
+#include <string>
+
+namespace r3d {
+
+struct MeshReadInfo {
+  std::size_t dropped_faces = 0;  // faces the reader could not use (non-manifold, degenerate)
+};
+
+// Reads a mesh, triangulating polygons as fans; keeps the file's vertex normals when it has
+// them. Throws IoError when the file is missing or unreadable, GeometryError when it has no
+// faces.
+Mesh read_mesh(const std::string& path, MeshReadInfo* info = nullptr);
+
+// Writes a mesh (STL binary, OBJ, OFF, PLY by extension); the file appears only when complete.
+void write_mesh(const Mesh& mesh, const std::string& path);
+
+bool is_mesh_path(const std::string& path);
+
+}  // namespace r3d

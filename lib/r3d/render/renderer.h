@@ -1,0 +1,46 @@
+// The renderer: passes from a Scene to images.
+#pragma once
+
+#include "r3d/image/image.h"
+#include "r3d/raster/rasterizer.h"
+#include "r3d/render/view.h"
+#include "r3d/scene/scene.h"
+
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace r3d {
+
+struct RenderOptions {
+  int width = 800, height = 600;  // output pixels
+  int aa = 1;                     // aa x aa samples per pixel, box filtered
+  unsigned threads = 0;           // 0 = all hardware threads; never changes the result
+  bool scanline = false;          // hold the visibility buffer one band at a time
+  std::optional<Shading> shading; // overrides every material's shading
+  glm::vec4 background{1.0f, 1.0f, 0.7913f, 1.0f};  // linear RGBA; OpenSCAD's #ffffe5
+  bool transparent = false;       // background alpha 0 (colour ignored)
+  ViewOptions view;
+  // Arbitrary output variables, taken at the sample nearest each pixel's centre.
+  bool want_depth = false;   // distance along the view direction, world units; +inf on background
+  bool want_id = false;      // object index + 1; 0 on background
+  bool want_normal = false;  // world-space unit shading normal; 0 on background
+};
+
+struct RenderResult {
+  Image color;   // width x height x 4, linear, alpha premultiplied
+  Image depth;   // x 1, when asked for
+  Image id;      // x 1
+  Image normal;  // x 3
+  Camera camera; // the camera used
+};
+
+RenderResult render(const Scene& scene, const RenderOptions& options);
+
+// The triangles and normals an object is drawn with for a shading: its own mesh, or with
+// OpenMesh vertex normals (split at 30-degree creases) when smooth shading needs them and the
+// mesh has none. The POV-Ray exporter writes exactly these.
+std::shared_ptr<const Mesh> shading_mesh(const Object& object, Shading shading);
+
+}  // namespace r3d

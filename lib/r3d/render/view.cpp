@@ -1,0 +1,125 @@
+#include "r3d/render/view.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace r3d {
+namespace {
+
+// Rotation about a world axis by degrees, as OpenSCAD's glRotated.
+mat4 rot(double deg, const vec3& axis) { return glm::rotate(mat4(1.0), radians(deg), axis); }
+
+// Fits the eye distance so the bounding sphere of `b` fills the view.
+void fit_distance(Camera& cam, const Bounds& b, double aspect) {
+  const double r = std::max(b.radius(), 1e-6);
+  vec3 dir = cam.eye - cam.center;
+  dir = glm::length(dir) > 0 ? glm::normalize(dir) : vec3(0, 0, 1);
+  const double half_v = radians(cam.fov) / 2;
+  const double half_h = std::atan(std::tan(half_v) * aspect);
+  const double d = r / std::sin(std::min(half_v, half_h));
+  cam.eye = cam.center + dir * d;
+  if (cam.projection == Projection::parallel) cam.view_height = 2 * r * std::max(1.0, 1.0 / aspect);
+}
+
+void fit_clip_planes(Camera& cam, const Bounds& b) {
+  const vec3 fwd = glm::normalize(cam.center - cam.eye);
+  double dmin = std::numeric_limits<double>::infinity(), dmax = -dmin;
+  for (int i = 0; i < 8; ++i) {
+    const vec3 corner((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y,
+                      (i & 4) ? b.max.z : b.min.z);
+    const double d = glm::dot(corner - cam.eye, fwd);
+    dmin = std::min(dmin, d);
+    dmax = std::max(dmax, d);
+  }
+  if (b.empty()) { dmin = 0.1; dmax = 100; }
+  const double margin = std::max(1e-6, (dmax - dmin) * 0.01);
+  double near_plane = dmin - margin, far_plane = dmax + margin;
+  if (cam.projection == Projection::perspective)
+    near_plane = std::max(near_plane, far_plane * 1e-5);  // keep depth precision
+  if (cam.near_plane <= 0) cam.near_plane = near_plane;
+  if (cam.far_plane <= 0) cam.far_plane = far_plane;
+  if (cam.far_plane <= cam.near_plane) cam.far_plane = cam.near_plane + 1;
+}
+
+}  // namespace
+
+std::optional<ViewDirection> named_view_direction(const std::string& name) {
+  const double s = 1 / std::sqrt(3.0);
+  if (name == "iso") return ViewDirection{{s, -s, s}, {0, 0, 1}};
+  if (name == "front") return ViewDirection{{0, -1, 0}, {0, 0, 1}};
+  if (name == "back") return ViewDirection{{0, 1, 0}, {0, 0, 1}};
+  if (name == "left") return ViewDirection{{-1, 0, 0}, {0, 0, 1}};
+  if (name == "right") return ViewDirection{{1, 0, 0}, {0, 0, 1}};
+  if (name == "top") return ViewDirection{{0, 0, 1}, {0, 1, 0}};
+  if (name == "bottom") return ViewDirection{{0, 0, -1}, {0, -1, 0}};
+  return std::nullopt;
+}
+
+std::optional<Camera> camera_from_values(const std::vector<double>& v) {
+  for (double x : v) if (!std::isfinite(x)) return std::nullopt;
+  Camera cam;
+  if (v.size() == 6) {
+    cam.eye = {v[0], v[1], v[2]};
+    cam.center = {v[3], v[4], v[5]};
+    if (glm::length(cam.eye - cam.center) == 0) return std::nullopt;
+    return cam;
+  }
+  if (v.size() == 7) {
+    // OpenSCAD: view = lookAt((0,-dist,0), 0, z) * Rx(90-rx) * Ry(-ry) * Rz(-rz) * T(-t);
+    // so the eye and up in world space are the inverse rotation applied to (0,-dist,0), z.
+    if (!(v[6] > 0)) return std::nullopt;
+    const mat4 inv = rot(v[5], {0, 0, 1}) * rot(v[4], {0, 1, 0}) * rot(v[3] - 90, {1, 0, 0});
+    cam.center = {v[0], v[1], v[2]};
+    cam.eye = cam.center + vec3(inv * vec4(0, -v[6], 0, 0));
+    cam.up = vec3(inv * vec4(0, 0, 1, 0));
+    return cam;
+  }
+  return std::nullopt;
+}
+
+Camera resolve_camera(const Scene& scene, const ViewOptions& options, double aspect) {
+  const Bounds bounds = scene.bounds();
+  const Bounds fit = bounds.empty() ? Bounds{vec3(-1), vec3(1)} : bounds;
+  bool viewall = options.viewall, autocenter = options.autocenter;
+  Camera cam;
+  if (options.camera) cam = *options.camera;
+  else if (scene.camera) cam = *scene.camera;
+  else {
+    // OpenSCAD's default orientation ($vpr = [55, 0, 25]), fitted to the scene.
+    cam = *camera_from_values({0, 0, 0, 55, 0, 25, 1});
+    viewall = autocenter = true;
+  }
+  if (options.projection) cam.projection = *options.projection;
+  if (options.fov) cam.fov = *options.fov;
+  if (options.named_view) {
+    if (auto dir = named_view_direction(*options.named_view)) {
+      cam.eye = cam.center + dir->to_eye * std::max(cam.distance(), 1e-6);
+      cam.up = dir->up;
+      viewall = autocenter = true;
+    }
+  }
+  if (autocenter) {
+    const vec3 shift = fit.center() - cam.center;
+    cam.center += shift;
+    cam.eye += shift;
+  }
+  if (viewall) fit_distance(cam, fit, aspect);
+  fit_clip_planes(cam, fit);
+  return cam;
+}
+
+std::vector<Light> resolve_lights(const Scene& scene, const Camera& camera) {
+  if (!scene.lights.empty()) return scene.lights;
+  // Over the viewer's left shoulder: up, to the left, and behind the viewer.
+  const vec3 back = glm::normalize(camera.eye - camera.center);
+  const mat4 view = view_matrix(camera);
+  const vec3 right(view[0][0], view[1][0], view[2][0]);
+  const vec3 up(view[0][1], view[1][1], view[2][1]);
+  Light light;
+  light.direction = glm::normalize(-right + up + back);
+  return {light};
+}
+
+}  // namespace r3d

@@ -1,0 +1,38 @@
+// Choosing the camera and lights a render uses: the scene's own, overridden by options.
+#pragma once
+
+#include "r3d/scene/scene.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace r3d {
+
+// How the caller wants the view set up; unset fields keep what the scene says (SPEC §3).
+struct ViewOptions {
+  std::optional<Camera> camera;            // replaces the scene's camera
+  std::optional<std::string> named_view;   // iso front back left right top bottom
+  bool viewall = false;                    // fit the distance to the scene's bounds
+  bool autocenter = false;                 // look at the centre of the scene's bounds
+  std::optional<Projection> projection;
+  std::optional<double> fov;               // vertical, degrees
+};
+
+// The unit direction from the look-at point towards the eye for a named view, and its up
+// vector; nothing for an unknown name.
+struct ViewDirection { vec3 to_eye; vec3 up; };
+std::optional<ViewDirection> named_view_direction(const std::string& name);
+
+// OpenSCAD's --camera forms: 6 values eye,center or 7 values tx,ty,tz,rx,ry,rz,dist (gimbal:
+// look at t, rotations in degrees as OpenSCAD's $vpr, distance dist).
+std::optional<Camera> camera_from_values(const std::vector<double>& values);
+
+// The camera a render of `scene` uses, with near/far planes fitted to the scene's bounds.
+Camera resolve_camera(const Scene& scene, const ViewOptions& options, double aspect);
+
+// The lights a render uses: the scene's, or the default light (SPEC §1: a white directional
+// light over the viewer's left shoulder) when it has none.
+std::vector<Light> resolve_lights(const Scene& scene, const Camera& camera);
+
+}  // namespace r3d

@@ -1,0 +1,31 @@
+#include "r3d/scene/camera.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+namespace r3d {
+
+double Camera::height_at_center() const {
+  if (projection == Projection::parallel && view_height > 0) return view_height;
+  return 2.0 * distance() * std::tan(radians(fov) / 2);
+}
+
+mat4 view_matrix(const Camera& camera) {
+  vec3 up = camera.up;
+  const vec3 dir = glm::normalize(camera.center - camera.eye);
+  // An up vector parallel to the view direction has no meaning; pick the nearest usable one.
+  if (glm::length(glm::cross(dir, up)) < 1e-9 * glm::length(up))
+    up = std::abs(dir.z) < 0.9 ? vec3(0, 0, 1) : vec3(0, 1, 0);
+  return glm::lookAtRH(camera.eye, camera.center, up);
+}
+
+mat4 projection_matrix(const Camera& camera, double aspect, double near_plane, double far_plane) {
+  if (camera.projection == Projection::parallel) {
+    const double h = camera.height_at_center() / 2, w = h * aspect;
+    return glm::orthoRH_ZO(-w, w, -h, h, near_plane, far_plane);
+  }
+  return glm::perspectiveRH_ZO(radians(camera.fov), aspect, near_plane, far_plane);
+}
+
+}  // namespace r3d

@@ -1,0 +1,44 @@
+// The seed's lighting model, which is exactly POV-Ray's finish (see docs/pipeline.md):
+//   I = Ka*C*Ia + sum over lights Ip*(Kd*C*max(N.L, 0) + Ks*max(N.H, 0)^n),
+// C the surface colour, Ia = 1 white ambient, H = normalize(L + V), specular untinted and only
+// where the light reaches the surface (N.L > 0). All vectors world space, colours linear.
+#pragma once
+
+#include "r3d/scene/light.h"
+#include "r3d/scene/material.h"
+
+#include <glm/glm.hpp>
+
+#include <cmath>
+#include <vector>
+
+namespace r3d {
+
+struct ShadingLight {
+  bool directional = true;
+  glm::vec3 direction{0, 0, 1};  // directional: unit, towards the light
+  glm::vec3 position{0};         // point light
+  glm::vec3 radiance{1};         // colour * intensity
+};
+
+std::vector<ShadingLight> shading_lights(const std::vector<Light>& lights);
+
+// n: unit shading normal facing the viewer; v: unit vector towards the eye; p: the point.
+inline glm::vec3 shade_point(const Material& m, const std::vector<ShadingLight>& lights,
+                             const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) {
+  const glm::vec3 c(m.color);
+  glm::vec3 out = m.ambient * c;
+  for (const auto& light : lights) {
+    const glm::vec3 l = light.directional ? light.direction : glm::normalize(light.position - p);
+    const float ndotl = glm::dot(n, l);
+    if (ndotl <= 0.0f) continue;
+    glm::vec3 term = m.diffuse * ndotl * c;
+    const glm::vec3 h = glm::normalize(l + v);
+    const float ndoth = glm::dot(n, h);
+    if (ndoth > 0.0f && m.specular > 0.0f) term += glm::vec3(m.specular * std::pow(ndoth, m.shininess));
+    out += light.radiance * term;
+  }
+  return out;
+}
+
+}  // namespace r3d
