@@ -38,6 +38,12 @@ if(R3D_BUILD_APPS)
 endif()
 if(R3D_BUILD_TESTS)
   enable_testing()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_subdirectory(tests)
+  add_test(NAME cli COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/cli/cli_test.py
+    $<TARGET_FILE:render3d_cli>)
+  add_test(NAME install.consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/tests/consumer -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer
+    -P ${PROJECT_SOURCE_DIR}/tests/consumer/consumer_test.cmake)
   add_subdirectory(reference)
 endif()

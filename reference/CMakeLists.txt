@@ -1,1 +1,19 @@
+# Cross-checks against established tools. POV-Ray is required: the reference tests run it live.
+find_program(POVRAY_EXECUTABLE povray REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(R3D_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "the shared test data folder")
 
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/scenes/scenes.json _scenes_json)
+string(JSON _count LENGTH "${_scenes_json}" scenes)
+math(EXPR _last "${_count} - 1")
+foreach(i RANGE ${_last})
+  string(JSON _name GET "${_scenes_json}" scenes ${i} name)
+  add_test(NAME pov.${_name}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/run_pov_diff.py
+      --render3d $<TARGET_FILE:render3d_cli> --povray ${POVRAY_EXECUTABLE}
+      --scenes ${CMAKE_CURRENT_SOURCE_DIR}/scenes/scenes.json --data ${R3D_SHARED_DATA}
+      --out ${CMAKE_CURRENT_BINARY_DIR}/pov ${_name})
+  set_tests_properties(pov.${_name} PROPERTIES LABELS reference)
+endforeach()
+
+add_subdirectory(perf)

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace r3d {
 namespace {
@@ -173,14 +174,19 @@ struct SampleOut {
   glm::vec3 normal;
 };
 
-SampleOut shade_sample(const Frame& f, const RenderOptions& opt, VisKey key, int col, int row) {
-  const glm::vec4 bg = opt.transparent ? glm::vec4(0)
-                                       : glm::vec4(glm::vec3(opt.background) * opt.background.a,
-                                                   opt.background.a);
-  if (key == kEmptyKey) return {bg, std::numeric_limits<float>::infinity(), 0.0f, glm::vec3(0)};
+// The background as a premultiplied sample.
+glm::vec4 background_color(const RenderOptions& opt) {
+  if (opt.transparent) return glm::vec4(0);
+  return glm::vec4(glm::vec3(opt.background) * opt.background.a, opt.background.a);
+}
+
+// Shades the visible surface of one covered sample (key != kEmptyKey).
+SampleOut shade_sample(const Frame& f, const glm::vec4& bg, VisKey key, int col, int row) {
   const std::uint32_t prim = key_prim(key);
-  const auto it = std::upper_bound(f.objects.begin(), f.objects.end(), prim,
-                                   [](std::uint32_t v, const PreparedObject& o) { return v < o.first_prim; }) - 1;
+  auto it = f.objects.begin();
+  if (f.objects.size() > 1)
+    it = std::upper_bound(f.objects.begin(), f.objects.end(), prim,
+                          [](std::uint32_t v, const PreparedObject& o) { return v < o.first_prim; }) - 1;
   const PreparedObject& o = *it;
   const uvec3 t = o.mesh->triangles[prim - o.first_prim];
   const glm::vec4 clip[3] = {o.clip[t.x], o.clip[t.y], o.clip[t.z]};
@@ -189,40 +195,43 @@ SampleOut shade_sample(const Frame& f, const RenderOptions& opt, VisKey key, int
   const glm::vec3 b = barycentrics(clip[0], clip[1], clip[2], sx, sy);
   const glm::vec3 p = b.x * o.pos[t.x] + b.y * o.pos[t.y] + b.z * o.pos[t.z];
   const glm::vec3 v = f.perspective ? glm::normalize(f.eye - p) : -f.forward;
-  glm::vec3 face = glm::cross(o.pos[t.y] - o.pos[t.x], o.pos[t.z] - o.pos[t.x]);
-  const float face_len = glm::length(face);
-  face = face_len > 0 ? face / face_len : -f.forward;
+  const glm::vec3 face = glm::cross(o.pos[t.y] - o.pos[t.x], o.pos[t.z] - o.pos[t.x]);
   // Seen from behind (a two-sided surface): light the side that faces the viewer.
   const float side = glm::dot(face, v) < 0 ? -1.0f : 1.0f;
-  glm::vec3 n = side * face;
-  glm::vec3 rgb;
   const Material& m = o.material;
+  glm::vec3 n, rgb;
+  auto face_normal = [&] {
+    const float len = glm::length(face);
+    return len > 0 ? side * face / len : -f.forward;
+  };
+  auto smooth_normal = [&] {
+    const glm::vec3 s = b.x * o.nrm[t.x] + b.y * o.nrm[t.y] + b.z * o.nrm[t.z];
+    const float len = glm::length(s);
+    return len > 0 ? side * s / len : face_normal();
+  };
   switch (m.shading) {
     case Shading::gouraud:
       if (!o.lit.empty()) {
         rgb = b.x * o.lit[t.x] + b.y * o.lit[t.y] + b.z * o.lit[t.z];
-        n = glm::normalize(b.x * o.nrm[t.x] + b.y * o.nrm[t.y] + b.z * o.nrm[t.z]);
+        n = smooth_normal();
         break;
       }
       [[fallthrough]];
     case Shading::phong:
-      if (!o.nrm.empty()) {
-        const glm::vec3 s = b.x * o.nrm[t.x] + b.y * o.nrm[t.y] + b.z * o.nrm[t.z];
-        const float len = glm::length(s);
-        if (len > 0) n = side * s / len;
-      }
+      n = o.nrm.empty() ? face_normal() : smooth_normal();
       rgb = shade_point(m, f.lights, p, n, v);
       break;
     case Shading::hidden_line:
     case Shading::wireframe: {
+      n = face_normal();
       const float d = edge_distance(clip, o.edges[prim - o.first_prim], px, py, f.width, f.height);
       // Lines one output pixel wide, in the material's colour darkened, on the background.
-      const float half = 0.5f * f.aa;
-      if (d <= half) rgb = glm::vec3(m.color) * 0.15f;
-      else return {bg, 0.0f, 0.0f, n};
+      if (d > 0.5f * f.aa) return {bg, glm::dot(p - f.eye, f.forward), float(it - f.objects.begin() + 1), n};
+      rgb = glm::vec3(m.color) * 0.15f;
       break;
     }
     default:
+      n = face_normal();
       rgb = shade_point(m, f.lights, p, n, v);
   }
   const float a = m.color.a;
@@ -273,8 +282,10 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
   if (opt.want_id) result.id = Image(opt.width, opt.height, 1);
   if (opt.want_normal) result.normal = Image(opt.width, opt.height, 3);
   // The whole-frame visibility buffer, unless bands are rendered one at a time.
-  std::vector<VisKey> frame_keys;
-  if (!opt.scanline) frame_keys.resize(std::size_t(f.width) * f.height);
+  std::unique_ptr<VisKey[]> frame_keys;  // left uninitialised: each band clears its own rows
+  if (!opt.scanline) frame_keys.reset(new VisKey[std::size_t(f.width) * f.height]);
+  const glm::vec4 bg = background_color(opt);
+  const SampleOut empty{bg, std::numeric_limits<float>::infinity(), 0.0f, glm::vec3(0)};
 
   const int centre = opt.aa / 2;  // the sample nearest the pixel centre, for AOVs
   const float inv_samples = 1.0f / float(opt.aa * opt.aa);
@@ -286,7 +297,7 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
       local.resize(std::size_t(y1 - y0) * f.width);
       keys = local.data();
     } else {
-      keys = frame_keys.data() + std::size_t(y0) * f.width;
+      keys = frame_keys.get() + std::size_t(y0) * f.width;
     }
     std::fill(keys, keys + std::size_t(y1 - y0) * f.width, kEmptyKey);
     const VisBand band{keys, f.width, y0, y1};
@@ -300,7 +311,8 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
         for (int sy = 0; sy < opt.aa; ++sy) {
           for (int sx = 0; sx < opt.aa; ++sx) {
             const int row = py * opt.aa + sy, col = px * opt.aa + sx;
-            const SampleOut s = shade_sample(f, opt, keys[std::size_t(row - y0) * f.width + col], col, row);
+            const VisKey key = keys[std::size_t(row - y0) * f.width + col];
+            const SampleOut s = key == kEmptyKey ? empty : shade_sample(f, bg, key, col, row);
             sum += s.color;
             if (sx == centre && sy == centre) {
               if (opt.want_depth) result.depth.at(px, py, 0) = s.depth;

@@ -23,6 +23,17 @@ struct ShadingLight {
 
 std::vector<ShadingLight> shading_lights(const std::vector<Light>& lights);
 
+// x^e for x in [0, 1]: repeated squaring when e is a small whole number (the usual case,
+// several times faster than pow and within a few ulps of it), pow otherwise.
+inline float specular_power(float x, float e) {
+  const int k = int(e);
+  if (float(k) != e || k < 0 || k > 1024) return std::pow(x, e);
+  float r = 1.0f, b = x;
+  for (int i = k; i; i >>= 1, b *= b)
+    if (i & 1) r *= b;
+  return r;
+}
+
 // n: unit shading normal facing the viewer; v: unit vector towards the eye; p: the point.
 inline glm::vec3 shade_point(const Material& m, const std::vector<ShadingLight>& lights,
                              const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) {
@@ -35,7 +46,7 @@ inline glm::vec3 shade_point(const Material& m, const std::vector<ShadingLight>&
     glm::vec3 term = m.diffuse * ndotl * c;
     const glm::vec3 h = glm::normalize(l + v);
     const float ndoth = glm::dot(n, h);
-    if (ndoth > 0.0f && m.specular > 0.0f) term += glm::vec3(m.specular * std::pow(ndoth, m.shininess));
+    if (ndoth > 0.0f && m.specular > 0.0f) term += glm::vec3(m.specular * specular_power(ndoth, m.shininess));
     out += light.radiance * term;
   }
   return out;

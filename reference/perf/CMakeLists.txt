@@ -1,0 +1,4 @@
+# Benchmarks, run by hand (see docs/performance.md); never timed in the tests.
+add_executable(raster_bench raster_bench.cpp)
+target_link_libraries(raster_bench PRIVATE render3d::render3d)
+include(${CMAKE_CURRENT_SOURCE_DIR}/llvmpipe.cmake)

@@ -1,0 +1,182 @@
+#!/usr/bin/env python3
+"""End-to-end tests of the render3d command line: exit codes, messages, no file left behind,
+determinism of the written bytes. Run by ctest with the built binary; also runnable by hand:
+    python3 tests/cli/cli_test.py build/apps/render3d/render3d
+"""
+import hashlib
+import os
+import struct
+import subprocess
+import sys
+import tempfile
+import unittest
+import zlib
+
+R3D = None
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCENES = os.path.join(HERE, "..", "..", "reference", "scenes")
+DATA = os.path.join(HERE, "..", "..", "..", "shared", "data")
+
+
+def run(*args):
+    return subprocess.run([R3D, *args], capture_output=True, text=True)
+
+
+def png_size_and_alpha(path):
+    """Width, height and the decoded RGBA rows of an 8-bit RGBA PNG (stdlib only)."""
+    data = open(path, "rb").read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    pos, idat, w = 8, b"", None
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if kind == b"IHDR":
+            w, h, depth, ctype = struct.unpack(">IIBB", body[:10])
+            assert depth == 8 and ctype == 6, "expected 8-bit RGBA"
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + n
+    raw = zlib.decompress(idat)
+    rows, prev, stride = [], bytearray(w * 4), w * 4
+    for y in range(h):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - 4] if i >= 4 else 0
+            b = prev[i]
+            c = prev[i - 4] if i >= 4 else 0
+            if f == 1: line[i] = (line[i] + a) & 255
+            elif f == 2: line[i] = (line[i] + b) & 255
+            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(bytes(line))
+        prev = line
+    return w, h, rows
+
+
+class Cli(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def out(self, name):
+        return os.path.join(self.dir, name)
+
+    def assert_nothing_written(self):
+        self.assertEqual(os.listdir(self.dir), [], "a failed run left files behind")
+
+    def test_render_mesh_from_shared_data(self):
+        out = self.out("spot.png")
+        p = run(os.path.join(DATA, "meshes/spot/spot_triangulated.obj"), "-o", out,
+                "--imgsize", "160,120", "--background", "transparent")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        w, h, rows = png_size_and_alpha(out)
+        self.assertEqual((w, h), (160, 120))
+        covered = sum(r[i] > 0 for r in rows for i in range(3, len(r), 4))
+        self.assertGreater(covered, 0.05 * w * h)  # the cow is in view
+        self.assertLess(covered, 0.9 * w * h)
+
+    def test_same_bytes_for_any_thread_count(self):
+        digests = set()
+        for threads, extra in (("1", []), ("2", []), ("3", ["--scanline"])):
+            out = self.out(f"t{threads}.png")
+            p = run(os.path.join(SCENES, "sphere.obj"), "-o", out, "--imgsize", "200,150",
+                    "--aa", "2", "--threads", threads, *extra)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            digests.add(hashlib.sha256(open(out, "rb").read()).hexdigest())
+        self.assertEqual(len(digests), 1)
+
+    def test_render_word_may_be_omitted(self):
+        a, b = self.out("a.png"), self.out("b.png")
+        self.assertEqual(run("render", os.path.join(SCENES, "cube.off"), "-o", a, "--imgsize", "64,48").returncode, 0)
+        self.assertEqual(run(os.path.join(SCENES, "cube.off"), "-o", b, "--imgsize", "64,48").returncode, 0)
+        self.assertEqual(open(a, "rb").read(), open(b, "rb").read())
+
+    def test_missing_file_exit_3(self):
+        p = run(self.out("nope.stl"), "-o", self.out("x.png"))
+        self.assertEqual(p.returncode, 3)
+        self.assertIn("nope.stl", p.stderr)
+        self.assertIn("error", p.stderr)
+        self.assert_nothing_written()
+
+    def test_unreadable_mesh_exit_3(self):
+        bad = os.path.join(self.dir, "bad.off")
+        open(bad, "w").write("this is not an OFF file\n")
+        out = self.out("x.png")
+        p = run(bad, "-o", out)
+        self.assertEqual(p.returncode, 3, p.stderr)
+        self.assertIn("bad.off", p.stderr)
+        self.assertFalse(os.path.exists(out))
+        self.assertEqual(os.listdir(self.dir), ["bad.off"])
+
+    def test_mesh_without_faces_exit_1(self):
+        empty = os.path.join(self.dir, "empty.off")
+        open(empty, "w").write("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")
+        p = run(empty, "-o", self.out("x.png"))
+        self.assertEqual(p.returncode, 1, p.stderr)
+        self.assertIn("no faces", p.stderr)
+        self.assertEqual(os.listdir(self.dir), ["empty.off"])
+
+    def test_bad_options_exit_2(self):
+        cube = os.path.join(SCENES, "cube.off")
+        for args in (["--imgsize", "0,10"], ["--imgsize", "abc"], ["--shading", "toon"],
+                     ["--view", "sideways"], ["--camera", "1,2,3"], ["--projection", "fisheye"],
+                     ["--aa", "0"], ["--background", "notacolour"], ["--aov", "bogus=x.exr"],
+                     ["--color", "2,0,0"], ["--light", "0,0,0"], ["--no-such-option"]):
+            with self.subTest(args=args):
+                p = run(cube, "-o", self.out("x.png"), *args)
+                self.assertEqual(p.returncode, 2, p.stderr)
+                self.assertIn("error", p.stderr)
+                self.assert_nothing_written()
+
+    def test_unwritable_output(self):
+        p = run(os.path.join(SCENES, "cube.off"), "-o", os.path.join(self.dir, "no/such/dir/x.png"))
+        self.assertEqual(p.returncode, 3, p.stderr)
+        self.assert_nothing_written()
+        p = run(os.path.join(SCENES, "cube.off"), "-o", self.out("x.bmpx"))
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assert_nothing_written()
+
+    def test_png_has_no_timestamp(self):
+        out = self.out("x.png")
+        run(os.path.join(SCENES, "cube.off"), "-o", out, "--imgsize", "32,32")
+        data = open(out, "rb").read()
+        self.assertNotIn(b"tIME", data)
+        self.assertNotIn(b"DateTime", data)
+
+    def test_aovs_and_export(self):
+        cube = os.path.join(SCENES, "cube.off")
+        d, i, n = self.out("d.exr"), self.out("id.png"), self.out("n.exr")
+        p = run(cube, "-o", self.out("c.png"), "--imgsize", "64,48", "--aov", f"depth={d},id={i},normal={n}")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        for f in (d, i, n):
+            self.assertTrue(os.path.getsize(f) > 0)
+        pov = self.out("c.pov")
+        self.assertEqual(run("export", cube, "-o", pov).returncode, 0)
+        text = open(pov).read()
+        self.assertIn("mesh2", text)
+        self.assertIn("face_indices { 12", text)
+        stl = self.out("c.stl")
+        self.assertEqual(run("export", cube, "-o", stl).returncode, 0)
+        self.assertEqual(os.path.getsize(stl), 84 + 12 * 50)  # binary STL of 12 triangles
+
+    def test_diff_exit_codes(self):
+        a, b = self.out("a.png"), self.out("b.png")
+        cube = os.path.join(SCENES, "cube.off")
+        run(cube, "-o", a, "--imgsize", "64,48")
+        run(cube, "-o", b, "--imgsize", "64,48", "--color", "1,0,0")
+        self.assertEqual(run("diff", a, a).returncode, 0)
+        p = run("diff", a, b, "--json")
+        self.assertEqual(p.returncode, 1)
+        self.assertIn('"pass": false', p.stdout)
+        self.assertEqual(run("diff", a, self.out("missing.png")).returncode, 3)
+
+
+if __name__ == "__main__":
+    R3D = os.path.abspath(sys.argv.pop(1))
+    unittest.main(verbosity=2)
