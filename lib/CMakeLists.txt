@@ -1,6 +1,6 @@
 # The render3d library. Sources are listed per module, in dependency order (docs/pipeline.md).
 set(R3D_SOURCES
-  r3d/core/error.cpp r3d/core/thread_pool.cpp
+  r3d/core/error.cpp r3d/core/diagnostics.cpp r3d/core/thread_pool.cpp
   r3d/image/image.cpp r3d/image/color.cpp r3d/image/compare.cpp
   r3d/geometry/mesh.cpp r3d/geometry/normals.cpp r3d/geometry/edges.cpp
   r3d/scene/camera.cpp r3d/scene/material.cpp r3d/scene/scene.cpp
@@ -18,6 +18,10 @@ target_include_directories(render3d PUBLIC
 target_compile_features(render3d PUBLIC cxx_std_20)
 # Same floating point on every build: no fused multiply-add contraction.
 target_compile_options(render3d PRIVATE -Wall -Wextra -ffp-contract=off)
+# Modules with many files list their own sources (and private dependencies).
+foreach(module modeling csg lang)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/r3d/${module}/sources.cmake OPTIONAL)
+endforeach()
 # glm is in public headers; the rest stays private.
 target_link_libraries(render3d PUBLIC glm::glm Threads::Threads
   PRIVATE OpenMeshCore OpenImageIO::OpenImageIO fmt::fmt)

@@ -1,1 +1,33 @@
+# Unit tests: one Catch2 executable, each TEST_CASE registered as a ctest test.
+find_package(Catch2 REQUIRED)
+include(Catch)
 
+# The shared test data (meshes) lives next to the repository.
+set(R3D_TEST_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder holding the shared test data (meshes/...)")
+
+add_executable(r3d_unit_tests
+  unit/main.cpp
+  unit/core/thread_pool_test.cpp
+  unit/geometry/mesh_test.cpp
+  unit/geometry/normals_test.cpp
+  unit/geometry/edges_test.cpp
+  unit/image/color_test.cpp
+  unit/image/compare_test.cpp
+  unit/io/image_io_test.cpp
+  unit/io/mesh_io_test.cpp
+  unit/raster/clip_test.cpp
+  unit/raster/rasterizer_test.cpp
+  unit/render/lighting_test.cpp
+  unit/render/renderer_test.cpp
+  unit/render/view_test.cpp
+)
+target_include_directories(r3d_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+target_compile_definitions(r3d_unit_tests PRIVATE
+  R3D_TEST_DATA_DIR="${R3D_TEST_DATA_DIR}")
+target_compile_options(r3d_unit_tests PRIVATE -Wall -Wextra)
+target_link_libraries(r3d_unit_tests PRIVATE render3d::render3d Catch2::Catch2)
+
+catch_discover_tests(r3d_unit_tests
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  PROPERTIES LABELS unit)

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs what render3d needs on Debian 12 (as root, or with sudo when available).
+set -euo pipefail
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+PACKAGES=(
+  build-essential cmake ninja-build ccache pkg-config python3 python3-venv
+  libglm-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
+  libopenmesh-dev libopenimageio-dev openimageio-tools libopencv-core-dev python3-imath
+  catch2 libfmt-dev libcli11-dev nlohmann-json3-dev pybind11-dev
+  povray
+  libegl-dev libgl-dev libgl1-mesa-dri
+)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi

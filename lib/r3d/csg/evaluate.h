@@ -1,0 +1,28 @@
+// Exact evaluation of a CSG tree (CGAL only under csg/nef/).
+#pragma once
+
+#include "r3d/core/diagnostics.h"
+#include "r3d/csg/csg_tree.h"
+
+#include <vector>
+
+namespace r3d::csg {
+
+// A piece of the result: world-space triangles that share one material (faces keep the
+// material of the input they came from).
+struct Part {
+  Mesh mesh;
+  Material material;
+  std::string name;
+  SourceLoc loc;
+};
+
+struct EvaluateOptions {
+  bool force_nef = false;  // skip the corefinement fast path (benchmarks, tests)
+  bool progress = false;   // progress bar on stderr for long work
+};
+
+// Throws GeometryError (naming the node and its source line) for input CGAL cannot use.
+std::vector<Part> evaluate(const NodePtr& root, Diagnostics& diagnostics, const EvaluateOptions& options = {});
+
+}  // namespace r3d::csg
