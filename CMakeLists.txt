@@ -36,10 +36,21 @@ if(R3D_BUILD_APPS)
   find_package(CLI11 CONFIG REQUIRED)
   add_subdirectory(apps/render3d)
 endif()
+if(R3D_BUILD_APPS)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  # The example gallery in docs/, rendered with the render3d just built.
+  add_custom_target(gallery
+    COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/docs/gallery.py --render3d $<TARGET_FILE:render3d_cli>
+    DEPENDS render3d_cli
+    COMMENT "Rendering the gallery into docs/images"
+    VERBATIM)
+endif()
 if(R3D_BUILD_TESTS)
   enable_testing()
-  find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_subdirectory(tests)
+  # Every gallery example renders (into the build folder, so the check leaves docs/ alone).
+  add_test(NAME gallery COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/docs/gallery.py
+    --render3d $<TARGET_FILE:render3d_cli> --out ${PROJECT_BINARY_DIR}/gallery --markdown "")
   add_test(NAME cli COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/cli/cli_test.py
     $<TARGET_FILE:render3d_cli>)
   set_tests_properties(cli PROPERTIES LABELS cli)

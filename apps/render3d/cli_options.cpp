@@ -37,7 +37,7 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, bool image_output) {
                  image_output ? "output image (.png .jpg .tif .exr)" : "output (.pov .stl .off .obj .ply)")
       ->required();
   cmd.add_option("--imgsize", a.imgsize, "W,H in pixels (default 800,600)");
-  cmd.add_option("--camera", a.camera, "ex,ey,ez,cx,cy,cz or OpenSCAD's tx,ty,tz,rx,ry,rz,dist");
+  cmd.add_option("--camera", a.camera, "ex,ey,ez,cx,cy,cz[,ux,uy,uz] or OpenSCAD's tx,ty,tz,rx,ry,rz,dist");
   cmd.add_option("--view", a.view, "iso|front|back|left|right|top|bottom");
   cmd.add_flag("--viewall", a.viewall, "fit the view to the scene");
   cmd.add_flag("--autocenter", a.autocenter, "look at the centre of the scene");
@@ -81,7 +81,7 @@ r3d::RenderOptions render_options(const RenderArgs& a) {
   if (!a.camera.empty()) {
     o.view.camera = r3d::camera_from_values(numbers(a.camera, "--camera"));
     if (!o.view.camera)
-      throw UsageError("--camera: expected ex,ey,ez,cx,cy,cz or tx,ty,tz,rx,ry,rz,dist, got '" + a.camera + "'");
+      throw UsageError("--camera: expected ex,ey,ez,cx,cy,cz[,ux,uy,uz] or tx,ty,tz,rx,ry,rz,dist, got '" + a.camera + "'");
   }
   if (!a.view.empty()) {
     if (!r3d::named_view_direction(a.view))

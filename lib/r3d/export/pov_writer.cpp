@@ -13,7 +13,8 @@ namespace {
 std::string vec(const vec3& v) { return fmt::format("<{:.10g},{:.10g},{:.10g}>", v.x, v.y, v.z); }
 
 void write_object(std::string& out, const Object& obj, Shading shading) {
-  const Mesh& m = *shading_mesh(obj, shading);
+  const auto mesh = shading_mesh(obj, shading);  // keep it alive while writing
+  const Mesh& m = *mesh;
   const Material& mat = obj.material;
   out += fmt::format("// {}\nmesh2 {{\n  vertex_vectors {{ {}", obj.name.empty() ? "object" : obj.name,
                      m.positions.size());

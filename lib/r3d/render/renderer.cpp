@@ -7,6 +7,7 @@
 #include "r3d/core/thread_pool.h"
 #include "r3d/geometry/edges.h"
 #include "r3d/raster/clip.h"
+#include "r3d/raster/lines.h"
 #include "r3d/shading/lighting.h"
 
 #include <algorithm>
@@ -52,7 +53,12 @@ struct Frame {
   std::vector<PreparedObject> objects;
   std::vector<Chunk> chunks;
   std::uint32_t prim_count = 0;
+  // Wireframe edges, drawn over everything; tag = index into line_colors + 1.
+  std::vector<ScreenSegment> segments;
+  std::vector<glm::vec4> line_colors;  // premultiplied
 };
+
+constexpr float kLineDarkening = 0.15f;  // lines are the material colour, darkened
 
 void prepare_objects(const Scene& scene, const RenderOptions& opt, Frame& f) {
   std::uint32_t prim = 0;
@@ -111,6 +117,7 @@ void setup_chunk(Frame& f, std::size_t c) {
                               [](std::uint32_t v, const PreparedObject& o) { return v < o.first_prim; }) - 1;
   for (std::uint32_t prim = begin; prim < end; ++prim) {
     while (prim >= obj->first_prim + obj->mesh->triangles.size()) ++obj;
+    if (obj->material.shading == Shading::wireframe) continue;  // drawn as lines only
     const uvec3 t = obj->mesh->triangles[prim - obj->first_prim];
     const glm::vec4 &a = obj->clip[t.x], &b = obj->clip[t.y], &cc = obj->clip[t.z];
     const unsigned oa = outcode(a, f.guard), ob = outcode(b, f.guard), oc = outcode(cc, f.guard);
@@ -222,12 +229,12 @@ SampleOut shade_sample(const Frame& f, const glm::vec4& bg, VisKey key, int col,
       rgb = shade_point(m, f.lights, p, n, v);
       break;
     case Shading::hidden_line:
-    case Shading::wireframe: {
+    case Shading::wireframe: {  // (wireframe objects never reach here; see line_stage)
       n = face_normal();
       const float d = edge_distance(clip, o.edges[prim - o.first_prim], px, py, f.width, f.height);
       // Lines one output pixel wide, in the material's colour darkened, on the background.
       if (d > 0.5f * f.aa) return {bg, glm::dot(p - f.eye, f.forward), float(it - f.objects.begin() + 1), n};
-      rgb = glm::vec3(m.color) * 0.15f;
+      rgb = glm::vec3(m.color) * kLineDarkening;
       break;
     }
     default:
@@ -237,6 +244,24 @@ SampleOut shade_sample(const Frame& f, const glm::vec4& bg, VisKey key, int col,
   const float a = m.color.a;
   return {glm::vec4(rgb * a, a) + bg * (1.0f - a), glm::dot(p - f.eye, f.forward),
           float(it - f.objects.begin() + 1), n};
+}
+
+// Projects the feature edges of wireframe objects into screen segments.
+void line_stage(Frame& f) {
+  for (const auto& o : f.objects) {
+    if (o.material.shading != Shading::wireframe) continue;
+    f.line_colors.push_back(glm::vec4(glm::vec3(o.material.color) * kLineDarkening, 1.0f));
+    const auto tag = std::uint16_t(std::min<std::size_t>(f.line_colors.size(), 65535));
+    const auto& tris = o.mesh->triangles;
+    for (std::size_t t = 0; t < tris.size(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = tris[t][k], b = tris[t][(k + 1) % 3];
+        // An edge shared by two triangles is drawn twice; marking a mask is idempotent.
+        if (!(o.edges[t] & (1u << k))) continue;
+        ScreenSegment seg;
+        if (setup_segment(o.clip[a], o.clip[b], f.width, f.height, tag, seg)) f.segments.push_back(seg);
+      }
+  }
 }
 
 }  // namespace
@@ -276,6 +301,7 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
   vertex_stage(f, threads);
   f.chunks.resize((f.prim_count + kChunkTriangles - 1) / kChunkTriangles);
   parallel_for(f.chunks.size(), threads, [&](std::size_t c) { setup_chunk(f, c); });
+  line_stage(f);
 
   result.color = Image(opt.width, opt.height, 4);
   if (opt.want_depth) result.depth = Image(opt.width, opt.height, 1);
@@ -304,6 +330,12 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
     for (const Chunk& chunk : f.chunks)
       for (std::uint32_t i = chunk.band_start[b]; i < chunk.band_start[b + 1]; ++i)
         rasterize(chunk.tris[chunk.order[i]], band);
+    std::vector<std::uint16_t> lines;
+    if (!f.segments.empty()) {
+      lines.assign(std::size_t(y1 - y0) * f.width, 0);
+      for (const auto& seg : f.segments)
+        rasterize_segment(seg, 0.5f * opt.aa, lines.data(), f.width, y0, y1);
+    }
     // Shade and resolve the band's pixel rows.
     for (int py = y0 / opt.aa; py < y1 / opt.aa; ++py) {
       for (int px = 0; px < opt.width; ++px) {
@@ -311,8 +343,10 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
         for (int sy = 0; sy < opt.aa; ++sy) {
           for (int sx = 0; sx < opt.aa; ++sx) {
             const int row = py * opt.aa + sy, col = px * opt.aa + sx;
-            const VisKey key = keys[std::size_t(row - y0) * f.width + col];
-            const SampleOut s = key == kEmptyKey ? empty : shade_sample(f, bg, key, col, row);
+            const std::size_t i = std::size_t(row - y0) * f.width + col;
+            const VisKey key = keys[i];
+            SampleOut s = key == kEmptyKey ? empty : shade_sample(f, bg, key, col, row);
+            if (!lines.empty() && lines[i]) s.color = f.line_colors[lines[i] - 1];
             sum += s.color;
             if (sx == centre && sy == centre) {
               if (opt.want_depth) result.depth.at(px, py, 0) = s.depth;

@@ -60,10 +60,11 @@ std::optional<ViewDirection> named_view_direction(const std::string& name) {
 std::optional<Camera> camera_from_values(const std::vector<double>& v) {
   for (double x : v) if (!std::isfinite(x)) return std::nullopt;
   Camera cam;
-  if (v.size() == 6) {
+  if (v.size() == 6 || v.size() == 9) {
     cam.eye = {v[0], v[1], v[2]};
     cam.center = {v[3], v[4], v[5]};
-    if (glm::length(cam.eye - cam.center) == 0) return std::nullopt;
+    if (v.size() == 9) cam.up = {v[6], v[7], v[8]};
+    if (glm::length(cam.eye - cam.center) == 0 || glm::length(cam.up) == 0) return std::nullopt;
     return cam;
   }
   if (v.size() == 7) {

@@ -25,7 +25,8 @@ struct ViewDirection { vec3 to_eye; vec3 up; };
 std::optional<ViewDirection> named_view_direction(const std::string& name);
 
 // OpenSCAD's --camera forms: 6 values eye,center or 7 values tx,ty,tz,rx,ry,rz,dist (gimbal:
-// look at t, rotations in degrees as OpenSCAD's $vpr, distance dist).
+// look at t, rotations in degrees as OpenSCAD's $vpr, distance dist); render3d also takes
+// 9 values eye,center,up for models stored Y-up.
 std::optional<Camera> camera_from_values(const std::vector<double>& values);
 
 // The camera a render of `scene` uses, with near/far planes fitted to the scene's bounds.
