@@ -16,4 +16,3 @@ foreach(i RANGE ${_last})
   set_tests_properties(pov.${_name} PROPERTIES LABELS reference)
 endforeach()
 
-add_subdirectory(perf)

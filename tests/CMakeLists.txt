@@ -18,9 +18,12 @@ add_executable(r3d_unit_tests
   unit/io/mesh_io_test.cpp
   unit/raster/clip_test.cpp
   unit/raster/rasterizer_test.cpp
-  unit/render/lighting_test.cpp
+  unit/render/renderer_geometry_test.cpp
+  unit/render/renderer_lighting_test.cpp
   unit/render/renderer_test.cpp
   unit/render/view_test.cpp
+  unit/scene/scene_test.cpp
+  unit/shading/lighting_test.cpp
 )
 target_include_directories(r3d_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_compile_definitions(r3d_unit_tests PRIVATE

@@ -2,14 +2,27 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 namespace r3d {
+
+// Leaves new elements uninitialised (for buffers that are written in full right away).
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+  template <class U> struct rebind { using other = DefaultInitAllocator<U>; };
+  DefaultInitAllocator() = default;
+  template <class U> DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+  template <class U> void construct(U* p) noexcept { ::new (static_cast<void*>(p)) U; }
+  template <class U, class... A> void construct(U* p, A&&... a) { ::new (static_cast<void*>(p)) U(std::forward<A>(a)...); }
+};
 
 class Image {
  public:
   Image() = default;
   Image(int width, int height, int channels = 4, float fill = 0.0f);
+  // An image whose pixels are not set: the caller writes every one.
+  static Image uninitialized(int width, int height, int channels);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -29,7 +42,7 @@ class Image {
 
  private:
   int width_ = 0, height_ = 0, channels_ = 0;
-  std::vector<float> pixels_;
+  std::vector<float, DefaultInitAllocator<float>> pixels_;
 };
 
 }  // namespace r3d

@@ -1,0 +1,41 @@
+#include "r3d/csg/csg_tree.h"
+
+namespace r3d::csg {
+
+NodePtr leaf(Mesh mesh, SourceLoc loc, std::string name) {
+  auto n = std::make_shared<Node>();
+  n->op = Op::leaf;
+  n->mesh = std::make_shared<const Mesh>(std::move(mesh));
+  n->loc = std::move(loc);
+  n->name = std::move(name);
+  return n;
+}
+
+NodePtr make(Op op, std::vector<NodePtr> children, SourceLoc loc, std::string name) {
+  auto n = std::make_shared<Node>();
+  n->op = op;
+  n->children = std::move(children);
+  n->loc = std::move(loc);
+  n->name = std::move(name);
+  return n;
+}
+
+// Nodes are immutable and shared, so both helpers copy the node (children and the leaf mesh
+// stay shared) rather than editing it.
+NodePtr transformed(NodePtr node, const mat4& m) {
+  if (!node) return node;
+  auto n = std::make_shared<Node>(*node);
+  n->transform = m * node->transform;
+  return n;
+}
+
+NodePtr with_material(NodePtr node, const Material& material) {
+  if (!node) return node;
+  auto n = std::make_shared<Node>(*node);
+  // The inner material wins (color("red") color("blue") cube() is blue): the new material is
+  // applied from outside, so a node that already carries one keeps it.
+  if (!n->material) n->material = material;
+  return n;
+}
+
+}  // namespace r3d::csg

@@ -1,0 +1,66 @@
+// CGAL types behind ExactMesh. Included only by csg/nef/*.cpp (never by a header outside).
+#pragma once
+
+#include "r3d/csg/nef/exact_mesh.h"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace r3d::csg::nef {
+
+using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+using Point = Kernel::Point_3;
+using SurfaceMesh = CGAL::Surface_mesh<Point>;
+using FaceIndex = SurfaceMesh::Face_index;
+using MaterialMap = SurfaceMesh::Property_map<FaceIndex, int>;
+
+// Name of the per-face property holding the material id.
+inline constexpr const char* kMaterialProperty = "f:r3d_material";
+
+// A triangle of an exact soup, counter-clockwise from outside, with its material id.
+struct SoupTriangle {
+  std::array<std::uint32_t, 3> v;
+  int material;
+};
+
+// The Nef_polyhedron_3 of a solid (defined in nef_boolean.cpp).
+struct NefHolder;
+
+struct Impl {
+  // Manifold form: a closed, outward oriented triangle mesh with the material property.
+  // Corefinement works on this form.
+  bool manifold = true;
+  SurfaceMesh sm;
+  // Non-manifold form (only results of the Nef path): the boundary as an exact triangle soup,
+  // vertices shared by exact position, outward oriented.
+  std::vector<Point> points;
+  std::vector<SoupTriangle> triangles;
+  // The Nef polyhedron: always set for the non-manifold form; for the manifold form a cache
+  // built on first use by the Nef path.
+  mutable std::shared_ptr<NefHolder> nef;
+  Bounds bounds;
+  std::size_t face_count = 0;
+};
+
+// The material property of a mesh (adds it, default 0, when missing).
+MaterialMap material_map(SurfaceMesh& sm);
+
+// The triangles of either form as one soup (vertex indices into `points`).
+void collect_soup(const Impl& m, std::vector<Point>& points, std::vector<SoupTriangle>& triangles);
+
+// The regularized Nef boolean (nef_boolean.cpp). The result is the boundary of the marked
+// volumes as an exact soup, vertices welded by exact position, each triangle with the material
+// of the input face it lies in; `nef` receives the Nef polyhedron of the result.
+struct NefResult {
+  std::vector<Point> points;
+  std::vector<SoupTriangle> triangles;
+  std::shared_ptr<NefHolder> nef;
+};
+NefResult nef_boolean(const Impl& a, const Impl& b, BoolOp op);
+
+}  // namespace r3d::csg::nef

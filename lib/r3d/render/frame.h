@@ -1,0 +1,70 @@
+// The renderer's per-frame working data (internal to lib/r3d/render).
+#pragma once
+
+#include "r3d/raster/lines.h"
+#include "r3d/raster/rasterizer.h"
+#include "r3d/render/renderer.h"
+#include "r3d/shading/lighting.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace r3d::detail {
+
+constexpr std::size_t kChunkTriangles = 16384;
+constexpr int kBandPixelRows = 16;
+constexpr float kLineDarkening = 0.15f;  // lines are the material colour, darkened
+
+struct PreparedObject {
+  const Object* object = nullptr;
+  std::shared_ptr<const Mesh> mesh;  // with vertex normals when the shading needs them
+  Material material;
+  CullMode cull = CullMode::back;
+  std::uint32_t first_prim = 0;
+  std::vector<glm::vec4> clip;      // per vertex, clip space
+  std::vector<glm::vec3> pos;       // per vertex, world space
+  std::vector<glm::vec3> nrm;       // per vertex, world space (phong, gouraud)
+  std::vector<glm::vec3> lit;       // per vertex colour (gouraud)
+  std::vector<std::uint8_t> edges;  // per triangle feature-edge bits (hidden-line, wireframe)
+};
+
+struct Chunk {
+  std::vector<ScreenTriangle> tris;
+  std::vector<std::uint32_t> band_start;  // band b's entries: order[band_start[b] .. band_start[b+1])
+  std::vector<std::uint32_t> order;
+};
+
+struct Frame {
+  int width = 0, height = 0;  // samples
+  int aa = 1;
+  float guard = 1;
+  int band_rows = 0;  // sample rows per band
+  int bands = 0;
+  mat4 view_proj{1.0};
+  glm::vec3 eye{0}, forward{0, 0, -1};
+  bool perspective = true;
+  glm::vec4 background{0};  // premultiplied
+  std::vector<ShadingLight> lights;
+  std::vector<PreparedObject> objects;
+  std::vector<Chunk> chunks;
+  std::uint32_t prim_count = 0;
+  // Wireframe edges, drawn over everything; tag = index into line_colors + 1.
+  std::vector<ScreenSegment> segments;
+  std::vector<glm::vec4> line_colors;  // premultiplied
+};
+
+// AOV values of one row of samples, filled when asked for.
+struct RowAovs {
+  float* depth = nullptr;       // width floats
+  float* id = nullptr;          // width floats
+  glm::vec3* normal = nullptr;  // width vectors
+};
+
+// Shades one row of the visibility buffer: color[col] gets the premultiplied sample colour of
+// every column (the background where keys[col] is empty).
+void shade_row(const Frame& frame, const VisKey* keys, int row, glm::vec4* color, const RowAovs& aovs);
+
+}  // namespace r3d::detail

@@ -1,0 +1,147 @@
+// Shading the visibility buffer a row at a time: per sample, the visible triangle's
+// perspective-correct barycentrics and interpolated attributes (scalar, with the triangle's
+// set-up cached along the row), then the lighting of all flat and Phong samples of the row as
+// one vectorized batch.
+#include "r3d/render/frame.h"
+
+#include "r3d/shading/lighting_batch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace r3d::detail {
+namespace {
+
+// What the samples of one triangle share.
+struct TriangleCache {
+  std::uint32_t prim = ~0u;
+  const PreparedObject* obj = nullptr;
+  std::uint32_t obj_index = 0;
+  uvec3 tri{0};
+  glm::vec4 clip[3]{};
+  // Homogeneous barycentrics: e_i = dot((sx, sy, 1), edge[i]), normalised by their sum.
+  glm::vec3 edge[3]{};
+  glm::vec3 face{0};  // unit face normal turned towards the viewer
+  float side = 1;     // -1 when the viewer sees the triangle's back
+};
+
+void load_triangle(const Frame& f, std::uint32_t prim, TriangleCache& c) {
+  c.prim = prim;
+  std::size_t k = 0;
+  if (f.objects.size() > 1)
+    k = std::size_t(std::upper_bound(f.objects.begin(), f.objects.end(), prim,
+                                     [](std::uint32_t v, const PreparedObject& o) { return v < o.first_prim; }) -
+                    f.objects.begin() - 1);
+  c.obj = &f.objects[k];
+  c.obj_index = std::uint32_t(k);
+  c.tri = c.obj->mesh->triangles[prim - c.obj->first_prim];
+  for (int i = 0; i < 3; ++i) c.clip[i] = c.obj->clip[c.tri[i]];
+  const glm::vec3 va(c.clip[0].x, c.clip[0].y, c.clip[0].w), vb(c.clip[1].x, c.clip[1].y, c.clip[1].w),
+      vc(c.clip[2].x, c.clip[2].y, c.clip[2].w);
+  c.edge[0] = glm::cross(vb, vc);
+  c.edge[1] = glm::cross(vc, va);
+  c.edge[2] = glm::cross(va, vb);
+  const glm::vec3 &p0 = c.obj->pos[c.tri.x], &p1 = c.obj->pos[c.tri.y], &p2 = c.obj->pos[c.tri.z];
+  const glm::vec3 n = glm::cross(p1 - p0, p2 - p0);
+  // The plane's side facing the eye is the same at every point of the triangle.
+  const glm::vec3 to_eye = f.perspective ? f.eye - p0 : -f.forward;
+  c.side = glm::dot(n, to_eye) < 0 ? -1.0f : 1.0f;
+  const float len = glm::length(n);
+  c.face = len > 0 ? c.side * n / len : -f.forward;
+}
+
+// Distance in samples from sample (px, py) to the nearest feature edge of the triangle, from
+// the triangle's edge lines in homogeneous sample coordinates (exact under perspective).
+float edge_distance(const glm::vec4 v[3], std::uint8_t edge_bits, float px, float py, int w, int h) {
+  glm::vec3 s[3];
+  for (int i = 0; i < 3; ++i)
+    s[i] = {(v[i].x * 0.5f + 0.5f * v[i].w) * w, (0.5f * v[i].w - 0.5f * v[i].y) * h, v[i].w};
+  float best = std::numeric_limits<float>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    if (!(edge_bits & (1u << i))) continue;
+    const glm::vec3 line = glm::cross(s[i], s[(i + 1) % 3]);
+    const float len = std::hypot(line.x, line.y);
+    if (len > 0) best = std::min(best, std::abs(line.x * px + line.y * py + line.z) / len);
+  }
+  return best;
+}
+
+struct RowScratch {
+  LightingBatch batch;
+  std::vector<int> column;  // sample column of each batch entry
+  std::vector<float> alpha;
+};
+
+}  // namespace
+
+void shade_row(const Frame& f, const VisKey* keys, int row, glm::vec4* color, const RowAovs& aovs) {
+  thread_local RowScratch scratch;
+  LightingBatch& bt = scratch.batch;
+  bt.reserve(std::size_t(f.width));
+  if (scratch.column.size() < std::size_t(f.width)) {
+    scratch.column.resize(f.width);
+    scratch.alpha.resize(f.width);
+  }
+  bt.clear();
+  TriangleCache tc;
+  const float sy = 1.0f - (row + 0.5f) / f.height * 2.0f;
+  const float inf = std::numeric_limits<float>::infinity();
+  for (int col = 0; col < f.width; ++col) {
+    const VisKey key = keys[col];
+    if (key == kEmptyKey) {
+      color[col] = f.background;
+      if (aovs.depth) aovs.depth[col] = inf;
+      if (aovs.id) aovs.id[col] = 0.0f;
+      if (aovs.normal) aovs.normal[col] = glm::vec3(0);
+      continue;
+    }
+    const std::uint32_t prim = key_prim(key);
+    if (prim != tc.prim) load_triangle(f, prim, tc);
+    const PreparedObject& o = *tc.obj;
+    const Material& m = o.material;
+    const float sx = (col + 0.5f) / f.width * 2.0f - 1.0f;
+    const glm::vec3 e(sx * tc.edge[0].x + sy * tc.edge[0].y + tc.edge[0].z,
+                      sx * tc.edge[1].x + sy * tc.edge[1].y + tc.edge[1].z,
+                      sx * tc.edge[2].x + sy * tc.edge[2].y + tc.edge[2].z);
+    const float sum = e.x + e.y + e.z;
+    const glm::vec3 b = sum != 0.0f ? e / sum : glm::vec3(1.0f / 3);
+    const uvec3 t = tc.tri;
+    const glm::vec3 p = b.x * o.pos[t.x] + b.y * o.pos[t.y] + b.z * o.pos[t.z];
+    glm::vec3 n = tc.face;
+    if (!o.nrm.empty() && (m.shading == Shading::phong || m.shading == Shading::gouraud)) {
+      const glm::vec3 s = b.x * o.nrm[t.x] + b.y * o.nrm[t.y] + b.z * o.nrm[t.z];
+      const float len = glm::length(s);
+      if (len > 0) n = tc.side * s / len;
+    }
+    if (aovs.depth) aovs.depth[col] = glm::dot(p - f.eye, f.forward);
+    if (aovs.id) aovs.id[col] = float(tc.obj_index + 1);
+    if (aovs.normal) aovs.normal[col] = n;
+    const float a = m.color.a;
+    if (m.shading == Shading::gouraud && !o.lit.empty()) {
+      const glm::vec3 rgb = b.x * o.lit[t.x] + b.y * o.lit[t.y] + b.z * o.lit[t.z];
+      color[col] = glm::vec4(rgb * a, a) + f.background * (1.0f - a);
+      continue;
+    }
+    if (m.shading == Shading::hidden_line || m.shading == Shading::wireframe) {
+      const float d = edge_distance(tc.clip, o.edges[prim - o.first_prim], col + 0.5f, row + 0.5f, f.width, f.height);
+      // Lines one output pixel wide on the background colour.
+      color[col] = d <= 0.5f * f.aa ? glm::vec4(glm::vec3(m.color) * kLineDarkening, 1.0f) : f.background;
+      continue;
+    }
+    const std::size_t i = bt.size++;
+    bt.px[i] = p.x; bt.py[i] = p.y; bt.pz[i] = p.z;
+    bt.nx[i] = n.x; bt.ny[i] = n.y; bt.nz[i] = n.z;
+    bt.cr[i] = m.color.r; bt.cg[i] = m.color.g; bt.cb[i] = m.color.b;
+    bt.ka[i] = m.ambient; bt.kd[i] = m.diffuse; bt.ks[i] = m.specular; bt.shininess[i] = m.shininess;
+    scratch.column[i] = col;
+    scratch.alpha[i] = a;
+  }
+  light_batch(bt, f.lights, f.perspective, f.eye, -f.forward);
+  for (std::size_t i = 0; i < bt.size; ++i) {
+    const float a = scratch.alpha[i];
+    color[scratch.column[i]] = glm::vec4(bt.r[i] * a, bt.g[i] * a, bt.b[i] * a, a) + f.background * (1.0f - a);
+  }
+}
+
+}  // namespace r3d::detail

@@ -1,0 +1,35 @@
+// The lighting model (lighting.h) for many points at once, in structure-of-arrays form so the
+// compiler vectorizes it (and an AVX2 clone is picked at run time where the CPU has it). The
+// arithmetic is the same IEEE operations in the same order on every path, with no fused
+// multiply-add, so the result does not depend on the CPU.
+#pragma once
+
+#include "r3d/shading/lighting.h"
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <vector>
+
+namespace r3d {
+
+struct LightingBatch {
+  std::size_t size = 0;
+  // Inputs per point: position (world), unit normal facing the viewer, colour, finish.
+  std::vector<float> px, py, pz, nx, ny, nz, cr, cg, cb, ka, kd, ks, shininess;
+  // Output: linear RGB.
+  std::vector<float> r, g, b;
+  // Scratch.
+  std::vector<float> vx, vy, vz, spec_base, spec, squares;
+
+  void clear() { size = 0; }
+  // Makes room for n points; size is set by the caller.
+  void reserve(std::size_t n);
+};
+
+// Lights every point of the batch. eye: the camera position (perspective) or, with
+// perspective false, `view_dir` is the constant unit vector towards the viewer.
+void light_batch(LightingBatch& batch, const std::vector<ShadingLight>& lights, bool perspective,
+                 const glm::vec3& eye, const glm::vec3& view_dir);
+
+}  // namespace r3d

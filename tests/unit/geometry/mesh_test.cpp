@@ -1,0 +1,102 @@
+// Mesh data: bounds, transforms, appending, face normals, topology.
+#include "r3d/geometry/mesh.h"
+
+#include "test_meshes.h"
+
+#include <catch2/catch.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+using namespace r3d;
+using namespace r3d::test;
+
+namespace {
+
+// Every face normal points away from the centre (for convex meshes around it).
+bool outward(const Mesh& m, const vec3& center) {
+  for (std::size_t t = 0; t < m.triangle_count(); ++t) {
+    const auto& tri = m.triangles[t];
+    const vec3 c = (m.positions[tri.x] + m.positions[tri.y] + m.positions[tri.z]) / 3.0;
+    if (glm::dot(m.face_normal(t), c - center) <= 0) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("the test meshes are closed and outward facing", "[geometry]") {
+  CHECK(outward(make_cube(1.0), vec3(0)));
+  CHECK(outward(make_uv_sphere(1.0, 16, 8), vec3(0)));
+  CHECK(outward(make_tetrahedron(), vec3(0)));
+  for (const Mesh& m : {make_cube(1.0), make_uv_sphere(1.0, 16, 8), make_tetrahedron()}) {
+    const MeshTopology t = analyze_topology(m);
+    CHECK(t.closed);
+    CHECK(t.boundary_edges == 0);
+    CHECK(t.rejected_faces == 0);
+  }
+  CHECK(make_uv_sphere(1.0, 16, 8).triangle_count() == 2 * 16 * 7);
+}
+
+TEST_CASE("analyze_topology finds boundaries and faces OpenMesh refuses", "[geometry]") {
+  const MeshTopology quad = analyze_topology(make_quad());
+  CHECK_FALSE(quad.closed);
+  CHECK(quad.boundary_edges == 4);
+  // Three triangles on one edge: the third cannot be added to a manifold.
+  Mesh fin = make_quad();
+  fin.positions.push_back({0, 0, 1});
+  fin.triangles.push_back({0, 2, 4});
+  CHECK(analyze_topology(fin).rejected_faces == 1);
+  CHECK_FALSE(analyze_topology(fin).closed);
+  CHECK_FALSE(analyze_topology(Mesh{}).closed);
+}
+
+TEST_CASE("Mesh::bounds and face_normal", "[geometry]") {
+  const Mesh c = make_cube(2.0, {1, 2, 3});
+  const Bounds b = c.bounds();
+  CHECK(b.min == vec3(-1, 0, 1));
+  CHECK(b.max == vec3(3, 4, 5));
+  CHECK(b.center() == vec3(1, 2, 3));
+  CHECK(b.radius() == Approx(2 * std::sqrt(3.0)));
+  CHECK(make_triangle({0, 0, 0}, {2, 0, 0}, {0, 3, 0}).face_normal(0) == vec3(0, 0, 1));
+  CHECK(make_triangle({0, 0, 0}, {1, 1, 1}, {2, 2, 2}).face_normal(0) == vec3(0));  // degenerate
+  CHECK(Mesh{}.bounds().empty());
+}
+
+TEST_CASE("Mesh::transform moves positions, normals by the inverse transpose, keeps winding",
+          "[geometry]") {
+  Mesh m = make_triangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  m.normals.assign(3, glm::normalize(vec3(1, 1, 1)));
+  m.transform(glm::scale(mat4(1.0), vec3(2, 1, 1)));
+  CHECK(m.positions[1] == vec3(2, 0, 0));
+  // A plane x + y + z = c becomes x/2 + y + z = c: normal (1/2, 1, 1), normalised.
+  CHECK(glm::length(m.normals[0] - glm::normalize(vec3(0.5, 1, 1))) < 1e-12);
+  // A mirror keeps the cube's faces outward.
+  Mesh c = make_cube(1.0, {3, 0, 0});
+  c.transform(glm::scale(mat4(1.0), vec3(-1, 1, 1)));
+  CHECK(c.bounds().center().x == Approx(-3));
+  CHECK(outward(c, {-3, 0, 0}));
+  CHECK(analyze_topology(c).closed);
+}
+
+TEST_CASE("Mesh::append offsets indices and keeps normals only when both have them", "[geometry]") {
+  Mesh a = make_quad();
+  const Mesh b = make_cube(1.0, {5, 0, 0});
+  a.append(b);
+  CHECK(a.vertex_count() == 4 + 8);
+  CHECK(a.triangle_count() == 2 + 12);
+  CHECK(a.triangles[2] == b.triangles[0] + uvec3(4));
+  CHECK(a.positions[a.triangles.back().x] == b.positions[b.triangles.back().x]);
+  CHECK_FALSE(a.has_normals());
+
+  Mesh n1 = make_quad(), n2 = make_quad(1.0, 1.0);
+  n1.normals.assign(4, vec3(0, 0, 1));
+  n2.normals.assign(4, vec3(0, 0, -1));
+  Mesh empty;
+  empty.append(n1);
+  CHECK(empty.has_normals());
+  n1.append(n2);
+  REQUIRE(n1.has_normals());
+  CHECK(n1.normals[5] == vec3(0, 0, -1));
+  n1.append(make_quad());  // without normals: all are dropped
+  CHECK_FALSE(n1.has_normals());
+}
