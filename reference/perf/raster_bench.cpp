@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
     RenderResult r;
     for (int f = 0; f < 3 + frames; ++f) {
       const auto t0 = std::chrono::steady_clock::now();
-      r = render(scene, opt);
+      render_into(scene, opt, r);  // the frame buffer is reused, as the GL side reuses its FBO
       const auto t1 = std::chrono::steady_clock::now();
       if (f >= 3) ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     }

@@ -102,14 +102,16 @@ Mesh with_vertex_normals(const Mesh& mesh, double crease_degrees) {
         vec3 sum = weighted[i];
         // Rotate one way: across the edge (in) to the neighbouring face.
         auto h = in;
+        bool full_circle = false;
         while (smooth_across(h)) {
           h = om.prev_halfedge_handle(om.opposite_halfedge_handle(h));
-          if (h == in) break;
+          if (h == in) { full_circle = true; break; }
           fan.push_back(h);
           sum += weighted[triangle_of[om.face_handle(h).idx()]];
         }
-        if (h != in) {
-          // And the other way, across the face's outgoing edge.
+        // Unless the fan closed, walk the other way too, across the face's outgoing edge (also
+        // when the first step was already blocked: h is then still `in`).
+        if (!full_circle) {
           h = in;
           for (;;) {
             auto out_edge = om.next_halfedge_handle(h);

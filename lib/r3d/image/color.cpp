@@ -94,6 +94,9 @@ std::optional<glm::vec4> parse_color(const std::string& text) {
   if (s.empty()) return std::nullopt;
   if (s[0] == '#') {
     if (s.size() != 7 && s.size() != 9) return std::nullopt;
+    // Hex digits only: strtoul alone would also take a sign or a "0x" prefix.
+    if (!std::all_of(s.begin() + 1, s.end(), [](unsigned char c) { return std::isxdigit(c) != 0; }))
+      return std::nullopt;
     char* end = nullptr;
     unsigned long v = std::strtoul(s.c_str() + 1, &end, 16);
     if (*end) return std::nullopt;

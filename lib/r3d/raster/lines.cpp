@@ -33,7 +33,7 @@ void rasterize_segment(const ScreenSegment& s, float hw, std::uint16_t* mask, in
     // The capsule (points within hw of the segment) is convex, so each row meets it in one
     // interval: the union of the two end discs and the band around the segment's interior.
     float lo = INFINITY, hi = -INFINITY;
-    for (const auto [ex, ey] : {std::pair{s.x0, s.y0}, std::pair{s.x1, s.y1}}) {
+    for (const auto& [ex, ey] : {std::pair{s.x0, s.y0}, std::pair{s.x1, s.y1}}) {
       const float h2 = hw * hw - (yc - ey) * (yc - ey);
       if (h2 >= 0) {
         const float h = std::sqrt(h2);

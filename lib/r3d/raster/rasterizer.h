@@ -45,9 +45,22 @@ struct ScreenTriangle {
   std::int32_t row_min, row_max;  // inclusive pixel rows
 };
 
-// Builds the screen triangle of three clip-space vertices that are inside the clip volume
-// (the guard band included). `width`, `height`: the target in samples. Returns false when the
-// triangle is culled, degenerate or covers no sample row.
+// A vertex in samples: fixed-point x, y (kSubpixelBits fraction bits), depth z in [0, 1].
+struct ScreenVertex {
+  std::int32_t x, y;
+  float z;
+};
+
+// Projects a clip-space vertex inside the clip volume (guard band included) onto a target of
+// width x height samples.
+ScreenVertex project_vertex(const glm::vec4& v, int width, int height);
+
+// Builds the screen triangle of three projected vertices. Returns false when the triangle is
+// culled, degenerate or covers no sample row.
+bool setup_triangle(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c, int height,
+                    CullMode cull, std::uint32_t prim, ScreenTriangle& out);
+
+// The same from clip-space vertices inside the clip volume.
 bool setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, int width,
                     int height, CullMode cull, std::uint32_t prim, ScreenTriangle& out);
 

@@ -25,6 +25,8 @@ struct PreparedObject {
   CullMode cull = CullMode::back;
   std::uint32_t first_prim = 0;
   std::vector<glm::vec4> clip;      // per vertex, clip space
+  std::vector<std::uint8_t> outcode;   // per vertex, planes it is outside of (raster/clip.h)
+  std::vector<ScreenVertex> screen;    // per vertex, projected (valid where outcode is 0)
   std::vector<glm::vec3> pos;       // per vertex, world space
   std::vector<glm::vec3> nrm;       // per vertex, world space (phong, gouraud)
   std::vector<glm::vec3> lit;       // per vertex colour (gouraud)
@@ -63,8 +65,8 @@ struct RowAovs {
   glm::vec3* normal = nullptr;  // width vectors
 };
 
-// Shades one row of the visibility buffer: color[col] gets the premultiplied sample colour of
-// every column (the background where keys[col] is empty).
-void shade_row(const Frame& frame, const VisKey* keys, int row, glm::vec4* color, const RowAovs& aovs);
+// Shades one row of the visibility buffer: rgba[4 * col ...] gets the premultiplied sample
+// colour of every column (the background where keys[col] is empty).
+void shade_row(const Frame& frame, const VisKey* keys, int row, float* rgba, const RowAovs& aovs);
 
 }  // namespace r3d::detail

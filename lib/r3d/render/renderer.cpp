@@ -47,6 +47,8 @@ void vertex_stage(Frame& f, unsigned threads) {
     const Mesh& m = *p.mesh;
     const std::size_t n = m.positions.size();
     p.clip.resize(n);
+    p.outcode.resize(n);
+    p.screen.resize(n);
     p.pos.resize(n);
     const bool smooth = m.has_normals() && (p.material.shading == Shading::phong ||
                                             p.material.shading == Shading::gouraud);
@@ -57,6 +59,9 @@ void vertex_stage(Frame& f, unsigned threads) {
     parallel_for(count, threads, [&](std::size_t c) {
       for (std::size_t i = c * chunk, e = std::min(n, i + chunk); i < e; ++i) {
         p.clip[i] = glm::vec4(f.view_proj * vec4(m.positions[i], 1.0));
+        // Each vertex is projected once here, not once per triangle using it.
+        p.outcode[i] = std::uint8_t(outcode(p.clip[i], f.guard));
+        p.screen[i] = p.outcode[i] ? ScreenVertex{0, 0, 0} : project_vertex(p.clip[i], f.width, f.height);
         p.pos[i] = glm::vec3(m.positions[i]);
         if (smooth) p.nrm[i] = glm::vec3(m.normals[i]);
         if (gouraud) {
@@ -82,11 +87,12 @@ void setup_chunk(Frame& f, std::size_t c) {
     if (obj->material.shading == Shading::wireframe) continue;  // drawn as lines only
     const uvec3 t = obj->mesh->triangles[prim - obj->first_prim];
     const glm::vec4 &a = obj->clip[t.x], &b = obj->clip[t.y], &cc = obj->clip[t.z];
-    const unsigned oa = outcode(a, f.guard), ob = outcode(b, f.guard), oc = outcode(cc, f.guard);
+    const unsigned oa = obj->outcode[t.x], ob = obj->outcode[t.y], oc = obj->outcode[t.z];
     if (oa & ob & oc) continue;  // wholly outside one plane
     ScreenTriangle st;
     if (!(oa | ob | oc)) {
-      if (setup_triangle(a, b, cc, f.width, f.height, obj->cull, prim, st)) chunk.tris.push_back(st);
+      if (setup_triangle(obj->screen[t.x], obj->screen[t.y], obj->screen[t.z], f.height, obj->cull, prim, st))
+        chunk.tris.push_back(st);
       continue;
     }
     glm::vec4 poly[kMaxClipVertices];
@@ -135,13 +141,18 @@ std::shared_ptr<const Mesh> shading_mesh(const Object& object, Shading shading) 
   return object.mesh;
 }
 
-RenderResult render(const Scene& scene, const RenderOptions& opt) {
+RenderResult render(const Scene& scene, const RenderOptions& options) {
+  RenderResult result;
+  render_into(scene, options, result);
+  return result;
+}
+
+void render_into(const Scene& scene, const RenderOptions& opt, RenderResult& result) {
   if (opt.width <= 0 || opt.height <= 0 || opt.aa <= 0)
     throw UsageError("image size and anti-aliasing must be positive");
   if (std::int64_t(opt.width) * opt.aa > (1 << 16) || std::int64_t(opt.height) * opt.aa > (1 << 16))
     throw UsageError("image too large: at most 65536 samples per side");
   const unsigned threads = resolve_threads(opt.threads);
-  RenderResult result;
   const double aspect = double(opt.width) / opt.height;
   result.camera = resolve_camera(scene, opt.view, aspect);
   const Camera& cam = result.camera;
@@ -167,10 +178,15 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
 
   f.background = opt.transparent ? glm::vec4(0)
                                   : glm::vec4(glm::vec3(opt.background) * opt.background.a, opt.background.a);
-  result.color = Image::uninitialized(opt.width, opt.height, 4);
-  if (opt.want_depth) result.depth = Image::uninitialized(opt.width, opt.height, 1);
-  if (opt.want_id) result.id = Image::uninitialized(opt.width, opt.height, 1);
-  if (opt.want_normal) result.normal = Image::uninitialized(opt.width, opt.height, 3);
+  auto fit = [&](Image& im, bool wanted, int channels) {
+    if (!wanted) im = Image();
+    else if (im.width() != opt.width || im.height() != opt.height || im.channels() != channels)
+      im = Image::uninitialized(opt.width, opt.height, channels);
+  };
+  fit(result.color, true, 4);
+  fit(result.depth, opt.want_depth, 1);
+  fit(result.id, opt.want_id, 1);
+  fit(result.normal, opt.want_normal, 3);
 
   const int aa = opt.aa, centre = aa / 2;  // AOVs come from the sample nearest the pixel centre
   const float inv_samples = 1.0f / float(aa * aa);
@@ -188,35 +204,45 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
       lines.assign(std::size_t(y1 - y0) * f.width, 0);
       for (const auto& seg : f.segments) rasterize_segment(seg, 0.5f * aa, lines.data(), f.width, y0, y1);
     }
-    thread_local std::vector<glm::vec4> samples;  // aa rows of sample colours
+    thread_local std::vector<float> samples;  // aa rows of sample colours (aa > 1)
     thread_local std::vector<float> depth, id;
     thread_local std::vector<glm::vec3> normal;
-    samples.resize(std::size_t(aa) * f.width);
+    if (aa > 1) samples.resize(std::size_t(aa) * f.width * 4);
     depth.resize(f.width);
     id.resize(f.width);
     normal.resize(f.width);
     for (int py = y0 / aa; py < y1 / aa; ++py) {
+      float* out = result.color.pixel(0, py);
       for (int sy = 0; sy < aa; ++sy) {
         const int row = py * aa + sy;
         const bool aov_row = sy == centre;
         const RowAovs aovs{aov_row && opt.want_depth ? depth.data() : nullptr,
                            aov_row && opt.want_id ? id.data() : nullptr,
                            aov_row && opt.want_normal ? normal.data() : nullptr};
-        glm::vec4* row_color = samples.data() + std::size_t(sy) * f.width;
-        shade_row(f, keys.data() + std::size_t(row - y0) * f.width, row, row_color, aovs);
+        // Without supersampling the samples are the pixels: shade straight into the image.
+        float* row_rgba = aa == 1 ? out : samples.data() + std::size_t(sy) * f.width * 4;
+        shade_row(f, keys.data() + std::size_t(row - y0) * f.width, row, row_rgba, aovs);
         if (!f.segments.empty()) {
           const std::uint16_t* mask = lines.data() + std::size_t(row - y0) * f.width;
           for (int col = 0; col < f.width; ++col)
-            if (mask[col]) row_color[col] = f.line_colors[mask[col] - 1];
+            if (mask[col]) {
+              const glm::vec4& c = f.line_colors[mask[col] - 1];
+              for (int k = 0; k < 4; ++k) row_rgba[4 * col + k] = c[k];
+            }
         }
       }
-      float* out = result.color.pixel(0, py);
-      for (int px = 0; px < opt.width; ++px, out += 4) {
-        glm::vec4 sum(0);
-        for (int sy = 0; sy < aa; ++sy)
-          for (int sx = 0; sx < aa; ++sx) sum += samples[std::size_t(sy) * f.width + px * aa + sx];
-        if (aa > 1) sum *= inv_samples;
-        out[0] = sum.r; out[1] = sum.g; out[2] = sum.b; out[3] = sum.a;
+      if (aa > 1) {
+        for (int px = 0; px < opt.width; ++px) {
+          float sum[4] = {0, 0, 0, 0};
+          for (int sy = 0; sy < aa; ++sy)
+            for (int sx = 0; sx < aa; ++sx) {
+              const float* s = samples.data() + (std::size_t(sy) * f.width + px * aa + sx) * 4;
+              for (int k = 0; k < 4; ++k) sum[k] += s[k];
+            }
+          for (int k = 0; k < 4; ++k) out[4 * px + k] = sum[k] * inv_samples;
+        }
+      }
+      for (int px = 0; px < opt.width; ++px) {
         const int c = px * aa + centre;
         if (opt.want_depth) result.depth.at(px, py, 0) = depth[c];
         if (opt.want_id) result.id.at(px, py, 0) = id[c];
@@ -225,7 +251,6 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
       }
     }
   });
-  return result;
 }
 
 }  // namespace r3d

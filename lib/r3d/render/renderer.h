@@ -38,6 +38,10 @@ struct RenderResult {
 
 RenderResult render(const Scene& scene, const RenderOptions& options);
 
+// The same, reusing result's images when they have the right size (animation, benchmarks:
+// no new memory per frame, like a GPU renderer's framebuffer).
+void render_into(const Scene& scene, const RenderOptions& options, RenderResult& result);
+
 // The triangles and normals an object is drawn with for a shading: its own mesh, or with
 // OpenMesh vertex normals (split at 30-degree creases) when smooth shading needs them and the
 // mesh has none. The POV-Ray exporter writes exactly these.

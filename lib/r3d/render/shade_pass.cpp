@@ -73,9 +73,16 @@ struct RowScratch {
   std::vector<float> alpha;
 };
 
+void put(float* rgba, const glm::vec4& c) {
+  rgba[0] = c.r;
+  rgba[1] = c.g;
+  rgba[2] = c.b;
+  rgba[3] = c.a;
+}
+
 }  // namespace
 
-void shade_row(const Frame& f, const VisKey* keys, int row, glm::vec4* color, const RowAovs& aovs) {
+void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const RowAovs& aovs) {
   thread_local RowScratch scratch;
   LightingBatch& bt = scratch.batch;
   bt.reserve(std::size_t(f.width));
@@ -90,7 +97,7 @@ void shade_row(const Frame& f, const VisKey* keys, int row, glm::vec4* color, co
   for (int col = 0; col < f.width; ++col) {
     const VisKey key = keys[col];
     if (key == kEmptyKey) {
-      color[col] = f.background;
+      put(rgba + 4 * col, f.background);
       if (aovs.depth) aovs.depth[col] = inf;
       if (aovs.id) aovs.id[col] = 0.0f;
       if (aovs.normal) aovs.normal[col] = glm::vec3(0);
@@ -105,11 +112,31 @@ void shade_row(const Frame& f, const VisKey* keys, int row, glm::vec4* color, co
                       sx * tc.edge[1].x + sy * tc.edge[1].y + tc.edge[1].z,
                       sx * tc.edge[2].x + sy * tc.edge[2].y + tc.edge[2].z);
     const float sum = e.x + e.y + e.z;
-    const glm::vec3 b = sum != 0.0f ? e / sum : glm::vec3(1.0f / 3);
     const uvec3 t = tc.tri;
+    const float a = m.color.a;
+    const bool batch = m.shading == Shading::flat || m.shading == Shading::phong ||
+                       (m.shading == Shading::gouraud && o.lit.empty());
+    const bool smooth = !o.nrm.empty() && m.shading != Shading::flat;
+    if (batch && !aovs.depth && !aovs.normal && sum != 0.0f) {
+      // The common case, without a division or square root: the batch divides the position
+      // by `sum` and normalises the normal, vectorized.
+      const glm::vec3 p = e.x * o.pos[t.x] + e.y * o.pos[t.y] + e.z * o.pos[t.z];
+      glm::vec3 n = tc.face;
+      if (smooth) n = (sum < 0 ? -tc.side : tc.side) * (e.x * o.nrm[t.x] + e.y * o.nrm[t.y] + e.z * o.nrm[t.z]);
+      if (aovs.id) aovs.id[col] = float(tc.obj_index + 1);
+      const std::size_t i = bt.size++;
+      bt.px[i] = p.x; bt.py[i] = p.y; bt.pz[i] = p.z; bt.pw[i] = sum;
+      bt.nx[i] = n.x; bt.ny[i] = n.y; bt.nz[i] = n.z;
+      bt.cr[i] = m.color.r; bt.cg[i] = m.color.g; bt.cb[i] = m.color.b;
+      bt.ka[i] = m.ambient; bt.kd[i] = m.diffuse; bt.ks[i] = m.specular; bt.shininess[i] = m.shininess;
+      scratch.column[i] = col;
+      scratch.alpha[i] = a;
+      continue;
+    }
+    const glm::vec3 b = sum != 0.0f ? e / sum : glm::vec3(1.0f / 3);
     const glm::vec3 p = b.x * o.pos[t.x] + b.y * o.pos[t.y] + b.z * o.pos[t.z];
     glm::vec3 n = tc.face;
-    if (!o.nrm.empty() && (m.shading == Shading::phong || m.shading == Shading::gouraud)) {
+    if (smooth) {
       const glm::vec3 s = b.x * o.nrm[t.x] + b.y * o.nrm[t.y] + b.z * o.nrm[t.z];
       const float len = glm::length(s);
       if (len > 0) n = tc.side * s / len;
@@ -117,20 +144,19 @@ void shade_row(const Frame& f, const VisKey* keys, int row, glm::vec4* color, co
     if (aovs.depth) aovs.depth[col] = glm::dot(p - f.eye, f.forward);
     if (aovs.id) aovs.id[col] = float(tc.obj_index + 1);
     if (aovs.normal) aovs.normal[col] = n;
-    const float a = m.color.a;
     if (m.shading == Shading::gouraud && !o.lit.empty()) {
       const glm::vec3 rgb = b.x * o.lit[t.x] + b.y * o.lit[t.y] + b.z * o.lit[t.z];
-      color[col] = glm::vec4(rgb * a, a) + f.background * (1.0f - a);
+      put(rgba + 4 * col, glm::vec4(rgb * a, a) + f.background * (1.0f - a));
       continue;
     }
     if (m.shading == Shading::hidden_line || m.shading == Shading::wireframe) {
       const float d = edge_distance(tc.clip, o.edges[prim - o.first_prim], col + 0.5f, row + 0.5f, f.width, f.height);
       // Lines one output pixel wide on the background colour.
-      color[col] = d <= 0.5f * f.aa ? glm::vec4(glm::vec3(m.color) * kLineDarkening, 1.0f) : f.background;
+      put(rgba + 4 * col, d <= 0.5f * f.aa ? glm::vec4(glm::vec3(m.color) * kLineDarkening, 1.0f) : f.background);
       continue;
     }
     const std::size_t i = bt.size++;
-    bt.px[i] = p.x; bt.py[i] = p.y; bt.pz[i] = p.z;
+    bt.px[i] = p.x; bt.py[i] = p.y; bt.pz[i] = p.z; bt.pw[i] = 1.0f;
     bt.nx[i] = n.x; bt.ny[i] = n.y; bt.nz[i] = n.z;
     bt.cr[i] = m.color.r; bt.cg[i] = m.color.g; bt.cb[i] = m.color.b;
     bt.ka[i] = m.ambient; bt.kd[i] = m.diffuse; bt.ks[i] = m.specular; bt.shininess[i] = m.shininess;
@@ -140,7 +166,7 @@ void shade_row(const Frame& f, const VisKey* keys, int row, glm::vec4* color, co
   light_batch(bt, f.lights, f.perspective, f.eye, -f.forward);
   for (std::size_t i = 0; i < bt.size; ++i) {
     const float a = scratch.alpha[i];
-    color[scratch.column[i]] = glm::vec4(bt.r[i] * a, bt.g[i] * a, bt.b[i] * a, a) + f.background * (1.0f - a);
+    put(rgba + 4 * scratch.column[i], glm::vec4(bt.r[i] * a, bt.g[i] * a, bt.b[i] * a, a) + f.background * (1.0f - a));
   }
 }
 

@@ -5,7 +5,7 @@
 namespace r3d {
 
 void LightingBatch::reserve(std::size_t n) {
-  for (auto* v : {&px, &py, &pz, &nx, &ny, &nz, &cr, &cg, &cb, &ka, &kd, &ks, &shininess, &r, &g, &b,
+  for (auto* v : {&px, &py, &pz, &pw, &nx, &ny, &nz, &cr, &cg, &cb, &ka, &kd, &ks, &shininess, &r, &g, &b,
                   &vx, &vy, &vz, &spec_base, &spec, &squares})
     if (v->size() < n) v->resize(n);
 }
@@ -18,6 +18,22 @@ namespace {
 #else
 #define R3D_CLONES
 #endif
+
+// Divides positions by their weight and normalises normals.
+R3D_CLONES void finish_inputs(std::size_t n, float* __restrict px, float* __restrict py,
+                              float* __restrict pz, const float* __restrict pw, float* __restrict nx,
+                              float* __restrict ny, float* __restrict nz) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const float inv_w = 1.0f / pw[i];
+    px[i] *= inv_w;
+    py[i] *= inv_w;
+    pz[i] *= inv_w;
+    const float inv = 1.0f / std::sqrt(nx[i] * nx[i] + ny[i] * ny[i] + nz[i] * nz[i]);
+    nx[i] *= inv;
+    ny[i] *= inv;
+    nz[i] *= inv;
+  }
+}
 
 R3D_CLONES void view_vectors(std::size_t n, const float* __restrict px, const float* __restrict py,
                              const float* __restrict pz, float* __restrict vx, float* __restrict vy,
@@ -97,6 +113,7 @@ void light_batch(LightingBatch& bt, const std::vector<ShadingLight>& lights, boo
                  const glm::vec3& eye, const glm::vec3& view_dir) {
   const std::size_t n = bt.size;
   if (n == 0) return;
+  finish_inputs(n, bt.px.data(), bt.py.data(), bt.pz.data(), bt.pw.data(), bt.nx.data(), bt.ny.data(), bt.nz.data());
   if (perspective) {
     view_vectors(n, bt.px.data(), bt.py.data(), bt.pz.data(), bt.vx.data(), bt.vy.data(), bt.vz.data(),
                  eye.x, eye.y, eye.z);

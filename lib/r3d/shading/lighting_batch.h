@@ -15,8 +15,9 @@ namespace r3d {
 
 struct LightingBatch {
   std::size_t size = 0;
-  // Inputs per point: position (world), unit normal facing the viewer, colour, finish.
-  std::vector<float> px, py, pz, nx, ny, nz, cr, cg, cb, ka, kd, ks, shininess;
+  // Inputs per point: position (world, homogeneous: the point is (px, py, pz) / pw), normal
+  // facing the viewer (any non-zero length), colour, finish.
+  std::vector<float> px, py, pz, pw, nx, ny, nz, cr, cg, cb, ka, kd, ks, shininess;
   // Output: linear RGB.
   std::vector<float> r, g, b;
   // Scratch.

@@ -1,0 +1,364 @@
+// The CSG tree walk. Transforms fold into the leaves; only where solids can overlap does the
+// exact (CGAL) layer run, and its results stay exact until the very end.
+//
+// A subtree evaluates to a list of components that are pairwise strictly apart (no shared
+// point). Components come from leaves (a world-space mesh, not yet exact) or from booleans
+// (an exact solid). Bounding boxes that do not even touch prove two solids apart, so a union
+// of far-apart children is just the list of them: no CGAL at all. Subsets of apart solids are
+// apart, so differences and pairwise intersections keep the property.
+#include "r3d/csg/evaluate.h"
+
+#include "r3d/csg/nef/exact_mesh.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <queue>
+#include <unistd.h>
+
+namespace r3d::csg {
+namespace {
+
+using nef::BoolOp;
+using nef::ExactMesh;
+
+bool same_material(const Material& a, const Material& b) {
+  return a.color == b.color && a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular &&
+         a.shininess == b.shininess && a.shading == b.shading;
+}
+
+// Closed boxes: touching counts as overlapping (the solids may share a face).
+bool overlap(const Bounds& a, const Bounds& b) {
+  if (a.empty() || b.empty()) return false;
+  for (int d = 0; d < 3; ++d)
+    if (a.max[d] < b.min[d] || b.max[d] < a.min[d]) return false;
+  return true;
+}
+
+struct Component {
+  // From a leaf: its world-space mesh, one material (converted to `exact` on first need).
+  std::shared_ptr<const Mesh> mesh;
+  int material = 0;
+  // From a boolean (or a converted leaf): the exact solid with per-face materials.
+  std::optional<ExactMesh> exact;
+  const Node* origin = nullptr;  // the leaf, or the boolean node that made it
+  Bounds bounds;
+
+  std::size_t size() const { return exact ? exact->face_count() : (mesh ? mesh->triangle_count() : 0); }
+};
+using Value = std::vector<Component>;
+
+nef::Origin origin_of(const Node* n) {
+  if (!n) return {};
+  return {n->name, n->loc};
+}
+
+class Progress {
+ public:
+  Progress(bool enabled, std::size_t total) : enabled_(enabled && ::isatty(2)), total_(std::max<std::size_t>(total, 1)) {}
+  ~Progress() {
+    if (shown_) std::fputs("\n", stderr);
+  }
+  void step() {
+    ++done_;
+    if (!enabled_) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    if (elapsed < 1.0) return;  // quiet for short work
+    shown_ = true;
+    const std::size_t done = std::min(done_, total_);
+    const int width = 30, filled = static_cast<int>(width * done / total_);
+    std::fprintf(stderr, "\rCSG [%.*s%*s] %zu/%zu booleans, %.1f s", filled, "##############################",
+                 width - filled, "", done, total_, elapsed);
+    std::fflush(stderr);
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool enabled_;
+  std::size_t total_, done_ = 0;
+  bool shown_ = false;
+  Clock::time_point start_ = Clock::now();
+};
+
+// An upper bound on the number of booleans (for the progress bar).
+std::size_t count_booleans(const Node& n) {
+  std::size_t c = n.children.size() > 1 ? n.children.size() - 1 : 0;
+  for (const auto& ch : n.children)
+    if (ch) c += count_booleans(*ch);
+  return c;
+}
+
+struct MaterialEntry {
+  Material material;
+  const Node* node = nullptr;  // the node that set it (nullptr for the default)
+};
+
+class Evaluator {
+ public:
+  Evaluator(Diagnostics& diag, const EvaluateOptions& opt, const Node& root)
+      : diag_(diag), opt_(opt), progress_(opt.progress, count_booleans(root)), root_(root) {
+    materials_.push_back({Material{}, nullptr});
+  }
+
+  Value eval(const Node& n, const mat4& parent, int material) {
+    const mat4 xf = parent * n.transform;
+    if (n.material) material = material_id(*n.material, n);
+    switch (n.op) {
+      case Op::leaf: return eval_leaf(n, xf, material);
+      case Op::group:
+      case Op::union_op: {
+        Value all;
+        for (const auto& ch : n.children) {
+          if (!ch) continue;
+          Value v = eval(*ch, xf, material);
+          std::move(v.begin(), v.end(), std::back_inserter(all));
+        }
+        return merge_union(std::move(all), n, n.op == Op::group);
+      }
+      case Op::difference: {
+        Value a;
+        bool first = true;
+        for (const auto& ch : n.children) {
+          if (!ch) continue;
+          if (first) {
+            a = eval(*ch, xf, material);
+            first = false;
+            continue;
+          }
+          if (a.empty()) break;
+          Value b = eval(*ch, xf, material);
+          a = subtract(std::move(a), b, n);
+        }
+        return a;
+      }
+      case Op::intersection: {
+        Value a;
+        bool first = true;
+        for (const auto& ch : n.children) {
+          if (!ch) continue;
+          Value b = eval(*ch, xf, material);
+          if (first) {
+            a = std::move(b);
+            first = false;
+            continue;
+          }
+          a = intersect(a, b, n);
+          if (a.empty()) break;
+        }
+        return a;
+      }
+    }
+    return {};
+  }
+
+  std::vector<Part> finish(Value value) {
+    std::map<int, Part> parts;
+    for (auto& c : value) {
+      if (!c.exact) {
+        part(parts, c.material).mesh.append(*c.mesh);
+        continue;
+      }
+      nef::Rounded r = nef::to_meshes(*c.exact, true);
+      if (r.self_intersections)
+        diag_.warn(label(c.origin) + ": rounding the exact result to double precision left " +
+                       std::to_string(r.self_intersections) + " intersecting or degenerate triangle" +
+                       (r.self_intersections == 1 ? "" : "s"),
+                   c.origin ? c.origin->loc : SourceLoc{});
+      for (auto& mm : r.parts) part(parts, mm.material).mesh.append(mm.mesh);
+    }
+    std::vector<Part> out;
+    for (auto& [id, p] : parts)
+      if (!p.mesh.triangles.empty()) out.push_back(std::move(p));
+    return out;
+  }
+
+ private:
+  static std::string label(const Node* n) {
+    return n && !n->name.empty() ? n->name : std::string("csg");
+  }
+
+  Part& part(std::map<int, Part>& parts, int id) {
+    auto it = parts.find(id);
+    if (it != parts.end()) return it->second;
+    Part p;
+    p.material = materials_[id].material;
+    const Node* n = materials_[id].node ? materials_[id].node : &root_;
+    p.name = n->name;
+    p.loc = n->loc;
+    return parts.emplace(id, std::move(p)).first->second;
+  }
+
+  int material_id(const Material& m, const Node& n) {
+    for (std::size_t i = 0; i < materials_.size(); ++i)
+      if (same_material(materials_[i].material, m)) {
+        if (!materials_[i].node) materials_[i].node = &n;
+        return static_cast<int>(i);
+      }
+    materials_.push_back({m, &n});
+    return static_cast<int>(materials_.size() - 1);
+  }
+
+  Value eval_leaf(const Node& n, const mat4& xf, int material) {
+    if (!n.mesh || n.mesh->triangles.empty()) return {};
+    Component c;
+    if (xf == mat4(1.0)) {
+      c.mesh = n.mesh;
+    } else {
+      auto m = std::make_shared<Mesh>(*n.mesh);
+      m->transform(xf);  // a mirroring transform also flips the winding back outward
+      c.mesh = std::move(m);
+    }
+    c.material = material;
+    c.origin = &n;
+    c.bounds = c.mesh->bounds();
+    Value v;
+    v.push_back(std::move(c));
+    return v;
+  }
+
+  // The exact solid of a component (a leaf is checked and converted once).
+  const ExactMesh& exact(Component& c) {
+    if (!c.exact) {
+      nef::FromMeshResult r = nef::from_mesh(*c.mesh, c.material, origin_of(c.origin));
+      if (r.reoriented)
+        diag_.warn(label(c.origin) + ": the mesh was inside out (or inconsistently wound); its faces were reversed",
+                   c.origin ? c.origin->loc : SourceLoc{});
+      c.exact = std::move(r.solid);
+      c.mesh.reset();
+    }
+    return *c.exact;
+  }
+
+  Component run(Component& a, Component& b, BoolOp op, const Node& n) {
+    nef::BooleanInfo info;
+    Component r;
+    r.exact = nef::boolean(exact(a), exact(b), op, opt_.force_nef, origin_of(&n), &info);
+    r.origin = &n;
+    r.bounds = r.exact->bounds();
+    progress_.step();
+    return r;
+  }
+
+  // Clusters of components whose boxes touch (transitively), by a sweep along x.
+  static std::vector<std::vector<std::size_t>> clusters(const Value& v) {
+    std::vector<std::size_t> parent(v.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](std::size_t i) {
+      while (parent[i] != i) i = parent[i] = parent[parent[i]];
+      return i;
+    };
+    std::vector<std::size_t> order(v.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return v[a].bounds.min.x < v[b].bounds.min.x || (v[a].bounds.min.x == v[b].bounds.min.x && a < b);
+    });
+    std::vector<std::size_t> active;
+    for (std::size_t i : order) {
+      active.erase(std::remove_if(active.begin(), active.end(),
+                                  [&](std::size_t j) { return v[j].bounds.max.x < v[i].bounds.min.x; }),
+                   active.end());
+      for (std::size_t j : active)
+        if (overlap(v[i].bounds, v[j].bounds)) parent[find(i)] = find(j);
+      active.push_back(i);
+    }
+    std::map<std::size_t, std::vector<std::size_t>> groups;
+    for (std::size_t i = 0; i < v.size(); ++i) groups[find(i)].push_back(i);
+    std::vector<std::vector<std::size_t>> out;
+    for (auto& [root, members] : groups) out.push_back(std::move(members));
+    std::sort(out.begin(), out.end());  // by first member: the input order
+    return out;
+  }
+
+  // Union: far-apart components stay separate; each cluster of touching ones is merged,
+  // smallest first (by triangle count), as OpenSCAD does. In a plain group a member that is
+  // not a valid solid is kept as it is (with a warning) instead of failing the whole scene.
+  Value merge_union(Value all, const Node& n, bool lenient) {
+    if (all.size() < 2) return all;
+    Value out;
+    for (const auto& cluster : clusters(all)) {
+      if (cluster.size() == 1) {
+        out.push_back(std::move(all[cluster[0]]));
+        continue;
+      }
+      using Entry = std::pair<std::size_t, std::size_t>;  // (size, index into pool)
+      std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+      std::vector<Component> pool;
+      for (std::size_t i : cluster) {
+        Component& c = all[i];
+        if (lenient && !c.exact) {
+          try {
+            exact(c);
+          } catch (const GeometryError& e) {
+            diag_.warn(e.message() + " (drawn as it is, not merged with the objects it overlaps)", e.loc());
+            out.push_back(std::move(c));
+            continue;
+          }
+        }
+        queue.push({c.size(), pool.size()});
+        pool.push_back(std::move(c));
+      }
+      while (queue.size() > 1) {
+        const std::size_t i = queue.top().second;
+        queue.pop();
+        const std::size_t j = queue.top().second;
+        queue.pop();
+        Component r = run(pool[i], pool[j], BoolOp::union_op, n);
+        queue.push({r.size(), pool.size()});
+        pool.push_back(std::move(r));
+      }
+      if (!queue.empty()) {
+        Component& r = pool[queue.top().second];
+        if (r.size() > 0) out.push_back(std::move(r));
+      }
+    }
+    return out;
+  }
+
+  Value subtract(Value a, Value& b, const Node& n) {
+    Value out;
+    for (auto& ca : a) {
+      bool alive = true;
+      for (auto& cb : b) {
+        if (!overlap(ca.bounds, cb.bounds)) continue;  // apart: nothing to remove
+        ca = run(ca, cb, BoolOp::difference, n);
+        if (ca.size() == 0) {
+          alive = false;
+          break;
+        }
+      }
+      if (alive) out.push_back(std::move(ca));
+    }
+    return out;
+  }
+
+  Value intersect(Value& a, Value& b, const Node& n) {
+    Value out;
+    for (auto& ca : a)
+      for (auto& cb : b) {
+        if (!overlap(ca.bounds, cb.bounds)) continue;
+        Component r = run(ca, cb, BoolOp::intersection, n);
+        if (r.size() > 0) out.push_back(std::move(r));
+      }
+    return out;
+  }
+
+  Diagnostics& diag_;
+  const EvaluateOptions& opt_;
+  Progress progress_;
+  const Node& root_;
+  std::vector<MaterialEntry> materials_;
+};
+
+}  // namespace
+
+std::vector<Part> evaluate(const NodePtr& root, Diagnostics& diagnostics, const EvaluateOptions& options) {
+  if (!root) return {};
+  Evaluator ev(diagnostics, options, *root);
+  Value v = ev.eval(*root, mat4(1.0), 0);
+  return ev.finish(std::move(v));
+}
+
+}  // namespace r3d::csg

@@ -1,0 +1,427 @@
+// Exact solids: input checks, corefinement booleans with per-face materials, rounding.
+// One of the two files that include CGAL (the other is nef_boolean.cpp).
+#include "r3d/csg/nef/exact_mesh_impl.h"
+
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/exceptions.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <unordered_map>
+
+namespace r3d::csg::nef {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+// ---- ExactMesh ----
+
+ExactMesh::ExactMesh() = default;
+ExactMesh::ExactMesh(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+ExactMesh::~ExactMesh() = default;
+ExactMesh::ExactMesh(const ExactMesh&) = default;
+ExactMesh& ExactMesh::operator=(const ExactMesh&) = default;
+ExactMesh::ExactMesh(ExactMesh&&) noexcept = default;
+ExactMesh& ExactMesh::operator=(ExactMesh&&) noexcept = default;
+
+bool ExactMesh::empty() const { return !impl_ || impl_->face_count == 0; }
+std::size_t ExactMesh::face_count() const { return impl_ ? impl_->face_count : 0; }
+Bounds ExactMesh::bounds() const { return impl_ ? impl_->bounds : Bounds{}; }
+bool ExactMesh::non_manifold() const { return impl_ && !impl_->manifold; }
+
+namespace {
+
+std::string who(const Origin& o) { return o.name.empty() ? std::string("mesh") : o.name; }
+
+GeometryError input_error(const Origin& o, const std::string& what) {
+  return GeometryError(who(o) + ": " + what + "; booleans need a closed surface that bounds a volume", o.loc);
+}
+
+// Doubles as a welding key; -0 and +0 are the same point.
+struct Key {
+  double x, y, z;
+  bool operator==(const Key& k) const { return x == k.x && y == k.y && z == k.z; }
+};
+struct KeyHash {
+  std::size_t operator()(const Key& k) const {
+    auto bits = [](double d) {
+      d += 0.0;  // -0 -> +0
+      std::uint64_t u;
+      std::memcpy(&u, &d, sizeof u);
+      return u;
+    };
+    std::uint64_t h = bits(k.x) * 0x9E3779B97F4A7C15ull;
+    h ^= bits(k.y) + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
+    h ^= bits(k.z) + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
+    return static_cast<std::size_t>(h);
+  }
+};
+
+// Welds a double mesh by exact position: unique points and triangles of indices into them.
+// Triangles that repeat a corner after welding are dropped (they are edges, not faces).
+void weld(const Mesh& mesh, std::vector<vec3>& points, std::vector<std::array<std::size_t, 3>>& tris) {
+  std::unordered_map<Key, std::size_t, KeyHash> index;
+  std::vector<std::size_t> remap(mesh.positions.size());
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const vec3& p = mesh.positions[i];
+    auto [it, added] = index.emplace(Key{p.x, p.y, p.z}, points.size());
+    if (added) points.push_back(p);
+    remap[i] = it->second;
+  }
+  for (const auto& t : mesh.triangles) {
+    const std::array<std::size_t, 3> w{remap[t.x], remap[t.y], remap[t.z]};
+    if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2]) continue;
+    tris.push_back(w);
+  }
+}
+
+Bounds exact_bounds(const std::vector<Point>& pts) {
+  Bounds b;
+  for (const auto& p : pts) {
+    const auto x = CGAL::to_interval(p.x()), y = CGAL::to_interval(p.y()), z = CGAL::to_interval(p.z());
+    b.add(vec3(x.first, y.first, z.first));
+    b.add(vec3(x.second, y.second, z.second));
+  }
+  return b;
+}
+
+Bounds exact_bounds(const SurfaceMesh& sm) {
+  std::vector<Point> pts;
+  pts.reserve(sm.number_of_vertices());
+  for (auto v : sm.vertices()) pts.push_back(sm.point(v));
+  return exact_bounds(pts);
+}
+
+// Computes the exact coordinates of every vertex: this ends the lazy construction history
+// (CGAL prunes it), so long chains of booleans neither grow memory nor re-evaluate old work.
+void settle(SurfaceMesh& sm) {
+  for (auto v : sm.vertices()) CGAL::exact(sm.point(v));
+}
+
+std::shared_ptr<Impl> manifold_impl(SurfaceMesh&& sm) {
+  auto impl = std::make_shared<Impl>();
+  impl->manifold = true;
+  impl->sm = std::move(sm);
+  impl->face_count = impl->sm.number_of_faces();
+  impl->bounds = exact_bounds(impl->sm);
+  return impl;
+}
+
+// Tracks the material id of every face through corefinement: split faces pass theirs on to
+// the sub-faces, faces copied into the output keep the one of their source.
+struct MaterialVisitor : PMP::Corefinement::Default_visitor<SurfaceMesh> {
+  struct State {
+    const SurfaceMesh* mesh[2] = {nullptr, nullptr};
+    MaterialMap map[2];
+    int pending = 0;
+  };
+  State* state;
+  explicit MaterialVisitor(State* s) : state(s) {}
+
+  MaterialMap& of(const SurfaceMesh& tm) const { return &tm == state->mesh[0] ? state->map[0] : state->map[1]; }
+  void before_subface_creations(FaceIndex f, SurfaceMesh& tm) { state->pending = of(tm)[f]; }
+  void after_subface_created(FaceIndex f, SurfaceMesh& tm) { of(tm)[f] = state->pending; }
+  void after_face_copy(FaceIndex src_face, const SurfaceMesh& src, FaceIndex tgt_face, SurfaceMesh& tgt) {
+    of(tgt)[tgt_face] = of(src)[src_face];
+  }
+};
+
+// Returns false when corefinement refuses (its result would not be a 2-manifold).
+bool corefine(const Impl& a, const Impl& b, BoolOp op, SurfaceMesh& out) {
+  out = a.sm;
+  SurfaceMesh other = b.sm;
+  MaterialVisitor::State state;
+  state.mesh[0] = &out;
+  state.mesh[1] = &other;
+  state.map[0] = material_map(out);
+  state.map[1] = material_map(other);
+  MaterialVisitor visitor(&state);
+  const auto np1 = CGAL::parameters::visitor(visitor).throw_on_self_intersection(true);
+  bool ok = false;
+  switch (op) {
+    case BoolOp::union_op: ok = PMP::corefine_and_compute_union(out, other, out, np1); break;
+    case BoolOp::intersection: ok = PMP::corefine_and_compute_intersection(out, other, out, np1); break;
+    case BoolOp::difference: ok = PMP::corefine_and_compute_difference(out, other, out, np1); break;
+  }
+  if (!ok) return false;
+  out.collect_garbage();
+  settle(out);
+  return true;
+}
+
+std::shared_ptr<Impl> from_nef_result(NefResult&& r) {
+  // A 2-manifold result goes back to a Surface_mesh, so later booleans can corefine again.
+  std::vector<std::array<std::size_t, 3>> polys;
+  polys.reserve(r.triangles.size());
+  for (const auto& t : r.triangles) polys.push_back({t.v[0], t.v[1], t.v[2]});
+  auto impl = std::make_shared<Impl>();
+  impl->nef = r.nef;
+  if (!r.triangles.empty() && PMP::is_polygon_soup_a_polygon_mesh(polys)) {
+    SurfaceMesh sm;
+    PMP::polygon_soup_to_polygon_mesh(r.points, polys, sm);
+    // polygon_soup_to_polygon_mesh adds the faces in soup order.
+    if (sm.number_of_faces() == r.triangles.size()) {
+      MaterialMap mat = material_map(sm);
+      std::size_t i = 0;
+      for (auto f : sm.faces()) mat[f] = r.triangles[i++].material;
+      impl->manifold = true;
+      impl->sm = std::move(sm);
+      impl->face_count = impl->sm.number_of_faces();
+      impl->bounds = exact_bounds(impl->sm);
+      return impl;
+    }
+  }
+  impl->manifold = false;
+  impl->points = std::move(r.points);
+  impl->triangles = std::move(r.triangles);
+  impl->face_count = impl->triangles.size();
+  impl->bounds = exact_bounds(impl->points);
+  return impl;
+}
+
+Kernel::FT exact_volume(const std::vector<Point>& pts, const std::vector<SoupTriangle>& tris) {
+  Kernel::FT v = 0;
+  if (pts.empty()) return v;
+  const Point& o = pts.front();
+  for (const auto& t : tris) v += CGAL::volume(o, pts[t.v[0]], pts[t.v[1]], pts[t.v[2]]);
+  return v;
+}
+
+}  // namespace
+
+MaterialMap material_map(SurfaceMesh& sm) {
+  return sm.add_property_map<FaceIndex, int>(kMaterialProperty, 0).first;
+}
+
+void collect_soup(const Impl& m, std::vector<Point>& points, std::vector<SoupTriangle>& triangles) {
+  if (!m.manifold) {
+    points = m.points;
+    triangles = m.triangles;
+    return;
+  }
+  const SurfaceMesh& sm = m.sm;
+  auto mat = sm.property_map<FaceIndex, int>(kMaterialProperty);
+  std::vector<std::uint32_t> index(sm.number_of_vertices() + sm.number_of_removed_vertices(), 0);
+  points.clear();
+  triangles.clear();
+  for (auto v : sm.vertices()) {
+    index[v.idx()] = static_cast<std::uint32_t>(points.size());
+    points.push_back(sm.point(v));
+  }
+  for (auto f : sm.faces()) {
+    SoupTriangle t{{0, 0, 0}, mat.second ? mat.first[f] : 0};
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) {
+      if (k < 3) t.v[k] = index[v.idx()];
+      ++k;
+    }
+    triangles.push_back(t);
+  }
+}
+
+FromMeshResult from_mesh(const Mesh& mesh, int material, const Origin& origin) {
+  try {
+    for (const auto& p : mesh.positions)
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        throw input_error(origin, "a vertex is not a finite number");
+    std::vector<vec3> dpoints;
+    std::vector<std::array<std::size_t, 3>> polys;
+    weld(mesh, dpoints, polys);
+    if (polys.empty()) throw input_error(origin, "the mesh has no triangles");
+    std::vector<Point> points;
+    points.reserve(dpoints.size());
+    for (const auto& p : dpoints) points.emplace_back(p.x, p.y, p.z);
+
+    std::size_t degenerate = 0;
+    for (const auto& t : polys)
+      if (CGAL::collinear(points[t[0]], points[t[1]], points[t[2]])) ++degenerate;
+    if (degenerate)
+      throw input_error(origin, "the mesh has " + std::to_string(degenerate) + " degenerate (zero-area) triangle" +
+                                    (degenerate > 1 ? "s" : ""));
+
+    FromMeshResult result;
+    if (!PMP::is_polygon_soup_a_polygon_mesh(polys)) {
+      // Inconsistent winding can be fixed; an edge shared by more than two triangles or a
+      // pinched vertex cannot (orient_polygon_soup would have to split points).
+      if (!PMP::orient_polygon_soup(points, polys) || !PMP::is_polygon_soup_a_polygon_mesh(polys))
+        throw input_error(origin, "the mesh is not a 2-manifold (an edge with more than two triangles, or "
+                                  "triangles meeting at a single vertex)");
+      result.reoriented = true;
+    }
+    SurfaceMesh sm;
+    PMP::polygon_soup_to_polygon_mesh(points, polys, sm);
+    if (!CGAL::is_closed(sm)) {
+      std::size_t border = 0;
+      for (auto h : sm.halfedges())
+        if (sm.is_border(h)) ++border;
+      throw input_error(origin, "the mesh is not closed (" + std::to_string(border) + " edge" +
+                                    (border == 1 ? " has" : "s have") + " a triangle on one side only)");
+    }
+    if (PMP::does_self_intersect(sm)) throw input_error(origin, "the mesh intersects itself");
+    // Outward, with nested shells alternating: the orientation that bounds a volume.
+    const Kernel::FT before = PMP::volume(sm);
+    PMP::orient_to_bound_a_volume(sm);
+    if (PMP::volume(sm) != before) result.reoriented = true;
+    MaterialMap mat = material_map(sm);
+    for (auto f : sm.faces()) mat[f] = material;
+    result.solid = ExactMesh(manifold_impl(std::move(sm)));
+    return result;
+  } catch (const Error&) {
+    throw;
+  } catch (const CGAL::Failure_exception& e) {
+    throw GeometryError(who(origin) + ": CGAL failed while checking the mesh: " + e.message(), origin.loc);
+  } catch (const std::exception& e) {
+    throw GeometryError(who(origin) + ": checking the mesh failed: " + e.what(), origin.loc);
+  }
+}
+
+ExactMesh boolean(const ExactMesh& a, const ExactMesh& b, BoolOp op, bool force_nef, const Origin& origin,
+                  BooleanInfo* info) {
+  if (info) *info = {};
+  // Empty operands need no geometry.
+  if (a.empty() || b.empty()) {
+    switch (op) {
+      case BoolOp::union_op: return a.empty() ? b : a;
+      case BoolOp::intersection: return ExactMesh();
+      case BoolOp::difference: return a;
+    }
+  }
+  try {
+    const Impl& ia = *a.impl();
+    const Impl& ib = *b.impl();
+    if (!force_nef && ia.manifold && ib.manifold) {
+      SurfaceMesh out;
+      if (corefine(ia, ib, op, out)) return ExactMesh(manifold_impl(std::move(out)));
+      if (info) info->corefine_refused = true;
+    }
+    if (info) info->used_nef = true;
+    return ExactMesh(from_nef_result(nef_boolean(ia, ib, op)));
+  } catch (const Error&) {
+    throw;
+  } catch (const CGAL::Failure_exception& e) {
+    throw GeometryError(who(origin) + ": the exact boolean failed (CGAL: " + e.message() + ")", origin.loc);
+  } catch (const std::exception& e) {
+    throw GeometryError(who(origin) + ": the exact boolean failed (" + std::string(e.what()) + ")", origin.loc);
+  }
+}
+
+double volume(const ExactMesh& solid) {
+  if (solid.empty()) return 0;
+  std::vector<Point> pts;
+  std::vector<SoupTriangle> tris;
+  collect_soup(*solid.impl(), pts, tris);
+  Kernel::FT v = exact_volume(pts, tris);
+  return CGAL::to_double(CGAL::exact(v));
+}
+
+Rounded to_meshes(const ExactMesh& solid, bool check_self_intersections) {
+  Rounded out;
+  if (solid.empty()) return out;
+  std::vector<Point> pts;
+  std::vector<SoupTriangle> tris;
+  collect_soup(*solid.impl(), pts, tris);
+  std::vector<vec3> rounded(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    CGAL::exact(pts[i]);  // tightens the double approximation to the nearest doubles
+    rounded[i] = vec3(CGAL::to_double(pts[i].x()), CGAL::to_double(pts[i].y()), CGAL::to_double(pts[i].z()));
+  }
+  // One mesh per material, in order of first appearance (deterministic).
+  std::map<int, std::size_t> part_of;
+  std::vector<std::vector<std::uint32_t>> local;  // per part: global vertex -> local + 1
+  Mesh all;
+  all.positions = rounded;
+  for (const auto& t : tris) {
+    auto [it, added] = part_of.emplace(t.material, out.parts.size());
+    if (added) {
+      out.parts.push_back({t.material, {}});
+      local.emplace_back(pts.size(), 0);
+    }
+    auto& part = out.parts[it->second];
+    auto& map = local[it->second];
+    uvec3 tri;
+    for (int k = 0; k < 3; ++k) {
+      auto& slot = map[t.v[k]];
+      if (!slot) {
+        part.mesh.positions.push_back(rounded[t.v[k]]);
+        slot = static_cast<std::uint32_t>(part.mesh.positions.size());
+      }
+      tri[k] = slot - 1;
+    }
+    part.mesh.triangles.push_back(tri);
+    all.triangles.push_back({t.v[0], t.v[1], t.v[2]});
+  }
+  if (check_self_intersections) out.self_intersections = count_self_intersections(all);
+  return out;
+}
+
+std::size_t count_self_intersections(const Mesh& mesh) {
+  std::vector<vec3> dpoints;
+  std::vector<std::array<std::size_t, 3>> tris;
+  weld(mesh, dpoints, tris);
+  // Triangles that lost a corner (repeated, or merged with another by rounding) are edges.
+  std::size_t count = mesh.triangles.size() - tris.size();
+  std::vector<Point> pts;
+  pts.reserve(dpoints.size());
+  for (const auto& p : dpoints) pts.emplace_back(p.x, p.y, p.z);
+
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+  std::vector<Box> boxes;
+  boxes.reserve(tris.size());
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    const auto& t = tris[i];
+    if (CGAL::collinear(pts[t[0]], pts[t[1]], pts[t[2]])) {
+      ++count;  // degenerate: no well-defined plane
+      continue;
+    }
+    double lo[3], hi[3];
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min({dpoints[t[0]][d], dpoints[t[1]][d], dpoints[t[2]][d]});
+      hi[d] = std::max({dpoints[t[0]][d], dpoints[t[1]][d], dpoints[t[2]][d]});
+    }
+    boxes.emplace_back(lo, hi, i);
+  }
+  auto check = [&](const Box& ba, const Box& bb) {
+    const auto& s = tris[ba.info()];
+    const auto& t = tris[bb.info()];
+    // Shared corners (by index after welding).
+    int shared = 0, si[3], ti[3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (s[i] == t[j]) {
+          si[shared] = i;
+          ti[shared] = j;
+          ++shared;
+        }
+    const Kernel::Triangle_3 ts(pts[s[0]], pts[s[1]], pts[s[2]]), tt(pts[t[0]], pts[t[1]], pts[t[2]]);
+    bool hit = false;
+    if (shared == 0) {
+      hit = CGAL::do_intersect(ts, tt);
+    } else if (shared == 1) {
+      // Touching at the common corner is fine; anything else means an opposite edge crosses.
+      const Kernel::Segment_3 es(pts[s[(si[0] + 1) % 3]], pts[s[(si[0] + 2) % 3]]);
+      const Kernel::Segment_3 et(pts[t[(ti[0] + 1) % 3]], pts[t[(ti[0] + 2) % 3]]);
+      hit = CGAL::do_intersect(es, tt) || CGAL::do_intersect(et, ts);
+    } else if (shared == 2) {
+      // A common edge: they overlap only when coplanar with the third corners on one side.
+      const Point& p = pts[s[si[0]]];
+      const Point& q = pts[s[si[1]]];
+      const Point& r = pts[s[3 - si[0] - si[1]]];
+      const Point& u = pts[t[3 - ti[0] - ti[1]]];
+      hit = CGAL::coplanar(p, q, r, u) && CGAL::coplanar_orientation(p, q, r, u) == CGAL::POSITIVE;
+    } else {
+      hit = true;  // the same triangle twice
+    }
+    if (hit) ++count;
+  };
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), check);
+  return count;
+}
+
+}  // namespace r3d::csg::nef

@@ -1,0 +1,188 @@
+// The Nef_polyhedron_3 fallback: regularized exact booleans that accept non-manifold results
+// (two cubes sharing an edge). The second and last file that includes CGAL.
+//
+// Nef polyhedra carry no per-face data, so the material of every result triangle is found
+// geometrically: the input triangle (of either operand) that contains its centroid, exactly,
+// preferring one with the same facing. Corefinement keeps materials by construction instead.
+#include "r3d/csg/nef/exact_mesh_impl.h"
+
+#include <CGAL/Nef_polyhedron_3.h>
+#include <CGAL/boost/graph/convert_nef_polyhedron_to_polygon_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace r3d::csg::nef {
+
+using Nef = CGAL::Nef_polyhedron_3<Kernel>;
+
+struct NefHolder {
+  Nef nef;
+};
+
+namespace {
+
+const Nef& nef_of(const Impl& m) {
+  // Only the manifold form can lack its Nef polyhedron (non-manifold solids are born as one).
+  if (!m.nef) m.nef = std::make_shared<NefHolder>(NefHolder{Nef(m.sm)});
+  return m.nef->nef;
+}
+
+struct Identity {
+  const Point& operator()(const Point& p) const { return p; }
+};
+
+// The boundary of the marked (solid) volumes as triangles, vertices welded by exact position
+// (CGAL's shell walk numbers vertices per shell, so shells touching at a vertex or an edge
+// would otherwise repeat them).
+void boundary_soup(const Nef& n, std::vector<Point>& points, std::vector<std::array<std::uint32_t, 3>>& tris) {
+  std::vector<Point> raw;
+  std::vector<std::vector<std::size_t>> polys;
+  const Identity identity;
+  auto vol = n.volumes_begin();
+  if (Nef::Infi_box::extended_kernel()) ++vol;
+  if (vol != n.volumes_end()) ++vol;  // the unbounded outside
+  for (; vol != n.volumes_end(); ++vol) {
+    if (!vol->mark()) continue;  // cavities are walked as shells of the solid around them
+    for (auto shell = vol->shells_begin(); shell != vol->shells_end(); ++shell)
+      CGAL::nef_to_pm::collect_polygon_mesh_info(raw, polys, n, shell, identity, true);
+  }
+  std::map<Point, std::uint32_t> index;
+  std::vector<std::uint32_t> remap(raw.size());
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    auto [it, added] = index.emplace(raw[i], static_cast<std::uint32_t>(points.size()));
+    if (added) points.push_back(raw[i]);
+    remap[i] = it->second;
+  }
+  for (const auto& p : polys) {
+    if (p.size() != 3) continue;  // triangulate_all_faces gives triangles only
+    tris.push_back({remap[p[0]], remap[p[1]], remap[p[2]]});
+  }
+}
+
+struct Source {
+  Point p, q, r;
+  Kernel::Vector_3 normal;
+  int material;
+};
+
+// A uniform grid over the result's bounding box holding the input triangles that overlap each
+// cell (by their double bounding boxes, slightly enlarged).
+class SourceGrid {
+ public:
+  SourceGrid(const Bounds& domain, std::size_t count) : domain_(domain) {
+    const double cells = std::clamp(std::cbrt(static_cast<double>(count)), 1.0, 48.0);
+    n_ = static_cast<int>(cells);
+    const vec3 size = glm::max(domain.size(), vec3(1e-300));
+    cell_ = size / double(n_);
+    cells_.resize(static_cast<std::size_t>(n_) * n_ * n_);
+  }
+  void add(std::uint32_t id, const Bounds& b) {
+    const double eps = 1e-9 * (glm::length(domain_.size()) + 1.0);
+    const glm::ivec3 lo = cell_of(b.min - vec3(eps)), hi = cell_of(b.max + vec3(eps));
+    for (int z = lo.z; z <= hi.z; ++z)
+      for (int y = lo.y; y <= hi.y; ++y)
+        for (int x = lo.x; x <= hi.x; ++x) cells_[index(x, y, z)].push_back(id);
+  }
+  const std::vector<std::uint32_t>& at(const vec3& p) const {
+    const glm::ivec3 c = cell_of(p);
+    return cells_[index(c.x, c.y, c.z)];
+  }
+
+ private:
+  glm::ivec3 cell_of(const vec3& p) const {
+    glm::ivec3 c;
+    for (int d = 0; d < 3; ++d) {
+      const double t = (p[d] - domain_.min[d]) / cell_[d];
+      c[d] = std::clamp(static_cast<int>(std::floor(t)), 0, n_ - 1);
+    }
+    return c;
+  }
+  std::size_t index(int x, int y, int z) const { return (static_cast<std::size_t>(z) * n_ + y) * n_ + x; }
+
+  Bounds domain_;
+  int n_ = 1;
+  vec3 cell_{1.0};
+  std::vector<std::vector<std::uint32_t>> cells_;
+};
+
+vec3 approx(const Point& p) {
+  return vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+}
+
+// Gives every result triangle the material of the input face it lies in.
+void attribute_materials(const Impl& a, const Impl& b, const std::vector<Point>& points,
+                         const std::vector<std::array<std::uint32_t, 3>>& tris, std::vector<SoupTriangle>& out) {
+  std::vector<Source> sources;
+  for (const Impl* m : {&a, &b}) {
+    std::vector<Point> pts;
+    std::vector<SoupTriangle> st;
+    collect_soup(*m, pts, st);
+    for (const auto& t : st) {
+      const Point &p = pts[t.v[0]], &q = pts[t.v[1]], &r = pts[t.v[2]];
+      sources.push_back({p, q, r, CGAL::cross_product(q - p, r - p), t.material});
+    }
+  }
+  // One material in all: nothing to look up.
+  const bool uniform = std::all_of(sources.begin(), sources.end(),
+                                   [&](const Source& s) { return s.material == sources.front().material; });
+  out.clear();
+  out.reserve(tris.size());
+  if (sources.empty() || uniform) {
+    const int m = sources.empty() ? 0 : sources.front().material;
+    for (const auto& t : tris) out.push_back({t, m});
+    return;
+  }
+  Bounds domain;
+  for (const auto& p : points) domain.add(approx(p));
+  SourceGrid grid(domain, sources.size());
+  for (std::uint32_t i = 0; i < sources.size(); ++i) {
+    Bounds bb;
+    bb.add(approx(sources[i].p));
+    bb.add(approx(sources[i].q));
+    bb.add(approx(sources[i].r));
+    grid.add(i, bb);
+  }
+  for (const auto& t : tris) {
+    const Point &p = points[t[0]], &q = points[t[1]], &r = points[t[2]];
+    const Point c = CGAL::centroid(p, q, r);
+    const Kernel::Vector_3 n = CGAL::cross_product(q - p, r - p);
+    int same = -1, opposite = -1;
+    for (std::uint32_t id : grid.at(approx(c))) {
+      const Source& s = sources[id];
+      if (!Kernel::Triangle_3(s.p, s.q, s.r).has_on(c)) continue;
+      if (CGAL::is_positive(CGAL::scalar_product(n, s.normal))) {
+        same = static_cast<int>(id);
+        break;
+      }
+      if (opposite < 0) opposite = static_cast<int>(id);
+    }
+    const int pick = same >= 0 ? same : opposite;
+    out.push_back({t, pick >= 0 ? sources[pick].material : sources.front().material});
+  }
+}
+
+}  // namespace
+
+NefResult nef_boolean(const Impl& a, const Impl& b, BoolOp op) {
+  const Nef& na = nef_of(a);
+  const Nef& nb = nef_of(b);
+  Nef r;
+  switch (op) {
+    case BoolOp::union_op: r = na.join(nb); break;
+    case BoolOp::intersection: r = na.intersection(nb); break;
+    case BoolOp::difference: r = na.difference(nb); break;
+  }
+  // Regularized: the closure of the interior, so lower-dimensional leftovers (the shared face
+  // of two touching cubes' intersection) vanish as they do for a solid.
+  r = r.regularization();
+  NefResult result;
+  std::vector<std::array<std::uint32_t, 3>> tris;
+  boundary_soup(r, result.points, tris);
+  attribute_materials(a, b, result.points, tris, result.triangles);
+  result.nef = std::make_shared<NefHolder>(NefHolder{std::move(r)});
+  return result;
+}
+
+}  // namespace r3d::csg::nef

@@ -1,0 +1,54 @@
+// The scene language's entry points: a .scad/.r3d file -> CSG tree, camera, lights, echo output.
+#pragma once
+
+#include "r3d/core/diagnostics.h"
+#include "r3d/csg/csg_tree.h"
+#include "r3d/scene/camera.h"
+#include "r3d/scene/light.h"
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace r3d::lang {
+
+struct EvalOptions {
+  // -D overrides, "name=value", the value parsed as an expression (as OpenSCAD). A name the
+  // file assigns gets the new value in place of the file's; others are added at the end.
+  std::vector<std::string> defines;
+  // Folders searched for include <f> / use <f> after the including file's own folder and the
+  // OPENSCADPATH folders (the stdlib folder, /usr/share/openscad/libraries, ...).
+  std::vector<std::string> library_paths;
+  bool use_openscadpath = true;  // read the OPENSCADPATH environment variable
+  // Deepest nesting of module and function calls (tail calls do not count, as in OpenSCAD).
+  int max_recursion = 10000;
+  // Stack of the evaluation thread; deeper recursion than it holds is an EvalError.
+  std::size_t stack_size = std::size_t(512) << 20;
+  bool preview = false;  // $preview
+  double time = 0;       // $t
+  // Called with each "ECHO: ..." line as it is produced (also collected in EvalResult::echo).
+  std::function<void(const std::string&)> on_echo;
+};
+
+struct EvalResult {
+  // The scene's solids (an empty group when there are none). With a '!' modifier, that subtree.
+  csg::NodePtr root;
+  // Subtrees marked '%': not part of root (OpenSCAD shows them transparent, never renders them).
+  std::vector<csg::NodePtr> background;
+  std::optional<Camera> camera;  // from camera(...); the last one wins
+  std::vector<Light> lights;     // from light(...), in order
+  std::vector<std::string> echo; // "ECHO: ..." lines, formatted exactly as OpenSCAD 2021.01
+};
+
+// Throws IoError when the file cannot be read, ParseError for a syntax error, EvalError for
+// an evaluation error (unknown module/function/variable, double assignment, failed assert,
+// recursion too deep); each with file:line:col and `note:` lines for the call chain.
+// Warnings go to diagnostics.
+EvalResult evaluate_file(const std::string& path, const EvalOptions& options, Diagnostics& diagnostics);
+// `filename` names the text in messages; include/use resolve relative to its folder.
+EvalResult evaluate_source(const std::string& text, const std::string& filename, const EvalOptions& options,
+                           Diagnostics& diagnostics);
+
+}  // namespace r3d::lang
