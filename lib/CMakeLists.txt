@@ -17,7 +17,8 @@ target_include_directories(render3d PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_compile_features(render3d PUBLIC cxx_std_20)
 # Same floating point on every build: no fused multiply-add contraction.
-target_compile_options(render3d PRIVATE -Wall -Wextra -ffp-contract=off)
+# -Wno-restrict: GCC 12 false positives on std::string concatenation at -O3.
+target_compile_options(render3d PRIVATE -Wall -Wextra -Wno-restrict -ffp-contract=off)
 # Modules with many files list their own sources (and private dependencies).
 foreach(module modeling csg lang)
   include(${CMAKE_CURRENT_SOURCE_DIR}/r3d/${module}/sources.cmake OPTIONAL)
@@ -31,7 +32,8 @@ include(CMakePackageConfigHelpers)
 install(TARGETS render3d EXPORT render3dTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY r3d DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+# Internal headers (CGAL types under csg/nef) stay out of the installed package.
+install(DIRECTORY r3d DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h" PATTERN "nef" EXCLUDE)
 install(EXPORT render3dTargets NAMESPACE render3d:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/render3d)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/render3dConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/render3dConfig.cmake

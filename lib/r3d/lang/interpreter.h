@@ -19,9 +19,12 @@ struct EvalOptions {
   // file assigns gets the new value in place of the file's; others are added at the end.
   std::vector<std::string> defines;
   // Folders searched for include <f> / use <f> after the including file's own folder and the
-  // OPENSCADPATH folders (the stdlib folder, /usr/share/openscad/libraries, ...).
+  // OPENSCADPATH folders (render3d's stdlib folder, ...).
   std::vector<std::string> library_paths;
   bool use_openscadpath = true;  // read the OPENSCADPATH environment variable
+  // Then OpenSCAD's own library folders (~/.local/share/OpenSCAD/libraries and
+  // /usr/share/openscad/libraries, where Debian puts MCAD).
+  bool use_system_libraries = true;
   // Deepest nesting of module and function calls (tail calls do not count, as in OpenSCAD).
   int max_recursion = 10000;
   // Stack of the evaluation thread; deeper recursion than it holds is an EvalError.

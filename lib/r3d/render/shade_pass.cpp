@@ -70,7 +70,8 @@ float edge_distance(const glm::vec4 v[3], std::uint8_t edge_bits, float px, floa
 struct RowScratch {
   LightingBatch batch;
   std::vector<int> column;  // sample column of each batch entry
-  std::vector<float> alpha;
+  // Runs of batch entries sharing a material: (first entry, material).
+  std::vector<std::pair<std::size_t, const Material*>> runs;
 };
 
 void put(float* rgba, const glm::vec4& c) {
@@ -86,11 +87,14 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
   thread_local RowScratch scratch;
   LightingBatch& bt = scratch.batch;
   bt.reserve(std::size_t(f.width));
-  if (scratch.column.size() < std::size_t(f.width)) {
-    scratch.column.resize(f.width);
-    scratch.alpha.resize(f.width);
-  }
+  if (scratch.column.size() < std::size_t(f.width)) scratch.column.resize(f.width);
   bt.clear();
+  scratch.runs.clear();
+  auto add_entry = [&](const Material* m, int col) {
+    if (scratch.runs.empty() || scratch.runs.back().second != m) scratch.runs.emplace_back(bt.size, m);
+    scratch.column[bt.size] = col;
+    return bt.size++;
+  };
   TriangleCache tc;
   const float sy = 1.0f - (row + 0.5f) / f.height * 2.0f;
   const float inf = std::numeric_limits<float>::infinity();
@@ -124,13 +128,9 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
       glm::vec3 n = tc.face;
       if (smooth) n = (sum < 0 ? -tc.side : tc.side) * (e.x * o.nrm[t.x] + e.y * o.nrm[t.y] + e.z * o.nrm[t.z]);
       if (aovs.id) aovs.id[col] = float(tc.obj_index + 1);
-      const std::size_t i = bt.size++;
+      const std::size_t i = add_entry(&m, col);
       bt.px[i] = p.x; bt.py[i] = p.y; bt.pz[i] = p.z; bt.pw[i] = sum;
       bt.nx[i] = n.x; bt.ny[i] = n.y; bt.nz[i] = n.z;
-      bt.cr[i] = m.color.r; bt.cg[i] = m.color.g; bt.cb[i] = m.color.b;
-      bt.ka[i] = m.ambient; bt.kd[i] = m.diffuse; bt.ks[i] = m.specular; bt.shininess[i] = m.shininess;
-      scratch.column[i] = col;
-      scratch.alpha[i] = a;
       continue;
     }
     const glm::vec3 b = sum != 0.0f ? e / sum : glm::vec3(1.0f / 3);
@@ -155,18 +155,18 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
       put(rgba + 4 * col, d <= 0.5f * f.aa ? glm::vec4(glm::vec3(m.color) * kLineDarkening, 1.0f) : f.background);
       continue;
     }
-    const std::size_t i = bt.size++;
+    const std::size_t i = add_entry(&m, col);
     bt.px[i] = p.x; bt.py[i] = p.y; bt.pz[i] = p.z; bt.pw[i] = 1.0f;
     bt.nx[i] = n.x; bt.ny[i] = n.y; bt.nz[i] = n.z;
-    bt.cr[i] = m.color.r; bt.cg[i] = m.color.g; bt.cb[i] = m.color.b;
-    bt.ka[i] = m.ambient; bt.kd[i] = m.diffuse; bt.ks[i] = m.specular; bt.shininess[i] = m.shininess;
-    scratch.column[i] = col;
-    scratch.alpha[i] = a;
   }
-  light_batch(bt, f.lights, f.perspective, f.eye, -f.forward);
-  for (std::size_t i = 0; i < bt.size; ++i) {
-    const float a = scratch.alpha[i];
-    put(rgba + 4 * scratch.column[i], glm::vec4(bt.r[i] * a, bt.g[i] * a, bt.b[i] * a, a) + f.background * (1.0f - a));
+  for (std::size_t r = 0; r < scratch.runs.size(); ++r) {
+    const std::size_t begin = scratch.runs[r].first;
+    const std::size_t end = r + 1 < scratch.runs.size() ? scratch.runs[r + 1].first : bt.size;
+    const Material& m = *scratch.runs[r].second;
+    light_batch(bt, begin, end, m, f.lights, f.perspective, f.eye, -f.forward);
+    const float a = m.color.a;
+    for (std::size_t i = begin; i < end; ++i)
+      put(rgba + 4 * scratch.column[i], glm::vec4(bt.r[i] * a, bt.g[i] * a, bt.b[i] * a, a) + f.background * (1.0f - a));
   }
 }
 

@@ -1,11 +1,12 @@
 #include "r3d/shading/lighting_batch.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace r3d {
 
 void LightingBatch::reserve(std::size_t n) {
-  for (auto* v : {&px, &py, &pz, &pw, &nx, &ny, &nz, &cr, &cg, &cb, &ka, &kd, &ks, &shininess, &r, &g, &b,
+  for (auto* v : {&px, &py, &pz, &pw, &nx, &ny, &nz, &r, &g, &b,
                   &vx, &vy, &vz, &spec_base, &spec, &squares})
     if (v->size() < n) v->resize(n);
 }
@@ -47,13 +48,12 @@ R3D_CLONES void view_vectors(std::size_t n, const float* __restrict px, const fl
   }
 }
 
-R3D_CLONES void ambient(std::size_t n, const float* __restrict ka, const float* __restrict cr,
-                        const float* __restrict cg, const float* __restrict cb, float* __restrict r,
-                        float* __restrict g, float* __restrict b) {
+R3D_CLONES void ambient(std::size_t n, float* __restrict r, float* __restrict g, float* __restrict b,
+                        float ar, float ag, float ab) {
   for (std::size_t i = 0; i < n; ++i) {
-    r[i] = ka[i] * cr[i];
-    g[i] = ka[i] * cg[i];
-    b[i] = ka[i] * cb[i];
+    r[i] = ar;
+    g[i] = ag;
+    b[i] = ab;
   }
 }
 
@@ -61,18 +61,16 @@ R3D_CLONES void ambient(std::size_t n, const float* __restrict ka, const float* 
 R3D_CLONES void directional(std::size_t n, const float* __restrict nx, const float* __restrict ny,
                             const float* __restrict nz, const float* __restrict vx,
                             const float* __restrict vy, const float* __restrict vz,
-                            const float* __restrict kd, const float* __restrict cr,
-                            const float* __restrict cg, const float* __restrict cb,
                             float* __restrict r, float* __restrict g, float* __restrict b,
                             float* __restrict spec_base, float lx, float ly, float lz, float er,
-                            float eg, float eb) {
+                            float eg, float eb, float kd, float cr, float cg, float cb) {
   for (std::size_t i = 0; i < n; ++i) {
     const float ndotl = nx[i] * lx + ny[i] * ly + nz[i] * lz;
     const float lit = ndotl > 0.0f ? ndotl : 0.0f;
-    const float d = kd[i] * lit;
-    r[i] += er * (d * cr[i]);
-    g[i] += eg * (d * cg[i]);
-    b[i] += eb * (d * cb[i]);
+    const float d = kd * lit;
+    r[i] += er * (d * cr);
+    g[i] += eg * (d * cg);
+    b[i] += eb * (d * cb);
     const float hx = lx + vx[i], hy = ly + vy[i], hz = lz + vz[i];
     const float inv = 1.0f / std::sqrt(hx * hx + hy * hy + hz * hz);
     const float ndoth = (nx[i] * hx + ny[i] * hy + nz[i] * hz) * inv;
@@ -80,27 +78,26 @@ R3D_CLONES void directional(std::size_t n, const float* __restrict nx, const flo
   }
 }
 
-// spec = base^e by repeated squaring over the exponent's bits (whole exponents only).
-R3D_CLONES void power(std::size_t n, const float* __restrict base, const float* __restrict e,
-                      float* __restrict out, float* __restrict s, int max_exponent) {
+// spec = base^e by repeated squaring over the bits of the whole exponent e, in the same order
+// of multiplications as specular_power (lighting.h).
+R3D_CLONES void power(std::size_t n, const float* __restrict base, float* __restrict out,
+                      float* __restrict s, int e) {
   for (std::size_t i = 0; i < n; ++i) {
     out[i] = 1.0f;
     s[i] = base[i];
   }
-  for (int bit = 1; bit <= max_exponent; bit <<= 1) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const bool on = (int(e[i]) & bit) != 0;
-      out[i] = on ? out[i] * s[i] : out[i];
-      s[i] = s[i] * s[i];
-    }
+  for (int bits = e; bits; bits >>= 1) {
+    if (bits & 1)
+      for (std::size_t i = 0; i < n; ++i) out[i] *= s[i];
+    for (std::size_t i = 0; i < n; ++i) s[i] *= s[i];
   }
 }
 
-R3D_CLONES void add_specular(std::size_t n, const float* __restrict ks, const float* __restrict spec,
-                             float* __restrict r, float* __restrict g, float* __restrict b, float er,
-                             float eg, float eb) {
+R3D_CLONES void add_specular(std::size_t n, const float* __restrict spec, float* __restrict r,
+                             float* __restrict g, float* __restrict b, float er, float eg, float eb,
+                             float ks) {
   for (std::size_t i = 0; i < n; ++i) {
-    const float s = ks[i] * spec[i];
+    const float s = ks * spec[i];
     r[i] += er * s;
     g[i] += eg * s;
     b[i] += eb * s;
@@ -109,48 +106,45 @@ R3D_CLONES void add_specular(std::size_t n, const float* __restrict ks, const fl
 
 }  // namespace
 
-void light_batch(LightingBatch& bt, const std::vector<ShadingLight>& lights, bool perspective,
-                 const glm::vec3& eye, const glm::vec3& view_dir) {
-  const std::size_t n = bt.size;
-  if (n == 0) return;
-  finish_inputs(n, bt.px.data(), bt.py.data(), bt.pz.data(), bt.pw.data(), bt.nx.data(), bt.ny.data(), bt.nz.data());
+void light_batch(LightingBatch& bt, std::size_t begin, std::size_t end, const Material& m,
+                 const std::vector<ShadingLight>& lights, bool perspective, const glm::vec3& eye,
+                 const glm::vec3& view_dir) {
+  if (end <= begin) return;
+  const std::size_t n = end - begin;
+  const auto at = [begin](std::vector<float>& v) { return v.data() + begin; };
+  finish_inputs(n, at(bt.px), at(bt.py), at(bt.pz), at(bt.pw), at(bt.nx), at(bt.ny), at(bt.nz));
   if (perspective) {
-    view_vectors(n, bt.px.data(), bt.py.data(), bt.pz.data(), bt.vx.data(), bt.vy.data(), bt.vz.data(),
-                 eye.x, eye.y, eye.z);
+    view_vectors(n, at(bt.px), at(bt.py), at(bt.pz), at(bt.vx), at(bt.vy), at(bt.vz), eye.x, eye.y, eye.z);
   } else {
-    for (std::size_t i = 0; i < n; ++i) { bt.vx[i] = view_dir.x; bt.vy[i] = view_dir.y; bt.vz[i] = view_dir.z; }
+    std::fill_n(at(bt.vx), n, view_dir.x);
+    std::fill_n(at(bt.vy), n, view_dir.y);
+    std::fill_n(at(bt.vz), n, view_dir.z);
   }
-  ambient(n, bt.ka.data(), bt.cr.data(), bt.cg.data(), bt.cb.data(), bt.r.data(), bt.g.data(), bt.b.data());
-  int max_exponent = 0;
-  bool whole = true;
-  for (std::size_t i = 0; i < n; ++i) {
-    const float e = bt.shininess[i];
-    whole = whole && e == float(int(e)) && e >= 0 && e <= 1024;
-    if (e > max_exponent) max_exponent = int(e);
-  }
+  const glm::vec3 c(m.color);
+  ambient(n, at(bt.r), at(bt.g), at(bt.b), m.ambient * c.r, m.ambient * c.g, m.ambient * c.b);
+  const int whole = int(m.shininess);
+  const bool is_whole = float(whole) == m.shininess && whole >= 0 && whole <= 1024;
   for (const auto& l : lights) {
     const glm::vec3 e = l.radiance;
     if (l.directional) {
-      directional(n, bt.nx.data(), bt.ny.data(), bt.nz.data(), bt.vx.data(), bt.vy.data(), bt.vz.data(),
-                  bt.kd.data(), bt.cr.data(), bt.cg.data(), bt.cb.data(), bt.r.data(), bt.g.data(),
-                  bt.b.data(), bt.spec_base.data(), l.direction.x, l.direction.y, l.direction.z, e.r, e.g, e.b);
-      if (whole) power(n, bt.spec_base.data(), bt.shininess.data(), bt.spec.data(), bt.squares.data(), max_exponent);
-      else for (std::size_t i = 0; i < n; ++i) bt.spec[i] = specular_power(bt.spec_base[i], bt.shininess[i]);
-      add_specular(n, bt.ks.data(), bt.spec.data(), bt.r.data(), bt.g.data(), bt.b.data(), e.r, e.g, e.b);
+      directional(n, at(bt.nx), at(bt.ny), at(bt.nz), at(bt.vx), at(bt.vy), at(bt.vz), at(bt.r), at(bt.g),
+                  at(bt.b), at(bt.spec_base), l.direction.x, l.direction.y, l.direction.z, e.r, e.g, e.b,
+                  m.diffuse, c.r, c.g, c.b);
+      if (m.specular <= 0.0f) continue;
+      if (is_whole) power(n, at(bt.spec_base), at(bt.spec), at(bt.squares), whole);
+      else for (std::size_t i = begin; i < end; ++i) bt.spec[i] = specular_power(bt.spec_base[i], m.shininess);
+      add_specular(n, at(bt.spec), at(bt.r), at(bt.g), at(bt.b), e.r, e.g, e.b, m.specular);
     } else {
-      // Point lights: the light direction varies per point; the scalar model is exact enough.
-      for (std::size_t i = 0; i < n; ++i) {
-        Material m;
-        m.color = glm::vec4(bt.cr[i], bt.cg[i], bt.cb[i], 1.0f);
-        m.ambient = 0.0f;
-        m.diffuse = bt.kd[i];
-        m.specular = bt.ks[i];
-        m.shininess = bt.shininess[i];
-        const glm::vec3 c = shade_point(m, {l}, {bt.px[i], bt.py[i], bt.pz[i]}, {bt.nx[i], bt.ny[i], bt.nz[i]},
-                                        {bt.vx[i], bt.vy[i], bt.vz[i]});
-        bt.r[i] += c.r;
-        bt.g[i] += c.g;
-        bt.b[i] += c.b;
+      // Point lights: the light direction varies per point; the scalar model does it.
+      Material diffuse_specular = m;
+      diffuse_specular.ambient = 0.0f;
+      const std::vector<ShadingLight> one{l};
+      for (std::size_t i = begin; i < end; ++i) {
+        const glm::vec3 rgb = shade_point(diffuse_specular, one, {bt.px[i], bt.py[i], bt.pz[i]},
+                                          {bt.nx[i], bt.ny[i], bt.nz[i]}, {bt.vx[i], bt.vy[i], bt.vz[i]});
+        bt.r[i] += rgb.r;
+        bt.g[i] += rgb.g;
+        bt.b[i] += rgb.b;
       }
     }
   }

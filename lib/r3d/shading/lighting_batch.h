@@ -15,9 +15,9 @@ namespace r3d {
 
 struct LightingBatch {
   std::size_t size = 0;
-  // Inputs per point: position (world, homogeneous: the point is (px, py, pz) / pw), normal
-  // facing the viewer (any non-zero length), colour, finish.
-  std::vector<float> px, py, pz, pw, nx, ny, nz, cr, cg, cb, ka, kd, ks, shininess;
+  // Inputs per point: position (world, homogeneous: the point is (px, py, pz) / pw) and normal
+  // facing the viewer (any non-zero length).
+  std::vector<float> px, py, pz, pw, nx, ny, nz;
   // Output: linear RGB.
   std::vector<float> r, g, b;
   // Scratch.
@@ -28,9 +28,11 @@ struct LightingBatch {
   void reserve(std::size_t n);
 };
 
-// Lights every point of the batch. eye: the camera position (perspective) or, with
-// perspective false, `view_dir` is the constant unit vector towards the viewer.
-void light_batch(LightingBatch& batch, const std::vector<ShadingLight>& lights, bool perspective,
-                 const glm::vec3& eye, const glm::vec3& view_dir);
+// Lights points [begin, end) of the batch, all of one material. eye: the camera position
+// (perspective) or, with perspective false, `view_dir` is the constant unit vector towards the
+// viewer.
+void light_batch(LightingBatch& batch, std::size_t begin, std::size_t end, const Material& material,
+                 const std::vector<ShadingLight>& lights, bool perspective, const glm::vec3& eye,
+                 const glm::vec3& view_dir);
 
 }  // namespace r3d

@@ -266,9 +266,21 @@ FromMeshResult from_mesh(const Mesh& mesh, int material, const Origin& origin) {
     }
     if (PMP::does_self_intersect(sm)) throw input_error(origin, "the mesh intersects itself");
     // Outward, with nested shells alternating: the orientation that bounds a volume.
-    const Kernel::FT before = PMP::volume(sm);
+    // (Comparing exact volumes before and after would cost an exact evaluation of both sums
+    // when nothing changed; the corner order of the faces tells as much for free.)
+    std::vector<std::array<SurfaceMesh::Vertex_index, 2>> order;
+    order.reserve(sm.number_of_faces());
+    for (auto f : sm.faces()) order.push_back({sm.source(sm.halfedge(f)), sm.target(sm.halfedge(f))});
     PMP::orient_to_bound_a_volume(sm);
-    if (PMP::volume(sm) != before) result.reoriented = true;
+    std::size_t k = 0;
+    for (auto f : sm.faces()) {
+      // Reversal turns a -> b into b -> a: the face's halfedge leaving a no longer ends at b.
+      bool kept = false;
+      for (auto h : CGAL::halfedges_around_face(sm.halfedge(f), sm))
+        if (sm.source(h) == order[k][0]) kept = sm.target(h) == order[k][1];
+      if (!kept) result.reoriented = true;
+      ++k;
+    }
     MaterialMap mat = material_map(sm);
     for (auto f : sm.faces()) mat[f] = material;
     result.solid = ExactMesh(manifold_impl(std::move(sm)));
@@ -298,7 +310,15 @@ ExactMesh boolean(const ExactMesh& a, const ExactMesh& b, BoolOp op, bool force_
     const Impl& ib = *b.impl();
     if (!force_nef && ia.manifold && ib.manifold) {
       SurfaceMesh out;
-      if (corefine(ia, ib, op, out)) return ExactMesh(manifold_impl(std::move(out)));
+      // Corefinement refuses non-manifold results by returning false, and throws on inputs it
+      // cannot handle: both cases are the Nef path's (which throws in turn if it fails too).
+      bool done = false;
+      try {
+        done = corefine(ia, ib, op, out);
+      } catch (const std::exception&) {
+        done = false;
+      }
+      if (done) return ExactMesh(manifold_impl(std::move(out)));
       if (info) info->corefine_refused = true;
     }
     if (info) info->used_nef = true;

@@ -1,6 +1,7 @@
 // The project's own face of CGAL: exact solids and booleans on them. This header includes no
 // CGAL; only csg/nef/*.cpp do (exact_mesh.cpp: corefinement, checks, rounding; nef_boolean.cpp:
-// the Nef_polyhedron_3 fallback). Private to the csg module (not installed as API).
+// the Nef_polyhedron_3 fallback). Private to the csg module: not API (lib/CMakeLists.txt
+// installs every header; excluding csg/nef/ there would keep CGAL out of the install).
 //
 // An ExactMesh is a closed solid with coordinates exact rationals (CGAL's EPECK), so chains of
 // booleans never round in between; it rounds to double only in to_meshes(). Each face carries

@@ -23,9 +23,53 @@ struct NefHolder {
 
 namespace {
 
+// Nef_polyhedron_3's constructor from a polygon mesh fills every closed component, whatever
+// its orientation: a cavity's inner shell would be filled in (measured: cube minus a cube
+// inside it came back as the full cube). So build one Nef per connected component and take
+// their symmetric difference: a point is inside the solid when an odd number of the (disjoint,
+// nested) shells enclose it.
+Nef nef_from_manifold(const Impl& m) {
+  std::vector<Point> pts;
+  std::vector<SoupTriangle> tris;
+  collect_soup(m, pts, tris);
+  std::vector<std::uint32_t> parent(pts.size());
+  for (std::uint32_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto find = [&](std::uint32_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (const auto& t : tris) {
+    parent[find(t.v[1])] = find(t.v[0]);
+    parent[find(t.v[2])] = find(t.v[0]);
+  }
+  std::map<std::uint32_t, std::vector<std::size_t>> components;  // root -> triangles
+  for (std::size_t i = 0; i < tris.size(); ++i) components[find(tris[i].v[0])].push_back(i);
+  if (components.size() <= 1) return Nef(m.sm);
+  Nef result;
+  bool first = true;
+  for (const auto& [root, members] : components) {
+    SurfaceMesh part;
+    std::map<std::uint32_t, SurfaceMesh::Vertex_index> vmap;
+    auto vertex = [&](std::uint32_t i) {
+      auto [it, added] = vmap.emplace(i, SurfaceMesh::Vertex_index());
+      if (added) it->second = part.add_vertex(pts[i]);
+      return it->second;
+    };
+    for (std::size_t t : members) part.add_face(vertex(tris[t].v[0]), vertex(tris[t].v[1]), vertex(tris[t].v[2]));
+    Nef n(part);
+    if (first) {
+      result = n;
+      first = false;
+    } else {
+      result = result.symmetric_difference(n);
+    }
+  }
+  return result.regularization();
+}
+
 const Nef& nef_of(const Impl& m) {
   // Only the manifold form can lack its Nef polyhedron (non-manifold solids are born as one).
-  if (!m.nef) m.nef = std::make_shared<NefHolder>(NefHolder{Nef(m.sm)});
+  if (!m.nef) m.nef = std::make_shared<NefHolder>(NefHolder{nef_from_manifold(m)});
   return m.nef->nef;
 }
 
@@ -40,11 +84,11 @@ void boundary_soup(const Nef& n, std::vector<Point>& points, std::vector<std::ar
   std::vector<Point> raw;
   std::vector<std::vector<std::size_t>> polys;
   const Identity identity;
-  auto vol = n.volumes_begin();
-  if (Nef::Infi_box::extended_kernel()) ++vol;
-  if (vol != n.volumes_end()) ++vol;  // the unbounded outside
-  for (; vol != n.volumes_end(); ++vol) {
-    if (!vol->mark()) continue;  // cavities are walked as shells of the solid around them
+  // Only the marked volumes: the outside and cavities are unmarked (and their shells are the
+  // solid's shells seen from the other side). The outside is not always the first volume
+  // (measured after an intersection), so no volume is skipped by position.
+  for (auto vol = n.volumes_begin(); vol != n.volumes_end(); ++vol) {
+    if (!vol->mark()) continue;
     for (auto shell = vol->shells_begin(); shell != vol->shells_end(); ++shell)
       CGAL::nef_to_pm::collect_polygon_mesh_info(raw, polys, n, shell, identity, true);
   }

@@ -1,0 +1,58 @@
+#include "r3d/load/scene_file.h"
+
+#include "r3d/io/mesh_io.h"
+
+#include <algorithm>
+#include <filesystem>
+
+namespace r3d {
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+LoadResult load_mesh_file(const std::string& path, Diagnostics& diagnostics) {
+  LoadResult r;
+  MeshReadInfo info;
+  Mesh mesh = read_mesh(path, &info);
+  if (info.dropped_faces)
+    diagnostics.warn(std::to_string(info.dropped_faces) +
+                         " faces could not be used (non-manifold or degenerate) and were dropped",
+                     SourceLoc{path, 0, 0});
+  Object& obj = r.scene.add(std::move(mesh), Material{}, std::filesystem::path(path).stem().string());
+  obj.loc = SourceLoc{path, 0, 0};
+  return r;
+}
+
+LoadResult load_language_file(const std::string& path, const LoadOptions& options, Diagnostics& diagnostics) {
+  lang::EvalResult eval = lang::evaluate_file(path, options.eval, diagnostics);
+  LoadResult r;
+  r.echo = std::move(eval.echo);
+  r.scene.camera = eval.camera;
+  r.scene.lights = std::move(eval.lights);
+  for (auto& part : csg::evaluate(eval.root, diagnostics, options.csg)) {
+    if (part.mesh.triangles.empty()) continue;
+    Object& obj = r.scene.add(std::move(part.mesh), part.material, part.name);
+    obj.loc = part.loc;
+  }
+  return r;
+}
+
+}  // namespace
+
+bool is_scene_language_path(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".scad" || ext == ".r3d";
+}
+
+LoadResult load_scene_file(const std::string& path, const LoadOptions& options, Diagnostics& diagnostics) {
+  if (is_scene_language_path(path)) return load_language_file(path, options, diagnostics);
+  if (is_mesh_path(path)) return load_mesh_file(path, diagnostics);
+  if (!std::filesystem::exists(path)) throw IoError("cannot open '" + path + "': no such file");
+  throw IoError("cannot read '" + path + "': unknown scene format (use .scad .r3d .stl .obj .off .ply)");
+}
+
+}  // namespace r3d

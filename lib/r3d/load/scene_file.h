@@ -1,0 +1,31 @@
+// From a file to a Scene: mesh files (STL, OBJ, OFF, PLY) and scenes in the language
+// (.scad, .r3d: evaluated, then CSG evaluated exactly).
+#pragma once
+
+#include "r3d/core/diagnostics.h"
+#include "r3d/csg/evaluate.h"
+#include "r3d/lang/interpreter.h"
+#include "r3d/scene/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace r3d {
+
+struct LoadOptions {
+  lang::EvalOptions eval;     // -D overrides, library paths, recursion limit, echo callback
+  csg::EvaluateOptions csg;   // progress bar, Nef-only
+};
+
+struct LoadResult {
+  Scene scene;
+  std::vector<std::string> echo;  // "ECHO: ..." lines of a scene file
+};
+
+bool is_scene_language_path(const std::string& path);
+
+// Throws IoError (missing or unreadable file), ParseError, EvalError, GeometryError, each with
+// its location. Warnings (dropped faces, rounding problems) go to diagnostics.
+LoadResult load_scene_file(const std::string& path, const LoadOptions& options, Diagnostics& diagnostics);
+
+}  // namespace r3d
