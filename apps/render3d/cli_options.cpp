@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 
 namespace cli {
 namespace {
@@ -32,7 +33,8 @@ std::vector<double> numbers(const std::string& text, const std::string& option) 
 }  // namespace
 
 void add_render_options(CLI::App& cmd, RenderArgs& a, bool image_output) {
-  cmd.add_option("scene", a.scene, "scene or mesh file (.stl .obj .off .ply)")->required();
+  cmd.add_option("scene", a.scene, "scene (.scad .r3d) or mesh file (.stl .obj .off .ply)")->required();
+  cmd.add_option("-D", a.defines, "name=value: set a variable of the scene, as OpenSCAD's -D")->allow_extra_args(false);
   cmd.add_option("-o,--output", a.output,
                  image_output ? "output image (.png .jpg .tif .exr)" : "output (.pov .stl .off .obj .ply)")
       ->required();
@@ -134,6 +136,11 @@ AovPaths parse_aov(const std::string& spec) {
     start = end + 1;
   }
   return out;
+}
+
+void print_diagnostics(const r3d::Diagnostics& diagnostics, const RenderArgs& args) {
+  if (args.quiet) return;
+  for (const auto& d : diagnostics.all()) std::cerr << d.formatted() << "\n";
 }
 
 void apply_scene_overrides(const RenderArgs& a, r3d::Scene& scene) {

@@ -1,12 +1,14 @@
 // The command line's options and their translation into library options.
 #pragma once
 
+#include "r3d/core/diagnostics.h"
 #include "r3d/render/renderer.h"
 
 #include <CLI/CLI.hpp>
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace cli {
 
@@ -20,6 +22,7 @@ struct RenderArgs {
   std::optional<double> fov;
   int aa = 1;
   unsigned threads = 0;
+  std::vector<std::string> defines;  // -D name=value
 };
 
 struct DiffArgs {
@@ -39,5 +42,7 @@ r3d::RenderOptions render_options(const RenderArgs& args);
 AovPaths parse_aov(const std::string& spec);
 // --color and --light.
 void apply_scene_overrides(const RenderArgs& args, r3d::Scene& scene);
+// Warnings on stderr (none with --quiet).
+void print_diagnostics(const r3d::Diagnostics& diagnostics, const RenderArgs& args);
 
 }  // namespace cli

@@ -6,7 +6,7 @@
 #include "r3d/image/compare.h"
 #include "r3d/io/image_io.h"
 #include "r3d/io/mesh_io.h"
-#include "r3d/io/scene_io.h"
+#include "r3d/load/scene_file.h"
 #include "r3d/render/renderer.h"
 
 #include <CLI/CLI.hpp>
@@ -35,10 +35,21 @@ struct OutputGuard {
 };
 
 LoadResult load(const std::string& path, const cli::RenderArgs& args) {
-  LoadResult r = load_scene_file(path);
+  LoadOptions options;
+  options.eval.defines = args.defines;
+  // Echo lines as they come, as OpenSCAD prints them (on stderr).
+  options.eval.on_echo = [](const std::string& line) { std::cerr << line << "\n"; };
+  options.csg.progress = !args.quiet;
+  Diagnostics diagnostics;
+  LoadResult r;
+  try {
+    r = load_scene_file(path, options, diagnostics);
+  } catch (...) {
+    cli::print_diagnostics(diagnostics, args);
+    throw;
+  }
+  cli::print_diagnostics(diagnostics, args);
   cli::apply_scene_overrides(args, r.scene);
-  if (!args.quiet)
-    for (const auto& w : r.warnings) std::cerr << w << "\n";
   return r;
 }
 

@@ -122,8 +122,37 @@ Mesh read_mesh(const std::string& path, MeshReadInfo* info) {
   return mesh;
 }
 
+namespace {
+
+// Binary STL written directly: every triangle as it is, whatever its topology (OpenMesh's
+// writers need a manifold halfedge mesh and would drop faces where two solids touch).
+void write_binary_stl(const Mesh& mesh, const std::string& path) {
+  write_atomically(path, [&](const std::string& temp) {
+    std::ofstream out(temp, std::ios::binary);
+    char header[80] = "render3d binary STL";
+    out.write(header, 80);
+    const auto count = std::uint32_t(mesh.triangles.size());
+    out.write(reinterpret_cast<const char*>(&count), 4);
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      float v[12];
+      const vec3 n = mesh.face_normal(t);
+      for (int k = 0; k < 3; ++k) v[k] = float(n[k]);
+      for (int c = 0; c < 3; ++c)
+        for (int k = 0; k < 3; ++k) v[3 + 3 * c + k] = float(mesh.positions[mesh.triangles[t][c]][k]);
+      out.write(reinterpret_cast<const char*>(v), sizeof v);
+      const std::uint16_t attributes = 0;
+      out.write(reinterpret_cast<const char*>(&attributes), 2);
+    }
+    out.close();
+    if (!out) throw IoError("cannot write '" + path + "'");
+  });
+}
+
+}  // namespace
+
 void write_mesh(const Mesh& mesh, const std::string& path) {
   if (!is_mesh_path(path)) throw IoError("cannot write '" + path + "': unknown mesh format");
+  if (lower_extension(path) == ".stl") return write_binary_stl(mesh, path);
   PolyMesh pm;
   for (const auto& p : mesh.positions) pm.add_vertex(PolyMesh::Point(p.x, p.y, p.z));
   {
@@ -133,7 +162,6 @@ void write_mesh(const Mesh& mesh, const std::string& path) {
                   PolyMesh::VertexHandle(int(t.z)));
   }
   OpenMesh::IO::Options opt;
-  if (lower_extension(path) == ".stl") opt += OpenMesh::IO::Options::Binary;
   write_atomically(path, [&](const std::string& temp) {
     // OpenMesh picks the writer from the extension, and the temporary name keeps it.
     QuietOpenMesh quiet;
