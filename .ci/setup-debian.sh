@@ -8,7 +8,7 @@ PACKAGES=(
   libglm-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
   libopenmesh-dev libopenimageio-dev openimageio-tools libopencv-core-dev python3-imath
   catch2 libfmt-dev libcli11-dev nlohmann-json3-dev pybind11-dev
-  povray
+  povray openscad
   libegl-dev libgl-dev libgl1-mesa-dri
 )
 missing=()

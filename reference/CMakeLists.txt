@@ -16,3 +16,11 @@ foreach(i RANGE ${_last})
   set_tests_properties(pov.${_name} PROPERTIES LABELS reference)
 endforeach()
 
+
+# Geometry against OpenSCAD 2021.01 itself: volume, area and bounding box of exported STL.
+find_program(OPENSCAD_EXECUTABLE openscad REQUIRED)
+file(GLOB _scad_models ${CMAKE_CURRENT_SOURCE_DIR}/openscad/models/*.scad)
+add_test(NAME openscad.geometry
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/openscad/compare.py
+    --render3d $<TARGET_FILE:render3d_cli> --openscad ${OPENSCAD_EXECUTABLE} ${_scad_models})
+set_tests_properties(openscad.geometry PROPERTIES LABELS reference)

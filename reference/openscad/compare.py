@@ -1,0 +1,78 @@
+#!/usr/bin/env python3
+"""Geometry cross-check against OpenSCAD 2021.01: `openscad -o a.stl` and
+`render3d export -o b.stl` of the same model agree in volume (1e-4 relative), surface area
+(1e-4 relative) and bounding box (1e-4 of the box size). Prints one JSON line per model."""
+import argparse
+import json
+import os
+import struct
+import subprocess
+import sys
+import tempfile
+
+
+def read_stl(path):
+    data = open(path, "rb").read()
+    tris = []
+    if data[:5] == b"solid" and b"facet" in data[:300]:
+        verts = [tuple(map(float, l.split()[1:4])) for l in data.decode().splitlines() if l.strip().startswith("vertex")]
+        tris = [verts[i:i + 3] for i in range(0, len(verts), 3)]
+    else:
+        n = struct.unpack("<I", data[80:84])[0]
+        for i in range(n):
+            f = struct.unpack("<12f", data[84 + 50 * i:84 + 50 * i + 48])
+            tris.append((f[3:6], f[6:9], f[9:12]))
+    return tris
+
+
+def measure(tris):
+    vol = area = 0.0
+    lo, hi = [float("inf")] * 3, [float("-inf")] * 3
+    for a, b, c in tris:
+        cx = (b[1] * c[2] - b[2] * c[1], b[2] * c[0] - b[0] * c[2], b[0] * c[1] - b[1] * c[0])
+        vol += (a[0] * cx[0] + a[1] * cx[1] + a[2] * cx[2]) / 6
+        u = [b[k] - a[k] for k in range(3)]
+        v = [c[k] - a[k] for k in range(3)]
+        n = (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+        area += (n[0] ** 2 + n[1] ** 2 + n[2] ** 2) ** 0.5 / 2
+        for p in (a, b, c):
+            for k in range(3):
+                lo[k], hi[k] = min(lo[k], p[k]), max(hi[k], p[k])
+    return vol, area, lo, hi
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--render3d", required=True)
+    ap.add_argument("--openscad", default="openscad")
+    ap.add_argument("--tolerance", type=float, default=1e-4)
+    ap.add_argument("models", nargs="+")
+    a = ap.parse_args()
+    failures = 0
+    with tempfile.TemporaryDirectory() as tmp:
+        for model in a.models:
+            name = os.path.splitext(os.path.basename(model))[0]
+            ours, theirs = os.path.join(tmp, name + ".r3d.stl"), os.path.join(tmp, name + ".scad.stl")
+            p = subprocess.run([a.openscad, "-o", theirs, model], capture_output=True, text=True)
+            if p.returncode != 0 or not os.path.exists(theirs):
+                sys.exit(f"{name}: openscad failed: {p.stderr}")
+            p = subprocess.run([a.render3d, "export", model, "-o", ours, "--quiet"], capture_output=True, text=True)
+            if p.returncode != 0:
+                print(json.dumps({"model": name, "pass": False, "error": p.stderr.strip()}))
+                failures += 1
+                continue
+            v1, a1, lo1, hi1 = measure(read_stl(ours))
+            v2, a2, lo2, hi2 = measure(read_stl(theirs))
+            size = max(max(hi2[k] - lo2[k] for k in range(3)), 1e-9)
+            dv = abs(v1 - v2) / max(abs(v2), 1e-12)
+            da = abs(a1 - a2) / max(a2, 1e-12)
+            db = max(max(abs(lo1[k] - lo2[k]), abs(hi1[k] - hi2[k])) for k in range(3)) / size
+            ok = dv <= a.tolerance and da <= a.tolerance and db <= a.tolerance and v2 > 0
+            failures += not ok
+            print(json.dumps({"model": name, "pass": ok, "volume": v1, "openscad_volume": v2, "volume_rel": dv,
+                              "area_rel": da, "bbox_rel": db}))
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()
