@@ -2,3 +2,5 @@
 add_executable(raster_bench raster_bench.cpp)
 target_link_libraries(raster_bench PRIVATE render3d::render3d)
 include(${CMAKE_CURRENT_SOURCE_DIR}/llvmpipe.cmake)
+add_executable(csg_bench csg_bench.cpp)
+target_link_libraries(csg_bench PRIVATE render3d::render3d)
