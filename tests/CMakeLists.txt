@@ -9,20 +9,31 @@ set(R3D_TEST_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 add_executable(r3d_unit_tests
   unit/main.cpp
   unit/core/thread_pool_test.cpp
+  unit/csg/csg_test.cpp
   unit/geometry/mesh_test.cpp
   unit/geometry/normals_test.cpp
   unit/geometry/edges_test.cpp
   unit/image/color_test.cpp
   unit/image/compare_test.cpp
+  unit/image/image_test.cpp
   unit/io/image_io_test.cpp
   unit/io/mesh_io_test.cpp
+  unit/lang/eval_test.cpp
+  unit/lang/geometry_test.cpp
+  unit/lang/golden_test.cpp
+  unit/lang/lexer_test.cpp
+  unit/lang/parser_test.cpp
+  unit/lang/value_test.cpp
+  unit/modeling/primitives_test.cpp
   unit/raster/clip_test.cpp
+  unit/raster/lines_test.cpp
   unit/raster/rasterizer_test.cpp
   unit/render/renderer_geometry_test.cpp
   unit/render/renderer_lighting_test.cpp
   unit/render/renderer_test.cpp
   unit/render/view_test.cpp
   unit/scene/scene_test.cpp
+  unit/shading/lighting_batch_test.cpp
   unit/shading/lighting_test.cpp
 )
 target_include_directories(r3d_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
@@ -31,6 +42,9 @@ target_compile_definitions(r3d_unit_tests PRIVATE
 target_compile_options(r3d_unit_tests PRIVATE -Wall -Wextra)
 target_link_libraries(r3d_unit_tests PRIVATE render3d::render3d Catch2::Catch2)
 
+# Test names become ctest names: avoid ';' in them (CMake splits the name into two tests).
+# "-w NoTests" makes a name that matches nothing fail instead of passing silently.
 catch_discover_tests(r3d_unit_tests
+  EXTRA_ARGS -w NoTests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES LABELS unit)

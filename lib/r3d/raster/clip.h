@@ -17,7 +17,7 @@ unsigned outcode(const glm::vec4& p, float guard);
 
 // Clips triangle (a, b, c) against the planes whose bits are in `planes` (see outcode).
 // Writes the resulting convex polygon to out and returns its vertex count (0 when nothing is
-// left). bary[i] holds the barycentric weights of out[i] with respect to (a, b, c).
+// left).
 int clip_triangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, unsigned planes,
                   float guard, glm::vec4 out[kMaxClipVertices]);
 

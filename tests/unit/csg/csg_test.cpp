@@ -110,7 +110,7 @@ TEST_CASE("far-apart solids are not merged and need no boolean", "[csg]") {
   CHECK(run(leaf(open))[0].mesh.triangle_count() == 11);
 }
 
-TEST_CASE("transforms fold into leaves; mirrors keep solids outward", "[csg]") {
+TEST_CASE("transforms fold into leaves, mirrors keep solids outward", "[csg]") {
   auto a = box(vec3(0), vec3(2));
   const mat4 mirror = glm::scale(mat4(1.0), vec3(-1, 1, 1));
   auto m = transformed(make(Op::union_op, {a}), mirror);

@@ -67,8 +67,10 @@ TEST_CASE("parse_color: hex is sRGB, with optional alpha", "[color]") {
   check_rgba(parse_color("#f9d72c"), srgb_decode(0xf9 / 255.0), srgb_decode(0xd7 / 255.0),
              srgb_decode(0x2c / 255.0), 1);
   for (const char* bad : {"#ff00", "#ff00000", "#gg0000", "#", "#ff0000ff00", "#-12345", "#0x1234",
-                          "#+12345", "# 12345x"})
+                          "#+12345", "# 12345x"}) {
+    INFO("'" << bad << "'");
     CHECK_FALSE(parse_color(bad));
+  }
 }
 
 TEST_CASE("parse_color: CSS/SVG names are sRGB, case-insensitive", "[color]") {
@@ -90,6 +92,8 @@ TEST_CASE("parse_color: r,g,b[,a] are linear 0..1", "[color]") {
   check_rgba(parse_color(" 1 , 0 , 0.125 , 0.5 "), 1, 0, 0.125, 0.5);
   check_rgba(parse_color("0,0,0"), 0, 0, 0, 1);
   for (const char* bad : {"", "1,2,3", "-0.1,0,0", "0.5,0.5", "0.1,0.2,0.3,0.4,0.5", "1,,0", "a,b,c",
-                          "0.5;0.5;0.5", "0.5,0.5,0.5x"})
+                          "0.5;0.5;0.5", "0.5,0.5,0.5x"}) {
+    INFO("'" << bad << "'");
     CHECK_FALSE(parse_color(bad));
+  }
 }

@@ -104,12 +104,13 @@ TEST_CASE("read_mesh errors: missing and malformed files are IoError, no faces G
 
 TEST_CASE("read_mesh reports faces it had to drop", "[io][mesh]") {
   TempDir dir;
-  // A quad plus a third face on its diagonal: OpenMesh cannot add the non-manifold one.
+  // A quad, a third face on its diagonal (OpenMesh's reader keeps it by duplicating
+  // vertices) and a face with a repeated vertex, which cannot be used.
   write_text(dir.file("fin.off"),
-             "OFF\n5 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 2 3\n3 0 2 4\n");
+             "OFF\n5 4 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 2 3\n3 0 2 4\n3 1 4 4\n");
   MeshReadInfo info;
   const Mesh m = read_mesh(dir.file("fin.off"), &info);
-  CHECK(m.triangle_count() == 2);
+  CHECK(m.triangle_count() == 3);
   CHECK(info.dropped_faces == 1);
   const LoadResult lr = load_scene_file(dir.file("fin.off"));
   REQUIRE(lr.scene.objects.size() == 1);

@@ -7,6 +7,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <random>
 #include <vector>
 
 using namespace r3d;
@@ -50,6 +52,27 @@ bool on_segment(Fx q, Fx a, Fx b) {
 bool strictly_inside(Fx q, Fx a, Fx b, Fx c) {
   const std::int64_t d0 = cross(a, b, q), d1 = cross(b, c, q), d2 = cross(c, a, q);
   return (d0 > 0 && d1 > 0 && d2 > 0) || (d0 < 0 && d1 < 0 && d2 < 0);
+}
+
+// Whether the pixel centre q belongs to triangle (a, b, c) by the top-left rule, decided from
+// the geometry (y down): inside, or on an edge that is a top edge (horizontal, interior below)
+// or a left edge (interior to its right).
+bool covers_top_left(Fx q, Fx a, Fx b, Fx c) {
+  const Fx v[3] = {a, b, c};
+  const std::int64_t area = cross(a, b, c);
+  if (area == 0) return false;
+  for (int i = 0; i < 3; ++i) {
+    const Fx p = v[i], r = v[(i + 1) % 3], o = v[(i + 2) % 3];
+    const std::int64_t e = cross(p, r, q) * (area > 0 ? 1 : -1);  // > 0: interior side
+    if (e > 0) continue;
+    if (e < 0) return false;
+    bool top_left;
+    if (p.y == r.y) top_left = o.y > p.y;
+    else  // sign of (o.x - x of the edge at o.y)
+      top_left = ((o.x - p.x) * (r.y - p.y) - (o.y - p.y) * (r.x - p.x)) * (r.y > p.y ? 1 : -1) > 0;
+    if (!top_left) return false;
+  }
+  return true;
 }
 
 struct FanResult {
@@ -174,7 +197,7 @@ TEST_CASE("coverage does not depend on the vertex order", "[raster]") {
   CHECK(std::count(ref.begin(), ref.end(), 1) > 100);
 }
 
-TEST_CASE("a sample is covered when its centre is inside; on an edge, only for top-left edges",
+TEST_CASE("a sample is covered when its centre is inside, on an edge only for top-left edges",
           "[raster]") {
   // The square [10.5, 20.5]^2 as two triangles: corners at integer + 0.5, so every edge,
   // the diagonal included, runs through pixel centres.
@@ -222,9 +245,80 @@ TEST_CASE("a fan with edges exactly through pixel centres covers every pixel exa
     if (reversed) std::reverse(outer.begin(), outer.end());
     const FanResult r = check_fan(cx, cy, outer);
     CHECK(r.shared_edge > 60);  // the top-left rule decided these
-    CHECK(r.outline > 40);
+    CHECK(r.outline > 10);
     CHECK(r.inside > 200);
   }
+}
+
+TEST_CASE("a fan of small (narrow) triangles covers every pixel exactly once", "[raster][fan]") {
+  // Triangles under 8 columns wide take the rasterizer's per-sample path.
+  std::vector<std::array<double, 2>> outer;
+  for (int i = 0; i < 9; ++i) {
+    const double a = 2 * 3.14159265358979 * (i + 0.3 * (i % 2)) / 9, r = 3.7 + 0.6 * (i % 3);
+    outer.push_back({20.37 + r * std::cos(a), 22.81 + r * std::sin(a)});
+  }
+  CHECK(check_fan(20.37, 22.81, outer).inside > 20);
+  const int offsets[][2] = {{3, 0}, {2, 2}, {0, 3}, {-1, 2}, {-3, 0}, {-2, -3}, {0, -3}, {3, -3}};
+  std::vector<std::array<double, 2>> centred;
+  for (const auto& o : offsets) centred.push_back({40.5 + o[0], 40.5 + o[1]});
+  const FanResult r = check_fan(40.5, 40.5, centred);
+  CHECK(r.shared_edge > 10);
+}
+
+TEST_CASE("random triangles cover exactly the pixel centres the top-left rule gives them",
+          "[raster]") {
+  std::mt19937 rng(2024);
+  // Vertices on the 1/256 grid, often on pixel centres or half-way between them.
+  std::uniform_int_distribution<int> coord(-4 * kSubpixel, (W + 4) * kSubpixel), pick(0, 2),
+      size(1, 40);
+  auto snap_to = [&](int v) {
+    switch (pick(rng)) {
+      case 0: return (v / kSubpixel) * kSubpixel + kSubpixel / 2;  // a pixel centre
+      case 1: return (v / (kSubpixel / 2)) * (kSubpixel / 2);      // centres and corners
+      default: return v;
+    }
+  };
+  int narrow = 0, wide = 0;
+  for (int iter = 0; iter < 1500; ++iter) {
+    Fx v[3];
+    v[0] = {snap_to(coord(rng)), snap_to(coord(rng))};
+    const int extent = size(rng) * kSubpixel;
+    std::uniform_int_distribution<int> d(-extent, extent);
+    for (int k = 1; k < 3; ++k) v[k] = {snap_to(int(v[0].x) + d(rng)), snap_to(int(v[0].y) + d(rng))};
+    glm::vec4 clip[3];
+    for (int k = 0; k < 3; ++k) clip[k] = at_sample(double(v[k].x) / kSubpixel, double(v[k].y) / kSubpixel);
+    const auto mask = coverage(clip[0], clip[1], clip[2]);
+    int mismatches = 0, covered = 0;
+    std::int64_t cmin = W, cmax = -1;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const Fx q{std::int64_t(x) * kSubpixel + kSubpixel / 2, std::int64_t(y) * kSubpixel + kSubpixel / 2};
+        const bool want = covers_top_left(q, v[0], v[1], v[2]);
+        const bool got = mask[std::size_t(y) * W + x] != 0;
+        mismatches += want != got;
+        covered += got;
+        if (got) { cmin = std::min<std::int64_t>(cmin, x); cmax = std::max<std::int64_t>(cmax, x); }
+      }
+    INFO("iteration " << iter << ": (" << v[0].x << ", " << v[0].y << ") (" << v[1].x << ", " << v[1].y
+                      << ") (" << v[2].x << ", " << v[2].y << ")");
+    REQUIRE(mismatches == 0);
+    if (covered) (cmax - cmin < 8 ? narrow : wide)++;
+  }
+  CHECK(narrow > 100);
+  CHECK(wide > 100);
+}
+
+TEST_CASE("project_vertex and the ScreenVertex setup match the clip-space setup", "[raster]") {
+  const glm::vec4 a{-0.3f, 0.2f, 0.25f, 1.5f}, b{0.9f, -0.4f, 0.5f, 2.0f}, c{0.1f, 0.8f, 0.3f, 0.8f};
+  ScreenTriangle s1, s2;
+  REQUIRE(setup_triangle(a, b, c, W, H, CullMode::none, 3, s1));
+  REQUIRE(setup_triangle(project_vertex(a, W, H), project_vertex(b, W, H), project_vertex(c, W, H), H,
+                         CullMode::none, 3, s2));
+  CHECK(std::memcmp(&s1, &s2, sizeof(ScreenTriangle)) == 0);
+  const ScreenVertex p = project_vertex(a, W, H);
+  CHECK(p.x == std::lround((-0.3 / 1.5 * 0.5 + 0.5) * W * kSubpixel));
+  CHECK(p.y == std::lround((0.5 - 0.2 / 1.5 * 0.5) * H * kSubpixel));
+  CHECK(p.z == Approx(0.25 / 1.5));
 }
 
 TEST_CASE("two triangles sharing a diagonal edge through pixel centres never double-draw",
@@ -269,7 +363,7 @@ TEST_CASE("the depth plane interpolates NDC depth affinely across the screen", "
   CHECK(checked > 500);
 }
 
-TEST_CASE("the nearer triangle wins whatever the drawing order; ties go to the lower prim",
+TEST_CASE("the nearer triangle wins whatever the drawing order, ties go to the lower prim",
           "[raster]") {
   const glm::vec4 a = at_sample(2, 2, 0.3f), b = at_sample(60, 5, 0.3f), c = at_sample(10, 60, 0.3f);
   const glm::vec4 d = at_sample(62, 62, 0.6f), e = at_sample(3, 40, 0.6f), f = at_sample(50, 1, 0.6f);

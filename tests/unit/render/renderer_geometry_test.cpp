@@ -103,14 +103,19 @@ TEST_CASE("a ground quad with vertices behind the eye is clipped, not dropped", 
       if (y < h / 2) REQUIRE(res.color.at(x, y, 3) == 0.0f);
       if (y > h / 2) REQUIRE(res.color.at(x, y, 3) == 1.0f);
     }
-  // And the depth there is the analytic distance to the plane along the view direction.
+  // And the depth there is the analytic distance to the plane along the view direction, taken
+  // at the pixel centre (with 3x3 samples: the middle one).
   const double t = std::tan(radians(fov) / 2);
+  opt.aa = 3;
+  const RenderResult res3 = render(scene, opt);
   for (int y = h / 2 + 1; y < h; ++y) {
     const double ny = 1 - (y + 0.5) / h * 2;  // < 0 below the horizon
     const double want = 1 / (-ny * t);
     INFO("row " << y);
-    CHECK(res.depth.at(7, y, 0) == Approx(want).epsilon(1e-4));
-    CHECK(res.depth.at(w - 3, y, 0) == Approx(want).epsilon(1e-4));
+    for (const RenderResult* r : {&res, &res3}) {
+      CHECK(r->depth.at(7, y, 0) == Approx(want).epsilon(1e-4));
+      CHECK(r->depth.at(w - 3, y, 0) == Approx(want).epsilon(1e-4));
+    }
   }
 }
 
@@ -165,4 +170,69 @@ TEST_CASE("depth and normals are interpolated perspective-correctly", "[render][
     }
   CHECK(checked > 300);
   CHECK(affine_would_fail > checked / 2);  // the check above tells the two apart
+}
+
+TEST_CASE("Gouraud colours are the vertex colours interpolated perspective-correctly",
+          "[render][geometry]") {
+  // The ground triangle again: each vertex is lit with its own normal and view vector, and the
+  // pixel gets the world-barycentric mix of the three colours (not the lit mixed normal).
+  const vec3 P[3] = {{-6, 1.5, 0}, {6, 1.5, 0}, {0, 30, 0}};
+  const vec3 N[3] = {{0, 0, 1}, glm::normalize(vec3(1, 0, 1)), glm::normalize(vec3(0, 1, 2))};
+  Mesh tri = make_triangle(P[0], P[1], P[2]);
+  tri.normals = {N[0], N[1], N[2]};
+  Material m;
+  m.shading = Shading::gouraud;
+  m.color = {0.9f, 0.5f, 0.2f, 1};
+  m.ambient = 0.1f;
+  m.diffuse = 0.6f;
+  m.specular = 0.4f;
+  m.shininess = 8;
+  Scene scene;
+  scene.add(tri, m);
+  Light light;
+  light.direction = {0.3, -0.6, 0.7};
+  scene.lights = {light};
+  const int w = 96, h = 64;
+  const double fov = 50, t = std::tan(radians(fov) / 2), aspect = double(w) / h;
+  const Camera cam = ground_camera(fov);
+  RenderOptions opt = options_for(cam, w, h);
+  opt.want_id = true;
+  const RenderResult res = render(scene, opt);
+  // The vertex colours, from the formula.
+  const vec3 l = glm::normalize(light.direction);
+  vec3 lit[3];
+  for (int i = 0; i < 3; ++i) {
+    const vec3 v = glm::normalize(cam.eye - P[i]);
+    const double ndotl = std::max(0.0, glm::dot(N[i], l));
+    const double spec = ndotl > 0 ? m.specular * std::pow(std::max(0.0, glm::dot(N[i], glm::normalize(l + v))), m.shininess) : 0;
+    for (int k = 0; k < 3; ++k) lit[i][k] = m.ambient * m.color[k] + m.diffuse * m.color[k] * ndotl + spec;
+  }
+  int checked = 0, phong_would_fail = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (res.id.at(x, y, 0) != 1.0f) continue;
+      const vec2 p((x + 0.5) / w * 2 - 1, 1 - (y + 0.5) / h * 2);
+      const double s = 1 / (-p.y * t);
+      const vec2 hit(p.x * t * aspect * s, s);
+      // World barycentrics of the hit point.
+      const vec2 a(P[0]), b(P[1]), c(P[2]);
+      const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+      const double l1 = ((hit.x - a.x) * (c.y - a.y) - (c.x - a.x) * (hit.y - a.y)) / det;
+      const double l2 = ((b.x - a.x) * (hit.y - a.y) - (hit.x - a.x) * (b.y - a.y)) / det;
+      const double l0 = 1 - l1 - l2;
+      if (l0 < 1e-3 || l1 < 1e-3 || l2 < 1e-3) continue;  // edge pixels
+      const vec3 want = l0 * lit[0] + l1 * lit[1] + l2 * lit[2];
+      INFO("pixel " << x << ", " << y);
+      for (int k = 0; k < 3; ++k) CHECK(res.color.at(x, y, k) == Approx(want[k]).margin(1e-4));
+      // Lighting the interpolated normal instead gives something else.
+      const vec3 n = glm::normalize(l0 * N[0] + l1 * N[1] + l2 * N[2]);
+      const vec3 v = glm::normalize(cam.eye - vec3(hit, 0));
+      const double ndotl = std::max(0.0, glm::dot(n, l));
+      const double phong = m.ambient * m.color[0] + m.diffuse * m.color[0] * ndotl +
+                           m.specular * std::pow(std::max(0.0, glm::dot(n, glm::normalize(l + v))), m.shininess);
+      phong_would_fail += std::abs(phong - want[0]) > 1e-3;
+      ++checked;
+    }
+  CHECK(checked > 300);
+  CHECK(phong_would_fail > checked / 2);
 }

@@ -135,7 +135,7 @@ TEST_CASE("alpha: colours are premultiplied and composited over the background",
 TEST_CASE("background pixels hold the premultiplied background, or zero when transparent",
           "[render][lighting]") {
   Scene scene;
-  scene.add(make_quad(0.1), lambert_white());  // small, in the middle
+  scene.add(make_quad(0.3), lambert_white());  // pixels 8.5 .. 11.5, in the middle
   RenderOptions opt = options_for(camera_down_z(5, Projection::parallel, 4.0), 20, 20);
   opt.background = {0.1f, 0.2f, 0.3f, 0.5f};
   RenderResult r = render(scene, opt);

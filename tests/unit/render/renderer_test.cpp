@@ -204,6 +204,64 @@ TEST_CASE("hidden-line drawings show feature edges only, not the diagonals of fa
   CHECK(r.color.at(40, 20, 0) == Approx(line));  // and its top edge
 }
 
+TEST_CASE("wireframes show hidden edges, hidden-line drawings do not", "[render][lines]") {
+  Scene scene;
+  Material m = lambert_white();
+  scene.add(make_cube(1.0), m);
+  Camera cam = front_camera(5);
+  cam.fov = 45;
+  const int n = 101;
+  // The back face (distance 6) has its left edge at NDC x = -1 / (6 tan 22.5), pixel 30,
+  // inside the front face (distance 4), which spans pixels 20 .. 81.
+  const double edge_px = (-1 / (6 * std::tan(radians(22.5))) * 0.5 + 0.5) * n;
+  REQUIRE(std::abs(edge_px - 30.5) < 0.4);
+  RenderOptions opt = options_for(cam, n, n);
+  opt.background = {1, 1, 1, 1};
+  opt.want_id = true;
+  opt.shading = Shading::wireframe;
+  const RenderResult wire = render(scene, opt);
+  opt.shading = Shading::hidden_line;
+  const RenderResult hidden = render(scene, opt);
+  const float line = 0.15f;
+  CHECK(wire.color.at(30, 50, 0) == Approx(line));
+  CHECK(hidden.color.at(30, 50, 0) == Approx(1.0f));
+  for (const RenderResult* r : {&wire, &hidden}) {
+    CHECK(r->color.at(50, 40, 0) == Approx(1.0f));  // inside the front face, off every edge
+    CHECK(r->color.at(50, 50, 0) == Approx(1.0f));  // on the front face's diagonal
+    CHECK(r->color.at(50, 50, 3) == Approx(1.0f));
+  }
+  // The hidden-line surface is still there for the AOVs.
+  CHECK(hidden.id.at(50, 50, 0) == 1.0f);
+}
+
+TEST_CASE("render_into reuses the result's images and leaves nothing of the previous frame",
+          "[render][determinism]") {
+  const Scene a = busy_scene();
+  Scene b;
+  b.add(make_cube(0.5));
+  RenderOptions opt;
+  opt.width = 40;
+  opt.height = 30;
+  opt.threads = 2;
+  opt.want_depth = opt.want_id = true;
+  RenderResult reused;
+  render_into(a, opt, reused);
+  const float* pixels = reused.color.data();
+  render_into(b, opt, reused);
+  CHECK(reused.color.data() == pixels);  // same size: the same memory
+  const RenderResult fresh = render(b, opt);
+  CHECK(same_bytes(reused.color, fresh.color));
+  CHECK(same_bytes(reused.depth, fresh.depth));
+  CHECK(same_bytes(reused.id, fresh.id));
+  // Another size, and AOVs no longer wanted.
+  opt.width = 24;
+  opt.want_depth = opt.want_id = false;
+  render_into(a, opt, reused);
+  CHECK(same_bytes(reused.color, render(a, opt).color));
+  CHECK(reused.depth.empty());
+  CHECK(reused.id.empty());
+}
+
 TEST_CASE("render rejects impossible image sizes", "[render]") {
   Scene scene;
   scene.add(make_cube(1.0));

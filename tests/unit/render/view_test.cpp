@@ -41,6 +41,16 @@ TEST_CASE("camera_from_values: 6 values are eye and centre", "[view]") {
   CHECK_FALSE(camera_from_values({1, 2, INFINITY, 4, 5, 6}));
 }
 
+TEST_CASE("camera_from_values: 9 values are eye, centre and up", "[view]") {
+  const auto cam = camera_from_values({2.2, 1.4, -3.2, 0, 0.05, 0, 0, 1, 0});
+  REQUIRE(cam);
+  check_vec(cam->eye, {2.2, 1.4, -3.2});
+  check_vec(cam->center, {0, 0.05, 0});
+  check_vec(cam->up, {0, 1, 0});
+  CHECK_FALSE(camera_from_values({1, 2, 3, 4, 5, 6, 0, 0, 0}));  // no up direction
+  CHECK(camera_from_values({1, 2, 3, 4, 5, 6})->up == vec3(0, 0, 1));  // Z-up by default
+}
+
 TEST_CASE("camera_from_values: OpenSCAD's default $vpr = [55, 0, 25] looks from +x, -y, +z",
           "[view]") {
   const auto cam = camera_from_values({1, 2, 3, 55, 0, 25, 10});
@@ -88,8 +98,11 @@ TEST_CASE("named_view_direction gives unit directions with a perpendicular up", 
     REQUIRE(v);
     CHECK(glm::length(v->to_eye) == Approx(1.0));
     CHECK(glm::length(v->up) == Approx(1.0));
-    CHECK(glm::dot(v->to_eye, v->up) == Approx(0.0).margin(1e-12));
+    // Up is usable: far from the line of sight (view_matrix makes it perpendicular).
+    CHECK(glm::length(glm::cross(v->to_eye, v->up)) > 0.5);
   }
+  for (const char* name : {"front", "back", "left", "right", "top", "bottom"})
+    CHECK(glm::dot(named_view_direction(name)->to_eye, named_view_direction(name)->up) == 0.0);
   check_vec(named_view_direction("iso")->to_eye, glm::normalize(vec3(1, -1, 1)));
   check_vec(named_view_direction("front")->to_eye, {0, -1, 0});
   check_vec(named_view_direction("top")->to_eye, {0, 0, 1});

@@ -75,7 +75,7 @@ TEST_CASE("shade_point: a light behind the surface adds nothing, not even specul
 TEST_CASE("shade_point: point lights shine from their position, lights add up", "[shading]") {
   Light p;
   p.kind = Light::Kind::point;
-  p.position = {0, 0, 10};
+  p.position = {0, 0, 8};
   // Straight above: N.L = 1. The directional one at 60 degrees adds cos 60.
   const auto ls = shading_lights({p, directional({0, std::sin(radians(60)), std::cos(radians(60))})});
   const glm::vec3 out = shade_point(plain(0, 0.5f, 0, 1, glm::vec3(1)), ls, {0, 0, 0}, {0, 0, 1}, {0, 0, 1});
