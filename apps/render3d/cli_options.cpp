@@ -51,7 +51,7 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, bool image_output) {
   cmd.add_option("--color", a.color, "R,G,B linear 0..1: the object colour");
   cmd.add_option("--light", a.light, "DX,DY,DZ: direction towards a white directional light");
   cmd.add_option("--threads", a.threads, "worker threads (0 = all); the output is the same");
-  cmd.add_flag("--scanline", a.scanline, "bounded-memory band rendering (same pixels)");
+  cmd.add_flag("--scanline", a.scanline, "scan-line mode: rows are written as they are made, so memory stays bounded whatever the image size (same pixels)");
   if (image_output) cmd.add_option("--aov", a.aov_spec, "depth=F.exr,id=F.png,normal=F.exr");
   cmd.add_flag("-q,--quiet", a.quiet, "print no warnings");
 }
@@ -79,7 +79,6 @@ r3d::RenderOptions render_options(const RenderArgs& a) {
   if (a.aa < 1 || a.aa > 16) throw UsageError("--aa: expected 1..16, got " + std::to_string(a.aa));
   o.aa = a.aa;
   o.threads = a.threads;
-  o.scanline = a.scanline;
   if (!a.camera.empty()) {
     o.view.camera = r3d::camera_from_values(numbers(a.camera, "--camera"));
     if (!o.view.camera)

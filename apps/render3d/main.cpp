@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -62,9 +63,30 @@ int run_render(const cli::RenderArgs& args) {
   if (!is_writable_image_path(args.output))
     throw UsageError("cannot write '" + args.output + "': unsupported image format (use .png .jpg .tif .exr)");
   const LoadResult loaded = load(args.scene, args);
-  const RenderResult result = render(loaded.scene, opt);
   const cli::AovPaths aov = cli::parse_aov(args.aov_spec);
   OutputGuard guard;
+  if (args.scanline) {
+    // Scan-line mode: rows go to the files as they are made; no whole image is ever held.
+    std::vector<std::pair<std::unique_ptr<ImageRowWriter>, Image RenderResult::*>> writers;
+    auto open = [&](const std::string& path, int channels, bool data, Image RenderResult::*member) {
+      if (!path.empty())
+        writers.emplace_back(std::make_unique<ImageRowWriter>(path, opt.width, opt.height, channels, data), member);
+    };
+    open(aov.depth, 1, true, &RenderResult::depth);
+    open(aov.id, 1, true, &RenderResult::id);
+    open(aov.normal, 3, true, &RenderResult::normal);
+    open(args.output, 4, false, &RenderResult::color);
+    render_rows(loaded.scene, opt, [&](int, int rows, const RenderResult& block) {
+      for (auto& [writer, member] : writers) writer->write_rows(block.*member, rows);
+    });
+    std::vector<std::string> paths{aov.depth, aov.id, aov.normal, args.output};
+    for (auto& [writer, member] : writers) writer->finish();
+    for (const auto& p : paths)
+      if (!p.empty()) guard.written.push_back(p);
+    guard.committed = true;
+    return 0;
+  }
+  const RenderResult result = render(loaded.scene, opt);
   auto write_aov = [&](const std::string& path, const Image& im, bool data) {
     if (path.empty()) return;
     data ? write_data_image(im, path) : write_image(im, path);

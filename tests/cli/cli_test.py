@@ -91,6 +91,21 @@ class Cli(unittest.TestCase):
             digests.add(hashlib.sha256(open(out, "rb").read()).hexdigest())
         self.assertEqual(len(digests), 1)
 
+    def test_scanline_mode_bounds_memory(self):
+        # Peak memory of a child process, measured in a fresh interpreter so that nothing
+        # else counts towards RUSAGE_CHILDREN.
+        probe = ("import resource, subprocess, sys; subprocess.run(sys.argv[1:], check=True); "
+                 "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
+        peaks = {}
+        for mode in ("whole", "scanline"):
+            out = self.out(mode + ".png")
+            cmd = [sys.executable, "-c", probe, R3D, os.path.join(SCENES, "cube.off"), "-o", out,
+                   "--imgsize", "4000,4000"] + (["--scanline"] if mode == "scanline" else [])
+            peaks[mode] = int(subprocess.run(cmd, capture_output=True, text=True, check=True).stdout)
+        self.assertEqual(open(self.out("whole.png"), "rb").read(), open(self.out("scanline.png"), "rb").read())
+        # The whole frame alone is 4000 x 4000 x 16 bytes = 256 MB; scan-line mode never holds it.
+        self.assertLess(peaks["scanline"], peaks["whole"] - 200_000, peaks)
+
     def test_render_word_may_be_omitted(self):
         a, b = self.out("a.png"), self.out("b.png")
         self.assertEqual(run("render", os.path.join(SCENES, "cube.off"), "-o", a, "--imgsize", "64,48").returncode, 0)

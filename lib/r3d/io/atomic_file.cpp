@@ -11,26 +11,35 @@
 
 namespace r3d {
 
-void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write) {
+std::string temporary_path_for(const std::string& path) {
   namespace fs = std::filesystem;
   static std::atomic<unsigned> counter{0};
   const fs::path target(path);
-  fs::path temp = target.parent_path() /
-                  ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()) + "." +
-                   std::to_string(counter++) + target.extension().string());
-  try {
-    write(temp.string());
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(temp, ec);
-    throw;
-  }
+  return (target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()) +
+                                  "." + std::to_string(counter++) + target.extension().string()))
+      .string();
+}
+
+void commit_temporary(const std::string& temp, const std::string& path) {
   std::error_code ec;
-  fs::rename(temp, target, ec);
+  std::filesystem::rename(temp, path, ec);
   if (ec) {
-    fs::remove(temp, ec);
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
     throw IoError("cannot write '" + path + "': " + ec.message());
   }
+}
+
+void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write) {
+  const std::string temp = temporary_path_for(path);
+  try {
+    write(temp);
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(temp, ec);
+    throw;
+  }
+  commit_temporary(temp, path);
 }
 
 std::string read_text_file(const std::string& path) {

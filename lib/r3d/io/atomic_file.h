@@ -11,6 +11,11 @@ namespace r3d {
 // temporary file is removed and the exception propagates. Throws IoError when the rename fails.
 void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write);
 
+// The temporary name write_atomically uses for path (same folder, same extension).
+std::string temporary_path_for(const std::string& path);
+// Renames temp to path; on failure removes temp and throws IoError.
+void commit_temporary(const std::string& temp, const std::string& path);
+
 // Reads a whole file; IoError when it cannot be read.
 std::string read_text_file(const std::string& path);
 

@@ -4,6 +4,7 @@
 
 #include "r3d/image/image.h"
 
+#include <memory>
 #include <string>
 
 namespace r3d {
@@ -22,6 +23,25 @@ Image read_image(const std::string& path);
 
 // Reads raw values: integer formats give their integer codes (ids), float formats as stored.
 Image read_data_image(const std::string& path);
+
+// Writes an image a block of rows at a time, top to bottom (scan-line rendering: the whole
+// image is never in memory). The file appears only after finish(); destroying the writer
+// before that removes what was written. Throws IoError.
+class ImageRowWriter {
+ public:
+  // data: raw values as write_data_image, else colour as write_image.
+  ImageRowWriter(const std::string& path, int width, int height, int channels, bool data = false);
+  ~ImageRowWriter();
+  ImageRowWriter(const ImageRowWriter&) = delete;
+  ImageRowWriter& operator=(const ImageRowWriter&) = delete;
+  // The first `rows` rows of block (block.width() == width, same channels).
+  void write_rows(const Image& block, int rows);
+  void finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // Whether OpenImageIO can write this file name's format.
 bool is_writable_image_path(const std::string& path);

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <cstdio>
 
 namespace r3d::lang {
 namespace {
@@ -28,6 +29,26 @@ Value radius(ModuleCall& c, const Value& d, const Value& r, const char* dname, c
 
 bool center_arg(const Value& v) { return v.is_bool() && v.as_bool(); }
 
+// Exact text of numbers for mesh-cache keys.
+std::string key_of(std::initializer_list<double> xs) {
+  std::string k;
+  char buf[32];
+  for (double x : xs) {
+    std::snprintf(buf, sizeof buf, "%a,", x);
+    k += buf;
+  }
+  return k;
+}
+
+csg::NodePtr primitive(ModuleCall& c, const char* name, std::shared_ptr<const Mesh> mesh) {
+  auto n = std::make_shared<csg::Node>();
+  n->op = csg::Op::leaf;
+  n->mesh = std::move(mesh);
+  n->loc = c.loc();
+  n->name = name;
+  return n;
+}
+
 csg::NodePtr m_cube(ModuleCall& c) {
   no_children(c);
   auto a = c.bind({"size", "center"});
@@ -38,7 +59,9 @@ csg::NodePtr m_cube(ModuleCall& c) {
     else if (a[0].get_vec3(x, y, z, 0.0)) size = vec3(x, y, z);
     else c.warn("Unable to convert cube(size=" + a[0].to_echo() + ", ...) parameter to a number or a vec3 of numbers");
   }
-  return csg::leaf(make_cube(size, center_arg(a[1])), c.loc(), "cube");
+  const bool center = center_arg(a[1]);
+  return primitive(c, "cube", c.ev.shared_mesh("cube" + key_of({size.x, size.y, size.z, double(center)}),
+                                               [&] { return make_cube(size, center); }));
 }
 
 csg::NodePtr m_sphere(ModuleCall& c) {
@@ -46,7 +69,9 @@ csg::NodePtr m_sphere(ModuleCall& c) {
   auto a = c.bind({"r"}, {"d"});
   Value r = radius(c, a[1], a[0], "d", "r");
   const double rv = r.is_number() ? r.as_number() : 1.0;
-  return csg::leaf(make_sphere(rv, c.resolution()), c.loc(), "sphere");
+  const Resolution res = c.resolution();
+  return primitive(c, "sphere", c.ev.shared_mesh("sphere" + key_of({rv, res.fn, res.fa, res.fs}),
+                                                 [&] { return make_sphere(rv, res); }));
 }
 
 csg::NodePtr m_cylinder(ModuleCall& c) {
@@ -61,7 +86,11 @@ csg::NodePtr m_cylinder(ModuleCall& c) {
   if (r.is_number()) r1 = r2 = r.as_number();
   if (v1.is_number()) r1 = v1.as_number();
   if (v2.is_number()) r2 = v2.as_number();
-  return csg::leaf(make_cylinder(h, r1, r2, center_arg(a[3]), c.resolution()), c.loc(), "cylinder");
+  const bool center = center_arg(a[3]);
+  const Resolution res = c.resolution();
+  return primitive(c, "cylinder",
+                   c.ev.shared_mesh("cylinder" + key_of({h, r1, r2, double(center), res.fn, res.fa, res.fs}),
+                                    [&] { return make_cylinder(h, r1, r2, center, res); }));
 }
 
 csg::NodePtr m_polyhedron(ModuleCall& c) {

@@ -157,9 +157,11 @@ Value Evaluator::eval_index(const Expr& e, const ScopePtr& scope) {
       return {};
     }
     case Value::Type::range: {
+      // OpenSCAD 2021.01: a range's elements are begin, step and end.
       const Range& r = v.as_range();
-      if (d < double(r.count())) return Value::number(r.at(std::uint32_t(d)));
-      return {};
+      const std::size_t k = std::size_t(d);
+      if (k > 2) return {};
+      return Value::number(k == 0 ? r.begin : k == 1 ? r.step : r.end);
     }
     default:
       return {};
@@ -196,11 +198,9 @@ void Evaluator::eval_element(const Expr& e, const ScopePtr& scope, ValueList& ou
         eval_element(body, scope, out);
         return;
       }
+      // each undef adds nothing; each of a number, bool or function adds it.
       Value v = eval(body, scope);
-      if (v.is_vector() || v.is_range() || v.is_string())
-        for_each_item(*this, v, kMaxComprehensionRange, e.loc, [&](Value x) { out.push_back(std::move(x)); });
-      else
-        out.push_back(std::move(v));
+      for_each_item(*this, v, kMaxComprehensionRange, e.loc, [&](Value x) { out.push_back(std::move(x)); });
       return;
     }
     default:

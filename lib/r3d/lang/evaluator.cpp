@@ -49,7 +49,6 @@ Evaluator::Evaluator(const EvalOptions& options, Diagnostics& diagnostics)
   global_->set("$fs", Value::number(2));
   global_->set("$t", Value::number(options.time));
   global_->set("$preview", Value::boolean(options.preview));
-  global_->set("$children", Value::number(0));
   auto vec3v = [](double x, double y, double z) {
     return Value::vector({Value::number(x), Value::number(y), Value::number(z)});
   };
@@ -185,7 +184,14 @@ std::shared_ptr<const Program> Evaluator::load_file(const std::string& path, con
   if (!in) throw IoError("cannot read '" + path + "'", from);
   std::stringstream ss;
   ss << in.rdbuf();
-  auto prog = std::make_shared<const Program>(parse(ss.str(), path));
+  std::shared_ptr<const Program> prog;
+  try {
+    prog = std::make_shared<const Program>(parse(ss.str(), path));
+  } catch (const ParseError& e) {
+    std::vector<std::string> notes = e.notes();
+    notes.push_back("in the file included at " + from.str());
+    throw ParseError(e.message(), e.loc(), std::move(notes));
+  }
   files_.emplace(path, prog);
   return prog;
 }
@@ -255,8 +261,8 @@ Resolution ModuleCall::resolution() const {
     return v.is_number() ? v.as_number() : def;
   };
   r.fn = num("$fn", 0);
-  r.fa = num("$fa", 12);
-  r.fs = num("$fs", 2);
+  r.fa = num("$fa", 0);
+  r.fs = num("$fs", 0);
   constexpr double kMin = 0.01;
   if (r.fs < kMin) {
     warn("$fs too small - clamping to 0.010000");

@@ -128,6 +128,14 @@ class Evaluator {
   void add_light(const Light& l) { result_.lights.push_back(l); }
   const std::vector<std::string>& module_stack() const { return module_names_; }
   Diagnostics& diagnostics() { return diag_; }
+  // Primitives with the same parameters share one mesh (a scene of 1000 equal spheres holds
+  // one sphere mesh); `key` names the primitive and its exact parameters.
+  template <class Make>
+  std::shared_ptr<const Mesh> shared_mesh(const std::string& key, Make&& make) {
+    auto& slot = meshes_[key];
+    if (!slot) slot = std::make_shared<const Mesh>(make());
+    return slot;
+  }
 
  private:
   friend struct ModuleCall;
@@ -210,6 +218,7 @@ class Evaluator {
   csg::NodePtr eval_if(const Stmt& st, const ScopePtr& scope);
   Value call_builtin(const Callee& c, const Expr& e, const ScopePtr& scope);
   std::map<std::string, int> warned_;
+  std::unordered_map<std::string, std::shared_ptr<const Mesh>> meshes_;
 };
 
 // Calls f(value) for each item OpenSCAD's for iterates over: vector elements, range values,

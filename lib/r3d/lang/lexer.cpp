@@ -33,6 +33,8 @@ class Lexer {
 
   LexResult run() {
     LexResult r;
+    // A UTF-8 byte order mark (editors on Windows write one) is not part of the text.
+    if (s_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = line_start_ = 3;
     for (;;) {
       skip_space_and_comments(r.comments);
       Token t;
@@ -217,7 +219,8 @@ class Lexer {
       if (pos_ >= s_.size()) fail("unterminated string", line, column);
       char c = s_[pos_];
       if (c == '"') { ++pos_; break; }
-      if (c == '\n') { out += c; ++pos_; newline(); continue; }
+      // OpenSCAD drops a line break written inside a string (\n writes one).
+      if (c == '\n') { ++pos_; newline(); continue; }
       if (c != '\\') { out += c; ++pos_; continue; }
       char e = at(pos_ + 1);
       switch (e) {

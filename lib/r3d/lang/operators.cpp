@@ -165,27 +165,39 @@ Value divide(const Value& a, const Value& b, std::string& w) {
   return {};
 }
 
-// Returns -1 (a < b), 1 (a > b), 0 (equal) or 2 (not comparable).
+// Returns -1 (a < b), 1 (a > b), 0 (neither) or 2 (not comparable). Vectors compare
+// lexicographically (an element pair of different types makes them not comparable), ranges
+// as (begin, step, end), as OpenSCAD 2021.01 does.
+int compare_numbers(double x, double y) { return x < y ? -1 : (y < x ? 1 : 0); }
+
 int compare(const Value& a, const Value& b) {
-  if (a.is_number() && b.is_number()) {
-    double x = a.as_number(), y = b.as_number();
-    return x < y ? -1 : (x > y ? 1 : (x == y ? 0 : 2));
-  }
-  if (a.is_bool() && b.is_bool()) return int(a.as_bool()) - int(b.as_bool());
-  if (a.is_string() && b.is_string()) {
-    int c = a.as_string().compare(b.as_string());
-    return c < 0 ? -1 : (c > 0 ? 1 : 0);
-  }
-  if (a.is_vector() && b.is_vector()) {
-    const auto& x = a.as_vector();
-    const auto& y = b.as_vector();
-    for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
-      int c = compare(x[i], y[i]);
-      if (c != 0) return c;
+  if (a.type() != b.type()) return 2;
+  switch (a.type()) {
+    case T::number: return compare_numbers(a.as_number(), b.as_number());
+    case T::boolean: return int(a.as_bool()) - int(b.as_bool());
+    case T::string: {
+      int c = a.as_string().compare(b.as_string());
+      return c < 0 ? -1 : (c > 0 ? 1 : 0);
     }
-    return x.size() < y.size() ? -1 : (x.size() > y.size() ? 1 : 0);
+    case T::range: {
+      const Range& x = a.as_range();
+      const Range& y = b.as_range();
+      if (int c = compare_numbers(x.begin, y.begin)) return c;
+      if (int c = compare_numbers(x.step, y.step)) return c;
+      return compare_numbers(x.end, y.end);
+    }
+    case T::vector: {
+      const auto& x = a.as_vector();
+      const auto& y = b.as_vector();
+      for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
+        int c = compare(x[i], y[i]);
+        if (c != 0) return c;
+      }
+      return x.size() < y.size() ? -1 : (x.size() > y.size() ? 1 : 0);
+    }
+    default:
+      return 2;
   }
-  return 2;
 }
 
 }  // namespace
@@ -230,7 +242,7 @@ Value binary_op(Op op, const Value& a, const Value& b, std::string& w) {
         return Value::boolean(r);
       }
       int c = compare(a, b);
-      if (c == 2 || a.type() != b.type()) {
+      if (c == 2) {
         w = undefined_op(op_text(op), a, b);
         return {};
       }

@@ -76,8 +76,15 @@ struct Scope {
       for (std::size_t i = 0; i < vars_.size(); ++i) index_.emplace(vars_[i].first, i);
     }
   }
-  // Drops the variables (breaks closure reference cycles at the end of an evaluation).
-  void clear() { vars_.clear(); index_.clear(); }
+  // Drops everything this scope holds on to. Every reference cycle runs through a scope a
+  // closure captured (closure -> scope -> ... -> variable -> closure), so clearing those at the
+  // end of an evaluation frees them all.
+  void clear() {
+    vars_.clear();
+    index_.clear();
+    lexical.reset();
+    invocation.reset();
+  }
 
   static ScopePtr child_of(const ScopePtr& parent) {
     auto s = std::make_shared<Scope>();

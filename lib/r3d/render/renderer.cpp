@@ -147,17 +147,16 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
   return result;
 }
 
-void render_into(const Scene& scene, const RenderOptions& opt, RenderResult& result) {
+namespace {
+
+// Everything up to the bands: the view, the vertices, triangle set-up and binning.
+void prepare_frame(const Scene& scene, const RenderOptions& opt, unsigned threads, Camera& cam, Frame& f) {
   if (opt.width <= 0 || opt.height <= 0 || opt.aa <= 0)
     throw UsageError("image size and anti-aliasing must be positive");
   if (std::int64_t(opt.width) * opt.aa > (1 << 16) || std::int64_t(opt.height) * opt.aa > (1 << 16))
     throw UsageError("image too large: at most 65536 samples per side");
-  const unsigned threads = resolve_threads(opt.threads);
   const double aspect = double(opt.width) / opt.height;
-  result.camera = resolve_camera(scene, opt.view, aspect);
-  const Camera& cam = result.camera;
-
-  Frame f;
+  cam = resolve_camera(scene, opt.view, aspect);
   f.aa = opt.aa;
   f.width = opt.width * opt.aa;
   f.height = opt.height * opt.aa;
@@ -170,87 +169,140 @@ void render_into(const Scene& scene, const RenderOptions& opt, RenderResult& res
   f.forward = glm::vec3(glm::normalize(cam.center - cam.eye));
   f.perspective = cam.projection == Projection::perspective;
   f.lights = shading_lights(resolve_lights(scene, cam));
+  f.background = opt.transparent ? glm::vec4(0)
+                                 : glm::vec4(glm::vec3(opt.background) * opt.background.a, opt.background.a);
   prepare_objects(scene, opt, f);
   vertex_stage(f, threads);
   f.chunks.resize((f.prim_count + kChunkTriangles - 1) / kChunkTriangles);
   parallel_for(f.chunks.size(), threads, [&](std::size_t c) { setup_chunk(f, c); });
   line_stage(f);
+}
 
-  f.background = opt.transparent ? glm::vec4(0)
-                                  : glm::vec4(glm::vec3(opt.background) * opt.background.a, opt.background.a);
-  auto fit = [&](Image& im, bool wanted, int channels) {
-    if (!wanted) im = Image();
-    else if (im.width() != opt.width || im.height() != opt.height || im.channels() != channels)
-      im = Image::uninitialized(opt.width, opt.height, channels);
-  };
-  fit(result.color, true, 4);
-  fit(result.depth, opt.want_depth, 1);
-  fit(result.id, opt.want_id, 1);
-  fit(result.normal, opt.want_normal, 3);
+// Makes im a width x rows image of `channels`, or empty when not wanted, reusing its memory.
+void fit_image(Image& im, bool wanted, int width, int rows, int channels) {
+  if (!wanted) im = Image();
+  else if (im.width() != width || im.height() != rows || im.channels() != channels)
+    im = Image::uninitialized(width, rows, channels);
+}
 
+// Band b: scanline Z-buffer, shading, resolve. Pixel row py goes to row py - first_row of
+// out's images.
+void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, RenderResult& out, int first_row) {
   const int aa = opt.aa, centre = aa / 2;  // AOVs come from the sample nearest the pixel centre
   const float inv_samples = 1.0f / float(aa * aa);
-  parallel_for(std::size_t(f.bands), threads, [&](std::size_t b) {
-    const int y0 = int(b) * f.band_rows, y1 = std::min(f.height, y0 + f.band_rows);
-    // A band's visibility buffer is small enough to stay in cache while it is drawn and shaded.
-    thread_local std::vector<VisKey> keys;
-    keys.assign(std::size_t(y1 - y0) * f.width, kEmptyKey);
-    const VisBand band{keys.data(), f.width, y0, y1};
-    for (const Chunk& chunk : f.chunks)
-      for (std::uint32_t i = chunk.band_start[b]; i < chunk.band_start[b + 1]; ++i)
-        rasterize(chunk.tris[chunk.order[i]], band);
-    thread_local std::vector<std::uint16_t> lines;
-    if (!f.segments.empty()) {
-      lines.assign(std::size_t(y1 - y0) * f.width, 0);
-      for (const auto& seg : f.segments) rasterize_segment(seg, 0.5f * aa, lines.data(), f.width, y0, y1);
+  const int y0 = int(b) * f.band_rows, y1 = std::min(f.height, y0 + f.band_rows);
+  // A band's visibility buffer is small enough to stay in cache while it is drawn and shaded.
+  thread_local std::vector<VisKey> keys;
+  keys.assign(std::size_t(y1 - y0) * f.width, kEmptyKey);
+  const VisBand band{keys.data(), f.width, y0, y1};
+  for (const Chunk& chunk : f.chunks)
+    for (std::uint32_t i = chunk.band_start[b]; i < chunk.band_start[b + 1]; ++i)
+      rasterize(chunk.tris[chunk.order[i]], band);
+  thread_local std::vector<std::uint16_t> lines;
+  if (!f.segments.empty()) {
+    lines.assign(std::size_t(y1 - y0) * f.width, 0);
+    for (const auto& seg : f.segments) rasterize_segment(seg, 0.5f * aa, lines.data(), f.width, y0, y1);
+  }
+  thread_local std::vector<float> samples;  // aa rows of sample colours (aa > 1)
+  thread_local std::vector<float> depth, id;
+  thread_local std::vector<glm::vec3> normal;
+  if (aa > 1) samples.resize(std::size_t(aa) * f.width * 4);
+  depth.resize(f.width);
+  id.resize(f.width);
+  normal.resize(f.width);
+  for (int py = y0 / aa; py < y1 / aa; ++py) {
+    const int oy = py - first_row;
+    float* rgba_out = out.color.pixel(0, oy);
+    for (int sy = 0; sy < aa; ++sy) {
+      const int row = py * aa + sy;
+      const bool aov_row = sy == centre;
+      const RowAovs aovs{aov_row && opt.want_depth ? depth.data() : nullptr,
+                         aov_row && opt.want_id ? id.data() : nullptr,
+                         aov_row && opt.want_normal ? normal.data() : nullptr};
+      // Without supersampling the samples are the pixels: shade straight into the image.
+      float* row_rgba = aa == 1 ? rgba_out : samples.data() + std::size_t(sy) * f.width * 4;
+      shade_row(f, keys.data() + std::size_t(row - y0) * f.width, row, row_rgba, aovs);
+      if (!f.segments.empty()) {
+        const std::uint16_t* mask = lines.data() + std::size_t(row - y0) * f.width;
+        for (int col = 0; col < f.width; ++col)
+          if (mask[col]) {
+            const glm::vec4& c = f.line_colors[mask[col] - 1];
+            for (int k = 0; k < 4; ++k) row_rgba[4 * col + k] = c[k];
+          }
+      }
     }
-    thread_local std::vector<float> samples;  // aa rows of sample colours (aa > 1)
-    thread_local std::vector<float> depth, id;
-    thread_local std::vector<glm::vec3> normal;
-    if (aa > 1) samples.resize(std::size_t(aa) * f.width * 4);
-    depth.resize(f.width);
-    id.resize(f.width);
-    normal.resize(f.width);
-    for (int py = y0 / aa; py < y1 / aa; ++py) {
-      float* out = result.color.pixel(0, py);
-      for (int sy = 0; sy < aa; ++sy) {
-        const int row = py * aa + sy;
-        const bool aov_row = sy == centre;
-        const RowAovs aovs{aov_row && opt.want_depth ? depth.data() : nullptr,
-                           aov_row && opt.want_id ? id.data() : nullptr,
-                           aov_row && opt.want_normal ? normal.data() : nullptr};
-        // Without supersampling the samples are the pixels: shade straight into the image.
-        float* row_rgba = aa == 1 ? out : samples.data() + std::size_t(sy) * f.width * 4;
-        shade_row(f, keys.data() + std::size_t(row - y0) * f.width, row, row_rgba, aovs);
-        if (!f.segments.empty()) {
-          const std::uint16_t* mask = lines.data() + std::size_t(row - y0) * f.width;
-          for (int col = 0; col < f.width; ++col)
-            if (mask[col]) {
-              const glm::vec4& c = f.line_colors[mask[col] - 1];
-              for (int k = 0; k < 4; ++k) row_rgba[4 * col + k] = c[k];
-            }
-        }
-      }
-      if (aa > 1) {
-        for (int px = 0; px < opt.width; ++px) {
-          float sum[4] = {0, 0, 0, 0};
-          for (int sy = 0; sy < aa; ++sy)
-            for (int sx = 0; sx < aa; ++sx) {
-              const float* s = samples.data() + (std::size_t(sy) * f.width + px * aa + sx) * 4;
-              for (int k = 0; k < 4; ++k) sum[k] += s[k];
-            }
-          for (int k = 0; k < 4; ++k) out[4 * px + k] = sum[k] * inv_samples;
-        }
-      }
+    if (aa > 1) {
       for (int px = 0; px < opt.width; ++px) {
-        const int c = px * aa + centre;
-        if (opt.want_depth) result.depth.at(px, py, 0) = depth[c];
-        if (opt.want_id) result.id.at(px, py, 0) = id[c];
-        if (opt.want_normal)
-          for (int k = 0; k < 3; ++k) result.normal.at(px, py, k) = normal[c][k];
+        float sum[4] = {0, 0, 0, 0};
+        for (int sy = 0; sy < aa; ++sy)
+          for (int sx = 0; sx < aa; ++sx) {
+            const float* s = samples.data() + (std::size_t(sy) * f.width + px * aa + sx) * 4;
+            for (int k = 0; k < 4; ++k) sum[k] += s[k];
+          }
+        for (int k = 0; k < 4; ++k) rgba_out[4 * px + k] = sum[k] * inv_samples;
       }
     }
-  });
+    for (int px = 0; px < opt.width; ++px) {
+      const int c = px * aa + centre;
+      if (opt.want_depth) out.depth.at(px, oy, 0) = depth[c];
+      if (opt.want_id) out.id.at(px, oy, 0) = id[c];
+      if (opt.want_normal)
+        for (int k = 0; k < 3; ++k) out.normal.at(px, oy, k) = normal[c][k];
+    }
+  }
+}
+
+}  // namespace
+
+void render_into(const Scene& scene, const RenderOptions& opt, RenderResult& result) {
+  if (opt.scanline) {
+    fit_image(result.color, true, opt.width, opt.height, 4);
+    fit_image(result.depth, opt.want_depth, opt.width, opt.height, 1);
+    fit_image(result.id, opt.want_id, opt.width, opt.height, 1);
+    fit_image(result.normal, opt.want_normal, opt.width, opt.height, 3);
+    render_rows(scene, opt, [&](int first_row, int rows, const RenderResult& block) {
+      result.camera = block.camera;
+      auto copy = [&](Image& dst, const Image& src) {
+        if (dst.empty()) return;
+        const std::size_t row_floats = std::size_t(dst.width()) * dst.channels();
+        std::copy_n(src.data(), row_floats * rows, dst.data() + row_floats * first_row);
+      };
+      copy(result.color, block.color);
+      copy(result.depth, block.depth);
+      copy(result.id, block.id);
+      copy(result.normal, block.normal);
+    });
+    return;
+  }
+  const unsigned threads = resolve_threads(opt.threads);
+  Frame f;
+  prepare_frame(scene, opt, threads, result.camera, f);
+  fit_image(result.color, true, opt.width, opt.height, 4);
+  fit_image(result.depth, opt.want_depth, opt.width, opt.height, 1);
+  fit_image(result.id, opt.want_id, opt.width, opt.height, 1);
+  fit_image(result.normal, opt.want_normal, opt.width, opt.height, 3);
+  parallel_for(std::size_t(f.bands), threads, [&](std::size_t b) { render_band(f, opt, b, result, 0); });
+}
+
+void render_rows(const Scene& scene, const RenderOptions& opt, const RowSink& sink) {
+  const unsigned threads = resolve_threads(opt.threads);
+  Frame f;
+  RenderResult block;
+  prepare_frame(scene, opt, threads, block.camera, f);
+  // A window of two bands per thread at a time, emitted top to bottom.
+  const int window = int(2 * threads);
+  const int band_pixels = kBandPixelRows;
+  fit_image(block.color, true, opt.width, window * band_pixels, 4);
+  fit_image(block.depth, opt.want_depth, opt.width, window * band_pixels, 1);
+  fit_image(block.id, opt.want_id, opt.width, window * band_pixels, 1);
+  fit_image(block.normal, opt.want_normal, opt.width, window * band_pixels, 3);
+  for (int first = 0; first < f.bands; first += window) {
+    const int last = std::min(f.bands, first + window);
+    const int first_row = first * band_pixels;
+    parallel_for(std::size_t(last - first), threads,
+                 [&](std::size_t i) { render_band(f, opt, first + i, block, first_row); });
+    sink(first_row, std::min(opt.height, last * band_pixels) - first_row, block);
+  }
 }
 
 }  // namespace r3d

@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -17,7 +18,9 @@ struct RenderOptions {
   int width = 800, height = 600;  // output pixels
   int aa = 1;                     // aa x aa samples per pixel, box filtered
   unsigned threads = 0;           // 0 = all hardware threads; never changes the result
-  bool scanline = false;          // hold the visibility buffer one band at a time
+  // render() goes through render_rows (scan-line mode) and assembles the blocks: the same
+  // pixels, a check that the two modes agree. Streaming callers use render_rows directly.
+  bool scanline = false;
   std::optional<Shading> shading; // overrides every material's shading
   glm::vec4 background{1.0f, 1.0f, 0.7913f, 1.0f};  // linear RGBA; OpenSCAD's #ffffe5
   bool transparent = false;       // background alpha 0 (colour ignored)
@@ -41,6 +44,13 @@ RenderResult render(const Scene& scene, const RenderOptions& options);
 // The same, reusing result's images when they have the right size (animation, benchmarks:
 // no new memory per frame, like a GPU renderer's framebuffer).
 void render_into(const Scene& scene, const RenderOptions& options, RenderResult& result);
+
+// Scan-line mode: the same pixels, delivered top to bottom in blocks of rows so that no
+// whole-frame buffer is ever held (memory bounded by a few bands per thread, whatever the
+// image size). sink(first_row, rows, block) gets rows [first_row, first_row + rows) as the
+// first `rows` rows of block's images; block is reused for the next call.
+using RowSink = std::function<void(int first_row, int rows, const RenderResult& block)>;
+void render_rows(const Scene& scene, const RenderOptions& options, const RowSink& sink);
 
 // The triangles and normals an object is drawn with for a shading: its own mesh, or with
 // OpenMesh vertex normals (split at 30-degree creases) when smooth shading needs them and the
