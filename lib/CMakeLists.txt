@@ -19,7 +19,8 @@ target_include_directories(render3d PUBLIC
 target_compile_features(render3d PUBLIC cxx_std_20)
 # Same floating point on every build: no fused multiply-add contraction.
 # -Wno-restrict: GCC 12 false positives on std::string concatenation at -O3.
-target_compile_options(render3d PRIVATE -Wall -Wextra -Wno-restrict -ffp-contract=off)
+# -fno-math-errno lets sqrt vectorize (results are unchanged: errno is never read).
+target_compile_options(render3d PRIVATE -Wall -Wextra -Wno-restrict -ffp-contract=off -fno-math-errno)
 # Modules with many files list their own sources (and private dependencies).
 foreach(module modeling csg lang)
   include(${CMAKE_CURRENT_SOURCE_DIR}/r3d/${module}/sources.cmake OPTIONAL)

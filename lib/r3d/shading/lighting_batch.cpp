@@ -74,7 +74,8 @@ R3D_CLONES void directional(std::size_t n, const float* __restrict nx, const flo
     const float hx = lx + vx[i], hy = ly + vy[i], hz = lz + vz[i];
     const float inv = 1.0f / std::sqrt(hx * hx + hy * hy + hz * hz);
     const float ndoth = (nx[i] * hx + ny[i] * hy + nz[i] * hz) * inv;
-    spec_base[i] = (ndotl > 0.0f && ndoth > 0.0f) ? ndoth : 0.0f;
+    // `&` rather than `&&`: no branch, so the loop vectorizes.
+    spec_base[i] = ((ndotl > 0.0f) & (ndoth > 0.0f)) ? ndoth : 0.0f;
   }
 }
 

@@ -1,0 +1,3 @@
+size = 21;
+label = "from constants.scad";
+echo("included files run");

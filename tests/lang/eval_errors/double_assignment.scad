@@ -1,0 +1,3 @@
+size = 10;
+cube(size);
+size = 20;

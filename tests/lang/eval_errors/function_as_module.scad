@@ -1,0 +1,2 @@
+function wheel(r) = r * 2;
+wheel(3);

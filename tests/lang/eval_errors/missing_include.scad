@@ -1,0 +1,1 @@
+include <not_there.scad>

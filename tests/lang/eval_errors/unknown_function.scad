@@ -1,0 +1,2 @@
+r = radius_of(10);
+sphere(r);

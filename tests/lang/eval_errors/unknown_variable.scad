@@ -1,0 +1,2 @@
+module post(h) cylinder(h = height, r = 1);
+post(5);

@@ -1,0 +1,3 @@
+use <../echo/lib/shapes.scad>
+box_info();
+echo(unit);

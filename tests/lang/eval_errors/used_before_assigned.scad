@@ -1,0 +1,2 @@
+total = base + 1;
+base = 4;

@@ -1,0 +1,2 @@
+module ok() cube(1);
+module broken() { sphere(1) }

@@ -1,0 +1,2 @@
+include <broken_lib.inc>
+cube(1);

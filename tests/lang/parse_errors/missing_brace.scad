@@ -1,0 +1,2 @@
+module box() {
+  cube(1);

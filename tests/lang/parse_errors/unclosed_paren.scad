@@ -1,0 +1,1 @@
+translate([1, 2, 3] cube(1);

@@ -1,0 +1,4 @@
+module box() {
+  cube(1);
+}
+}

@@ -1,0 +1,2 @@
+echo("hello);
+cube(1);
