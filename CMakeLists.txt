@@ -14,6 +14,7 @@ option(R3D_BUILD_TESTS "Build the tests" ${R3D_TOP_LEVEL})
 option(R3D_BUILD_APPS "Build the render3d command-line tool" ON)
 option(R3D_BUILD_BENCHMARKS "Build the benchmarks in reference/perf" ${R3D_TOP_LEVEL})
 option(R3D_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(R3D_BUILD_PYTHON "Build the Python module (pip install ./bindings/python sets it)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -22,7 +23,11 @@ if(CCACHE_PROGRAM)
 endif()
 
 if(R3D_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -fno-sanitize-address-use-after-scope: an exception thrown from deep recursion on the
+  # language's big evaluation stack (lang/interpreter.cpp) makes ASan skip unpoisoning that
+  # stack ("ignoring __asan_handle_no_return"), which then reports false use-after-scope.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      -fno-sanitize-address-use-after-scope)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -33,6 +38,9 @@ find_package(fmt CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(lib)
+if(R3D_BUILD_PYTHON)
+  add_subdirectory(bindings/python)
+endif()
 if(R3D_BUILD_APPS)
   find_package(CLI11 CONFIG REQUIRED)
   add_subdirectory(apps/render3d)

@@ -7,7 +7,7 @@ set(R3D_SOURCES
   r3d/raster/clip.cpp r3d/raster/rasterizer.cpp r3d/raster/lines.cpp
   r3d/shading/lighting.cpp r3d/shading/lighting_batch.cpp
   r3d/render/view.cpp r3d/render/renderer.cpp r3d/render/shade_pass.cpp
-  r3d/io/atomic_file.cpp r3d/io/image_io.cpp r3d/io/mesh_io.cpp r3d/io/scene_io.cpp
+  r3d/io/atomic_file.cpp r3d/io/image_io.cpp r3d/io/mesh_io.cpp
   r3d/export/pov_writer.cpp
   r3d/load/scene_file.cpp
 )

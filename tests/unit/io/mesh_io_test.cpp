@@ -2,7 +2,7 @@
 #include "r3d/io/mesh_io.h"
 
 #include "r3d/core/error.h"
-#include "r3d/io/scene_io.h"
+#include "r3d/load/scene_file.h"
 #include "test_meshes.h"
 #include "test_util.h"
 
@@ -112,10 +112,12 @@ TEST_CASE("read_mesh reports faces it had to drop", "[io][mesh]") {
   const Mesh m = read_mesh(dir.file("fin.off"), &info);
   CHECK(m.triangle_count() == 3);
   CHECK(info.dropped_faces == 1);
-  const LoadResult lr = load_scene_file(dir.file("fin.off"));
+  Diagnostics diagnostics;
+  const LoadResult lr = load_scene_file(dir.file("fin.off"), {}, diagnostics);
   REQUIRE(lr.scene.objects.size() == 1);
   CHECK(lr.scene.objects[0].name == "fin");
-  CHECK(lr.warnings.size() == 1);
+  REQUIRE(diagnostics.count() == 1);
+  CHECK(diagnostics.all()[0].message.find("dropped") != std::string::npos);
 }
 
 TEST_CASE("write_mesh failures leave nothing behind", "[io][mesh]") {
@@ -128,10 +130,12 @@ TEST_CASE("write_mesh failures leave nothing behind", "[io][mesh]") {
 }
 
 TEST_CASE("load_scene_file makes a one-object scene of a mesh file", "[io][mesh]") {
-  const LoadResult lr = load_scene_file(data_path("meshes/stanford-bunny/bunny_libigl_3485v.off"));
+  Diagnostics diagnostics;
+  const LoadResult lr = load_scene_file(data_path("meshes/stanford-bunny/bunny_libigl_3485v.off"), {}, diagnostics);
   REQUIRE(lr.scene.objects.size() == 1);
   CHECK(lr.scene.objects[0].mesh->triangle_count() == 6966);
   CHECK(lr.scene.objects[0].loc.file.find("bunny_libigl_3485v.off") != std::string::npos);
-  CHECK(lr.warnings.empty());
-  CHECK_THROWS_AS(load_scene_file("/nonexistent/scene.scad"), IoError);
+  CHECK(diagnostics.count() == 0);
+  CHECK_THROWS_AS(load_scene_file("/nonexistent/scene.scad", {}, diagnostics), IoError);
+  CHECK_THROWS_AS(load_scene_file("/nonexistent/model.stl", {}, diagnostics), IoError);
 }
