@@ -57,6 +57,7 @@ endif()
 if(R3D_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  include(bindings/python/tests.cmake)
   # Every gallery example renders (into the build folder, so the check leaves docs/ alone).
   add_test(NAME gallery COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/docs/gallery.py
     --render3d $<TARGET_FILE:render3d_cli> --out ${PROJECT_BINARY_DIR}/gallery --markdown "")

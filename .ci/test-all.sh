@@ -1,10 +1,17 @@
 #!/usr/bin/env bash
-# Builds render3d and runs every test: the Release build (unit, CLI, install, live POV-Ray
-# references), then the unit and CLI tests again under AddressSanitizer + UBSan.
+# Builds render3d and runs every test: the Python module (pytest), the Release build (unit,
+# CLI, install, gallery, live POV-Ray and OpenSCAD references), then the unit and CLI tests
+# again under AddressSanitizer + UBSan.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=$(nproc)
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+
+# The Python module, built by pip through the same CMake project (bindings/python), into a
+# venv that the `python` ctest entry uses; it must exist before build/ is configured.
+python3 -m venv .venv
+.venv/bin/pip install -q scikit-build-core pybind11 numpy pytest
+CMAKE_BUILD_PARALLEL_LEVEL="$JOBS" .venv/bin/pip install -q ./bindings/python
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$JOBS"

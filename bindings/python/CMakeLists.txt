@@ -1,0 +1,30 @@
+# The Python module render3d (SPEC §4): pybind11 over the render3d library, built as part of
+# the one CMake project. `pip install ./bindings/python` (scikit-build-core) configures the
+# repository root with -DR3D_BUILD_PYTHON=ON; see pyproject.toml.
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG REQUIRED)
+
+pybind11_add_module(_render3d MODULE
+  src/module.cpp
+  src/py_errors.cpp
+  src/py_image.cpp
+  src/py_compare.cpp
+  src/py_mesh.cpp
+  src/py_scene.cpp
+  src/py_solid.cpp
+  src/py_render.cpp
+)
+target_compile_definitions(_render3d PRIVATE R3D_VERSION="${PROJECT_VERSION}")
+# -Wno-stringop-overflow: GCC 12 false positives on std::string concatenation under LTO.
+target_compile_options(_render3d PRIVATE -Wall -Wextra -Wno-stringop-overflow -ffp-contract=off)
+target_link_options(_render3d PRIVATE -Wno-stringop-overflow)
+target_link_libraries(_render3d PRIVATE render3d::render3d)
+
+# Into the wheel's render3d/ package, next to the pure-Python files (pyproject.toml's
+# wheel.packages). Only this component is installed, not the C++ library and headers.
+if(DEFINED SKBUILD_PROJECT_NAME)
+  set(R3D_PYTHON_INSTALL_DIR ${SKBUILD_PROJECT_NAME})
+else()
+  set(R3D_PYTHON_INSTALL_DIR render3d)
+endif()
+install(TARGETS _render3d LIBRARY DESTINATION ${R3D_PYTHON_INSTALL_DIR} COMPONENT python)

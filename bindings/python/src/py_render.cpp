@@ -1,0 +1,210 @@
+// render3d.render and render3d.render_file: r3d::render with RenderOptions from keywords.
+#include "common.h"
+
+#include "r3d/image/image.h"
+#include "r3d/render/renderer.h"
+#include "r3d/render/view.h"
+
+#include <cmath>
+#include <memory>
+#include <optional>
+
+namespace r3d::py_bind {
+namespace {
+
+// The keyword arguments render() and render_file() share, checked as the CLI checks them.
+struct Request {
+  RenderOptions options;
+  std::optional<bool> shadows;
+  std::vector<std::string> aovs;  // wanted AOV names
+  bool aov_single = false;        // aov="depth": return the array alone
+};
+
+int to_int(py::handle v, const char* what, int lo, int hi) {
+  long long i;
+  try {
+    if (py::isinstance<py::bool_>(v)) throw py::cast_error();
+    i = py::cast<long long>(py::module_::import("operator").attr("index")(v));
+  } catch (const std::exception&) {
+    throw UsageError(std::string(what) + ": expected an integer, got " + std::string(py::repr(v)));
+  }
+  if (i < lo || i > hi)
+    throw UsageError(std::string(what) + ": expected " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " +
+                     std::to_string(i));
+  return int(i);
+}
+
+Request make_request(py::handle imgsize, py::handle camera, py::handle shading, py::handle aa, py::handle background,
+                     py::handle threads, py::handle aov, py::handle view, bool viewall, bool autocenter,
+                     py::handle projection, py::handle fov, bool scanline, py::handle shadows) {
+  Request r;
+  RenderOptions& o = r.options;
+  if (py::isinstance<py::str>(imgsize) || !py::hasattr(imgsize, "__len__") || py::len(imgsize) != 2)
+    throw UsageError("imgsize: expected (width, height) in pixels, got " + std::string(py::repr(imgsize)));
+  o.width = to_int(imgsize[py::int_(0)], "imgsize width", 1, 65536);
+  o.height = to_int(imgsize[py::int_(1)], "imgsize height", 1, 65536);
+  o.aa = to_int(aa, "aa", 1, 16);
+  o.threads = unsigned(to_int(threads, "threads", 0, 1 << 16));
+  o.scanline = scanline;
+  if (!camera.is_none()) {
+    if (py::isinstance<Camera>(camera)) {
+      o.view.camera = py::cast<Camera>(camera);
+    } else {
+      std::vector<double> values;
+      if (!py::isinstance<py::str>(camera) && py::hasattr(camera, "__len__"))
+        for (py::handle v : camera) values.push_back(to_finite(v, "camera"));
+      o.view.camera = camera_from_values(values);
+      if (!o.view.camera)
+        throw UsageError("camera: expected a Camera or ex,ey,ez,cx,cy,cz[,ux,uy,uz] or tx,ty,tz,rx,ry,rz,dist, got " +
+                         std::string(py::repr(camera)));
+    }
+  }
+  if (!view.is_none()) {
+    const std::string name = py::cast<std::string>(view);
+    if (!named_view_direction(name))
+      throw UsageError("view: unknown view '" + name + "' (iso front back left right top bottom)");
+    o.view.named_view = name;
+  }
+  o.view.viewall = viewall;
+  o.view.autocenter = autocenter;
+  if (!projection.is_none()) {
+    const std::string p = py::cast<std::string>(projection);
+    if (p == "perspective" || p == "p") o.view.projection = Projection::perspective;
+    else if (p == "parallel" || p == "o" || p == "ortho") o.view.projection = Projection::parallel;
+    else throw UsageError("projection: expected 'perspective' or 'parallel', got '" + p + "'");
+  }
+  if (!fov.is_none()) {
+    const double f = to_finite(fov, "fov");
+    if (!(f > 0 && f < 180)) throw UsageError("fov: expected degrees in (0, 180)");
+    o.view.fov = f;
+  }
+  if (!shading.is_none()) o.shading = to_shading(py::cast<std::string>(shading));
+  if (!background.is_none()) {
+    if (py::isinstance<py::str>(background) && py::cast<std::string>(background) == "transparent") o.transparent = true;
+    else o.background = to_color(background, "background");
+  }
+  if (!shadows.is_none()) r.shadows = py::cast<bool>(shadows);
+  if (!aov.is_none()) {
+    if (py::isinstance<py::str>(aov)) {
+      r.aovs.push_back(py::cast<std::string>(aov));
+      r.aov_single = true;
+    } else {
+      for (py::handle a : aov) r.aovs.push_back(py::cast<std::string>(a));
+    }
+    for (const auto& a : r.aovs) {
+      if (a == "depth") o.want_depth = true;
+      else if (a == "id") o.want_id = true;
+      else if (a == "normal") o.want_normal = true;
+      else throw UsageError("aov: expected 'depth', 'id' or 'normal', got '" + a + "'");
+    }
+  }
+  return r;
+}
+
+// A zero-copy numpy array over an AOV image: (H, W) for 1 channel, (H, W, C) otherwise.
+py::array aov_array(Image&& image) {
+  auto* owned = new Image(std::move(image));
+  py::capsule owner(owned, [](void* p) { delete static_cast<Image*>(p); });
+  const py::ssize_t h = owned->height(), w = owned->width(), nc = owned->channels(), f = sizeof(float);
+  if (nc == 1) return py::array_t<float>({h, w}, {w * f, f}, owned->data(), owner);
+  return py::array_t<float>({h, w, nc}, {w * nc * f, nc * f, f}, owned->data(), owner);
+}
+
+// Runs the render without the GIL on `scene` (the caller's copy, so no other Python thread
+// can change it meanwhile).
+py::object run(Scene scene, const Request& r, const std::string& path = {}) {
+  RenderResult result = without_gil(path, [&] {
+    if (r.shadows) {
+      // The lights the render would use (the default light when the scene has none), with
+      // their shadows switched as asked.
+      const Camera cam = resolve_camera(scene, r.options.view, double(r.options.width) / r.options.height);
+      scene.lights = resolve_lights(scene, cam);
+      for (auto& l : scene.lights) l.shadows = *r.shadows;
+    }
+    return render(scene, r.options);
+  });
+  py::object color = py::cast(std::make_shared<Image>(std::move(result.color)));
+  if (r.aovs.empty()) return color;
+  py::dict out;
+  out["color"] = color;
+  if (r.options.want_depth) out["depth"] = aov_array(std::move(result.depth));
+  if (r.options.want_id) out["id"] = aov_array(std::move(result.id));
+  if (r.options.want_normal) out["normal"] = aov_array(std::move(result.normal));
+  if (r.aov_single) return out[py::str(r.aovs.front())];
+  return out;
+}
+
+constexpr const char* kOptionsDoc = R"doc(
+imgsize: (width, height) in pixels (default 800 x 600).
+camera: a Camera, or the CLI's --camera values: 6 (eye, center), 9 (eye, center, up) or
+  OpenSCAD's 7 (tx, ty, tz, rx, ry, rz, dist; degrees). None: the scene's camera, else
+  OpenSCAD's default view fitted to the scene.
+shading: None (each material's) or 'flat' | 'gouraud' | 'phong' | 'wireframe' | 'hidden-line'.
+aa: N for N x N supersampling (1..16).
+background: None (OpenSCAD's #ffffe5), 'transparent', (r, g, b[, a]) linear 0..1 or a colour string.
+threads: worker threads, 0 = all; the pixels never depend on it.
+aov: None -> Image; 'depth' -> (H, W) float32 distance along the view direction, world units,
+  +inf on the background; 'id' -> (H, W) float32 object index + 1 (0 = background);
+  'normal' -> (H, W, 3) float32 world-space unit normals (0 on the background); a list of
+  names -> dict with 'color' (the Image) and each array.
+view: 'iso' | 'front' | 'back' | 'left' | 'right' | 'top' | 'bottom'; viewall: fit the distance
+  to the scene; autocenter: look at the centre of the scene; projection: 'perspective' |
+  'parallel'; fov: vertical degrees.
+scanline: bounded-memory band rendering (same pixels).
+shadows: None (as the lights say) or True/False for every light, the default light included.
+The colour Image is (H, W, 4) float32 linear RGBA, alpha premultiplied. The GIL is released
+while loading and rendering.)doc";
+
+}  // namespace
+
+py::bytes scene_png(const Scene& scene) {
+  RenderOptions o;
+  o.width = 480;
+  o.height = 360;
+  const RenderResult r = without_gil([&] { return render(scene, o); });
+  return png_bytes(r.color);
+}
+
+void declare_render(py::module_& m) {
+  const auto n = py::none();
+  // pybind11 keeps the pointer: the texts live as long as the module.
+  static const std::string render_doc = std::string("Renders a Scene (r3d::render).\n") + kOptionsDoc;
+  static const std::string render_file_doc =
+      std::string("Loads a scene or mesh file (load_scene: defines, library_paths, t, echo) and renders it,\n"
+                  "as `render3d FILE -o OUT` does.\n") + kOptionsDoc;
+  m.def("render",
+        [](const Scene& scene, py::handle imgsize, py::handle camera, py::handle shading, py::handle aa,
+           py::handle background, py::handle threads, py::handle aov, py::handle view, bool viewall, bool autocenter,
+           py::handle projection, py::handle fov, bool scanline, py::handle shadows) {
+          const Request r = make_request(imgsize, camera, shading, aa, background, threads, aov, view, viewall,
+                                         autocenter, projection, fov, scanline, shadows);
+          return run(scene, r);
+        },
+        py::arg("scene"), py::arg("imgsize") = py::make_tuple(800, 600), py::arg("camera") = n,
+        py::arg("shading") = n, py::arg("aa") = 1, py::arg("background") = n, py::arg("threads") = 0,
+        py::arg("aov") = n, py::kw_only(), py::arg("view") = n, py::arg("viewall") = false,
+        py::arg("autocenter") = false, py::arg("projection") = n, py::arg("fov") = n, py::arg("scanline") = false,
+        py::arg("shadows") = n,
+        render_doc.c_str());
+
+  m.def("render_file",
+        [](py::handle path, py::handle imgsize, py::handle camera, py::handle shading, py::handle aa,
+           py::handle background, py::handle threads, py::handle aov, py::handle view, bool viewall, bool autocenter,
+           py::handle projection, py::handle fov, bool scanline, py::handle shadows, py::handle defines,
+           py::handle library_paths, double t, py::handle echo) {
+          const std::string p = to_path(path);
+          const Request r = make_request(imgsize, camera, shading, aa, background, threads, aov, view, viewall,
+                                         autocenter, projection, fov, scanline, shadows);
+          Scene scene = load_scene_checked(p, load_options(defines, library_paths, t), echo);
+          return run(std::move(scene), r, p);
+        },
+        py::arg("path"), py::arg("imgsize") = py::make_tuple(800, 600), py::arg("camera") = n,
+        py::arg("shading") = n, py::arg("aa") = 1, py::arg("background") = n, py::arg("threads") = 0,
+        py::arg("aov") = n, py::kw_only(), py::arg("view") = n, py::arg("viewall") = false,
+        py::arg("autocenter") = false, py::arg("projection") = n, py::arg("fov") = n, py::arg("scanline") = false,
+        py::arg("shadows") = n, py::arg("defines") = n, py::arg("library_paths") = n, py::arg("t") = 0.0,
+        py::arg("echo") = n,
+        render_file_doc.c_str());
+}
+
+}  // namespace r3d::py_bind

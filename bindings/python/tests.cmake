@@ -1,0 +1,24 @@
+# The Python tests (tests/python, pytest) as one CTest entry, `ctest -L python`.
+# Included from the top-level CMakeLists.txt inside if(R3D_BUILD_TESTS), after
+# add_subdirectory(tests):
+#     include(bindings/python/tests.cmake)
+# It runs the Python of a venv (R3D_PYTHON_VENV, default .venv at the repository root) in
+# which `pip install ./bindings/python` installed the module; without the venv there is no
+# test, and with a venv that lacks render3d the test reports "skipped" (exit 77). The tests
+# compare against this build's CLI (R3D_CLI), so install the module from the same sources.
+set(R3D_PYTHON_VENV "${PROJECT_SOURCE_DIR}/.venv" CACHE PATH
+    "Python venv with render3d installed (pip install ./bindings/python), for the python test")
+if(EXISTS "${R3D_PYTHON_VENV}/bin/python")
+  set(_r3d_py_env R3D_TEST_DATA_DIR=${R3D_TEST_DATA_DIR})
+  if(TARGET render3d_cli)
+    list(APPEND _r3d_py_env R3D_CLI=$<TARGET_FILE:render3d_cli>)
+  endif()
+  add_test(NAME python
+    COMMAND ${CMAKE_COMMAND} -E env ${_r3d_py_env}
+      ${R3D_PYTHON_VENV}/bin/python -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  set_tests_properties(python PROPERTIES LABELS python SKIP_RETURN_CODE 77 TIMEOUT 900)
+  unset(_r3d_py_env)
+else()
+  message(STATUS "python test: no venv at ${R3D_PYTHON_VENV} (see docs/python.md)")
+endif()
