@@ -6,6 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=$(nproc)
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+# Paths relative to the checkout, so that another clone of the same sources hits the cache.
+export CCACHE_BASEDIR="$PWD"
 
 # The Python module, built by pip through the same CMake project (bindings/python), into a
 # venv that the `python` ctest entry uses; it must exist before build/ is configured.

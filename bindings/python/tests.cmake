@@ -17,7 +17,8 @@ if(EXISTS "${R3D_PYTHON_VENV}/bin/python")
     COMMAND ${CMAKE_COMMAND} -E env ${_r3d_py_env}
       ${R3D_PYTHON_VENV}/bin/python -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
-  set_tests_properties(python PROPERTIES LABELS python SKIP_RETURN_CODE 77 TIMEOUT 900)
+  # Alone, so that the two-threads test finds both cores free.
+  set_tests_properties(python PROPERTIES LABELS python SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL ON)
   unset(_r3d_py_env)
 else()
   message(STATUS "python test: no venv at ${R3D_PYTHON_VENV} (see docs/python.md)")
