@@ -16,6 +16,9 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 namespace r3d {
 namespace {
@@ -185,6 +188,19 @@ void fit_image(Image& im, bool wanted, int width, int rows, int channels) {
     im = Image::uninitialized(width, rows, channels);
 }
 
+// Copies finished pixels to the output image with non-temporal stores where the CPU has
+// them: the frame is written once and not read back, so it need not pass through the caches
+// (which would first read every line of it from memory).
+void stream_copy(float* dst, const float* src, std::size_t n) {
+#if defined(__SSE2__)
+  if ((reinterpret_cast<std::uintptr_t>(dst) & 15) == 0 && n % 4 == 0) {
+    for (std::size_t i = 0; i < n; i += 4) _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
+    return;
+  }
+#endif
+  std::copy_n(src, n, dst);
+}
+
 // Band b: scanline Z-buffer, shading, resolve. Pixel row py goes to row py - first_row of
 // out's images.
 void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, RenderResult& out, int first_row) {
@@ -203,10 +219,12 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
     lines.assign(std::size_t(y1 - y0) * f.width, 0);
     for (const auto& seg : f.segments) rasterize_segment(seg, 0.5f * aa, lines.data(), f.width, y0, y1);
   }
-  thread_local std::vector<float> samples;  // aa rows of sample colours (aa > 1)
+  thread_local std::vector<float> samples;  // aa rows of sample colours
+  thread_local std::vector<float> pixels;   // one resolved row
   thread_local std::vector<float> depth, id;
   thread_local std::vector<glm::vec3> normal;
-  if (aa > 1) samples.resize(std::size_t(aa) * f.width * 4);
+  samples.resize(std::size_t(aa) * f.width * 4);
+  pixels.resize(std::size_t(opt.width) * 4);
   depth.resize(f.width);
   id.resize(f.width);
   normal.resize(f.width);
@@ -219,8 +237,7 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
       const RowAovs aovs{aov_row && opt.want_depth ? depth.data() : nullptr,
                          aov_row && opt.want_id ? id.data() : nullptr,
                          aov_row && opt.want_normal ? normal.data() : nullptr};
-      // Without supersampling the samples are the pixels: shade straight into the image.
-      float* row_rgba = aa == 1 ? rgba_out : samples.data() + std::size_t(sy) * f.width * 4;
+      float* row_rgba = samples.data() + std::size_t(sy) * f.width * 4;
       shade_row(f, keys.data() + std::size_t(row - y0) * f.width, row, row_rgba, aovs);
       if (!f.segments.empty()) {
         const std::uint16_t* mask = lines.data() + std::size_t(row - y0) * f.width;
@@ -239,9 +256,11 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
             const float* s = samples.data() + (std::size_t(sy) * f.width + px * aa + sx) * 4;
             for (int k = 0; k < 4; ++k) sum[k] += s[k];
           }
-        for (int k = 0; k < 4; ++k) rgba_out[4 * px + k] = sum[k] * inv_samples;
+        for (int k = 0; k < 4; ++k) pixels[4 * px + k] = sum[k] * inv_samples;
       }
     }
+    // Without supersampling the samples are the pixels.
+    stream_copy(rgba_out, aa > 1 ? pixels.data() : samples.data(), std::size_t(opt.width) * 4);
     for (int px = 0; px < opt.width; ++px) {
       const int c = px * aa + centre;
       if (opt.want_depth) out.depth.at(px, oy, 0) = depth[c];
@@ -281,7 +300,12 @@ void render_into(const Scene& scene, const RenderOptions& opt, RenderResult& res
   fit_image(result.depth, opt.want_depth, opt.width, opt.height, 1);
   fit_image(result.id, opt.want_id, opt.width, opt.height, 1);
   fit_image(result.normal, opt.want_normal, opt.width, opt.height, 3);
-  parallel_for(std::size_t(f.bands), threads, [&](std::size_t b) { render_band(f, opt, b, result, 0); });
+  parallel_for(std::size_t(f.bands), threads, [&](std::size_t b) {
+    render_band(f, opt, b, result, 0);
+#if defined(__SSE2__)
+    _mm_sfence();  // non-temporal stores are visible before the band counts as done
+#endif
+  });
 }
 
 void render_rows(const Scene& scene, const RenderOptions& opt, const RowSink& sink) {
@@ -299,8 +323,12 @@ void render_rows(const Scene& scene, const RenderOptions& opt, const RowSink& si
   for (int first = 0; first < f.bands; first += window) {
     const int last = std::min(f.bands, first + window);
     const int first_row = first * band_pixels;
-    parallel_for(std::size_t(last - first), threads,
-                 [&](std::size_t i) { render_band(f, opt, first + i, block, first_row); });
+    parallel_for(std::size_t(last - first), threads, [&](std::size_t i) {
+      render_band(f, opt, first + i, block, first_row);
+#if defined(__SSE2__)
+      _mm_sfence();
+#endif
+    });
     sink(first_row, std::min(opt.height, last * band_pixels) - first_row, block);
   }
 }

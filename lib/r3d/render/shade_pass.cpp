@@ -24,6 +24,11 @@ struct TriangleCache {
   glm::vec3 edge[3]{};
   glm::vec3 face{0};  // unit face normal turned towards the viewer
   float side = 1;     // -1 when the viewer sees the triangle's back
+  // Along a row, the edge values and everything linear in them (the unnormalised position
+  // and normal) change by a constant step per column: value(col) = base + (col - base_col) * step.
+  int base_col = -1;
+  float sum_base = 0, sum_step = 0;
+  glm::vec3 p_base{0}, p_step{0}, n_base{0}, n_step{0};
 };
 
 void load_triangle(const Frame& f, std::uint32_t prim, TriangleCache& c) {
@@ -108,7 +113,10 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
       continue;
     }
     const std::uint32_t prim = key_prim(key);
-    if (prim != tc.prim) load_triangle(f, prim, tc);
+    if (prim != tc.prim) {
+      load_triangle(f, prim, tc);
+      tc.base_col = -1;
+    }
     const PreparedObject& o = *tc.obj;
     const Material& m = o.material;
     const float sx = (col + 0.5f) / f.width * 2.0f - 1.0f;
@@ -123,15 +131,32 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
     const bool smooth = !o.nrm.empty() && m.shading != Shading::flat;
     if (batch && !aovs.depth && !aovs.normal && sum != 0.0f) {
       // The common case, without a division or square root: the batch divides the position
-      // by `sum` and normalises the normal, vectorized.
-      const glm::vec3 p = e.x * o.pos[t.x] + e.y * o.pos[t.y] + e.z * o.pos[t.z];
-      glm::vec3 n = tc.face;
-      if (smooth) n = (sum < 0 ? -tc.side : tc.side) * (e.x * o.nrm[t.x] + e.y * o.nrm[t.y] + e.z * o.nrm[t.z]);
-      if (aovs.id) aovs.id[col] = float(tc.obj_index + 1);
-      const std::size_t i = add_entry(&m, col);
-      bt.px[i] = p.x; bt.py[i] = p.y; bt.pz[i] = p.z; bt.pw[i] = sum;
-      bt.nx[i] = n.x; bt.ny[i] = n.y; bt.nz[i] = n.z;
-      continue;
+      // by `sum` and normalises the normal, vectorized. The unnormalised values are stepped
+      // from the triangle's first sample in this row.
+      if (tc.base_col < 0) {
+        const float k = 2.0f / f.width;  // d(sx)/d(col)
+        const glm::vec3 de(tc.edge[0].x * k, tc.edge[1].x * k, tc.edge[2].x * k);
+        tc.base_col = col;
+        tc.sum_base = sum;
+        tc.sum_step = de.x + de.y + de.z;
+        tc.p_base = e.x * o.pos[t.x] + e.y * o.pos[t.y] + e.z * o.pos[t.z];
+        tc.p_step = de.x * o.pos[t.x] + de.y * o.pos[t.y] + de.z * o.pos[t.z];
+        if (smooth) {
+          tc.n_base = e.x * o.nrm[t.x] + e.y * o.nrm[t.y] + e.z * o.nrm[t.z];
+          tc.n_step = de.x * o.nrm[t.x] + de.y * o.nrm[t.y] + de.z * o.nrm[t.z];
+        }
+      }
+      const float step = float(col - tc.base_col);
+      const float w = tc.sum_base + step * tc.sum_step;
+      if (w != 0.0f) {
+        const glm::vec3 p = tc.p_base + step * tc.p_step;
+        const glm::vec3 n = smooth ? (w < 0 ? -tc.side : tc.side) * (tc.n_base + step * tc.n_step) : tc.face;
+        if (aovs.id) aovs.id[col] = float(tc.obj_index + 1);
+        const std::size_t i = add_entry(&m, col);
+        bt.px[i] = p.x; bt.py[i] = p.y; bt.pz[i] = p.z; bt.pw[i] = w;
+        bt.nx[i] = n.x; bt.ny[i] = n.y; bt.nz[i] = n.z;
+        continue;
+      }
     }
     const glm::vec3 b = sum != 0.0f ? e / sum : glm::vec3(1.0f / 3);
     const glm::vec3 p = b.x * o.pos[t.x] + b.y * o.pos[t.y] + b.z * o.pos[t.z];
