@@ -37,7 +37,7 @@ install(TARGETS render3d EXPORT render3dTargets
 # Internal headers (CGAL types under csg/nef) stay out of the installed package.
 install(DIRECTORY r3d DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h" PATTERN "nef" EXCLUDE)
 install(EXPORT render3dTargets NAMESPACE render3d:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/render3d)
-configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/render3dConfig.cmake.in
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/cmake/render3dConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/render3dConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/render3d)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/render3dConfigVersion.cmake
