@@ -3,6 +3,7 @@
 #include "r3d/core/error.h"
 
 #include <atomic>
+#include <cctype>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +41,12 @@ void write_atomically(const std::string& path, const std::function<void(const st
     throw;
   }
   commit_temporary(temp, path);
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
 }
 
 std::string read_text_file(const std::string& path) {

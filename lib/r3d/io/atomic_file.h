@@ -16,6 +16,9 @@ std::string temporary_path_for(const std::string& path);
 // Renames temp to path; on failure removes temp and throws IoError.
 void commit_temporary(const std::string& temp, const std::string& path);
 
+// The file name's extension in lower case, with its dot (".stl"), or "".
+std::string lower_extension(const std::string& path);
+
 // Reads a whole file; IoError when it cannot be read.
 std::string read_text_file(const std::string& path);
 

@@ -16,12 +16,6 @@
 namespace r3d {
 namespace {
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
 bool is_float_format(const std::string& path) {
   const std::string ext = lower_extension(path);
   return ext == ".exr" || ext == ".hdr" || ext == ".pfm";

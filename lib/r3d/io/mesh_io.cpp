@@ -21,12 +21,6 @@ struct Traits : OpenMesh::DefaultTraits {
 };
 using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<Traits>;
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
 // OpenMesh reports on its own streams; the CLI reports itself.
 struct QuietOpenMesh {
   QuietOpenMesh() { omerr().disable(); omlog().disable(); omout().disable(); }

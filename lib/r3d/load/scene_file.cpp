@@ -1,5 +1,6 @@
 #include "r3d/load/scene_file.h"
 
+#include "r3d/io/atomic_file.h"
 #include "r3d/io/mesh_io.h"
 
 #include <algorithm>
@@ -7,12 +8,6 @@
 
 namespace r3d {
 namespace {
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
 
 LoadResult load_mesh_file(const std::string& path, Diagnostics& diagnostics) {
   LoadResult r;
