@@ -38,7 +38,7 @@ add_executable(r3d_unit_tests
 )
 target_include_directories(r3d_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_compile_definitions(r3d_unit_tests PRIVATE
-  R3D_TEST_DATA_DIR="${R3D_TEST_DATA_DIR}")
+  R3D_TEST_DATA_DIR="${R3D_TEST_DATA_DIR}" R3D_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(r3d_unit_tests PRIVATE -Wall -Wextra)
 target_link_libraries(r3d_unit_tests PRIVATE render3d::render3d Catch2::Catch2)
 

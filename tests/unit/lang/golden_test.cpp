@@ -16,7 +16,8 @@ using namespace r3d;
 
 namespace {
 
-fs::path golden_dir(const char* name) { return fs::path(__FILE__).parent_path().parent_path().parent_path() / "lang" / name; }
+// An absolute path from the build (not __FILE__, which ccache may make relative).
+fs::path golden_dir(const char* name) { return fs::path(R3D_TESTS_DIR) / "lang" / name; }
 
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
