@@ -79,6 +79,7 @@ r3d::RenderOptions render_options(const RenderArgs& a) {
   if (a.aa < 1 || a.aa > 16) throw UsageError("--aa: expected 1..16, got " + std::to_string(a.aa));
   o.aa = a.aa;
   o.threads = a.threads;
+  o.progress = !a.quiet;
   if (!a.camera.empty()) {
     o.view.camera = r3d::camera_from_values(numbers(a.camera, "--camera"));
     if (!o.view.camera)

@@ -75,6 +75,7 @@ class Cli(unittest.TestCase):
         p = run(os.path.join(DATA, "meshes/spot/spot_triangulated.obj"), "-o", out,
                 "--imgsize", "160,120", "--background", "transparent")
         self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(p.stderr, "")  # no progress bar or other noise when stderr is not a terminal
         w, h, rows = png_size_and_alpha(out)
         self.assertEqual((w, h), (160, 120))
         covered = sum(r[i] > 0 for r in rows for i in range(3, len(r), 4))

@@ -8,6 +8,8 @@
 // apart, so differences and pairwise intersections keep the property.
 #include "r3d/csg/evaluate.h"
 
+#include "r3d/core/progress.h"
+
 #include "r3d/csg/nef/exact_mesh.h"
 
 #include <algorithm>
@@ -78,33 +80,6 @@ nef::Origin origin_of(const Node* n) {
   return {n->name, n->loc};
 }
 
-class Progress {
- public:
-  Progress(bool enabled, std::size_t total) : enabled_(enabled && ::isatty(2)), total_(std::max<std::size_t>(total, 1)) {}
-  ~Progress() {
-    if (shown_) std::fputs("\n", stderr);
-  }
-  void step() {
-    ++done_;
-    if (!enabled_) return;
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
-    if (elapsed < 1.0) return;  // quiet for short work
-    shown_ = true;
-    const std::size_t done = std::min(done_, total_);
-    const int width = 30, filled = static_cast<int>(width * done / total_);
-    std::fprintf(stderr, "\rCSG [%.*s%*s] %zu/%zu booleans, %.1f s", filled, "##############################",
-                 width - filled, "", done, total_, elapsed);
-    std::fflush(stderr);
-  }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  bool enabled_;
-  std::size_t total_, done_ = 0;
-  bool shown_ = false;
-  Clock::time_point start_ = Clock::now();
-};
-
 // An upper bound on the number of booleans (for the progress bar).
 std::size_t count_booleans(const Node& n) {
   std::size_t c = n.children.size() > 1 ? n.children.size() - 1 : 0;
@@ -121,7 +96,7 @@ struct MaterialEntry {
 class Evaluator {
  public:
   Evaluator(Diagnostics& diag, const EvaluateOptions& opt, const Node& root)
-      : diag_(diag), opt_(opt), progress_(opt.progress, count_booleans(root)), root_(root) {
+      : diag_(diag), opt_(opt), progress_(opt.progress, count_booleans(root), "CSG", "booleans"), root_(root) {
     materials_.push_back({Material{}, nullptr});
   }
 

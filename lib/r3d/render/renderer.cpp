@@ -6,6 +6,7 @@
 
 #include "r3d/render/frame.h"
 
+#include "r3d/core/progress.h"
 #include "r3d/core/thread_pool.h"
 #include "r3d/geometry/edges.h"
 #include "r3d/raster/clip.h"
@@ -300,8 +301,10 @@ void render_into(const Scene& scene, const RenderOptions& opt, RenderResult& res
   fit_image(result.depth, opt.want_depth, opt.width, opt.height, 1);
   fit_image(result.id, opt.want_id, opt.width, opt.height, 1);
   fit_image(result.normal, opt.want_normal, opt.width, opt.height, 3);
+  Progress progress(opt.progress, std::size_t(f.bands), "render", "bands");
   parallel_for(std::size_t(f.bands), threads, [&](std::size_t b) {
     render_band(f, opt, b, result, 0);
+    progress.step();
 #if defined(__SSE2__)
     _mm_sfence();  // non-temporal stores are visible before the band counts as done
 #endif
@@ -320,11 +323,13 @@ void render_rows(const Scene& scene, const RenderOptions& opt, const RowSink& si
   fit_image(block.depth, opt.want_depth, opt.width, window * band_pixels, 1);
   fit_image(block.id, opt.want_id, opt.width, window * band_pixels, 1);
   fit_image(block.normal, opt.want_normal, opt.width, window * band_pixels, 3);
+  Progress progress(opt.progress, std::size_t(f.bands), "render", "bands");
   for (int first = 0; first < f.bands; first += window) {
     const int last = std::min(f.bands, first + window);
     const int first_row = first * band_pixels;
     parallel_for(std::size_t(last - first), threads, [&](std::size_t i) {
       render_band(f, opt, first + i, block, first_row);
+      progress.step();
 #if defined(__SSE2__)
       _mm_sfence();
 #endif

@@ -21,6 +21,7 @@ struct RenderOptions {
   // render() goes through render_rows (scan-line mode) and assembles the blocks: the same
   // pixels, a check that the two modes agree. Streaming callers use render_rows directly.
   bool scanline = false;
+  bool progress = false;          // a progress bar on stderr for renders over a second (tty only)
   std::optional<Shading> shading; // overrides every material's shading
   glm::vec4 background{1.0f, 1.0f, 0.7913f, 1.0f};  // linear RGBA; OpenSCAD's #ffffe5
   bool transparent = false;       // background alpha 0 (colour ignored)
