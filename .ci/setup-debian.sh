@@ -4,7 +4,7 @@ set -euo pipefail
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 PACKAGES=(
-  build-essential cmake ninja-build ccache pkg-config python3 python3-venv
+  build-essential cmake ninja-build ccache pkg-config python3 python3-venv python3-dev
   libglm-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
   libopenmesh-dev libopenimageio-dev openimageio-tools libopencv-core-dev python3-imath
   catch2 libfmt-dev libcli11-dev nlohmann-json3-dev pybind11-dev

@@ -9,6 +9,16 @@
 
 namespace r3d::test {
 
+// Signed volume enclosed by a closed mesh: the sum of dot(a, cross(b, c)) / 6 over triangles.
+inline double signed_volume(const Mesh& m) {
+  double v = 0;
+  for (const auto& t : m.triangles) {
+    const vec3 &a = m.positions[t.x], &b = m.positions[t.y], &c = m.positions[t.z];
+    v += glm::dot(a, glm::cross(b, c)) / 6.0;
+  }
+  return v;
+}
+
 // One triangle.
 inline Mesh make_triangle(const vec3& a, const vec3& b, const vec3& c) {
   Mesh m;

@@ -1,6 +1,8 @@
 // Vertex normals and topology through OpenMesh's halfedge structure.
 #include "r3d/geometry/mesh.h"
 
+#include "r3d/geometry/openmesh_traits.h"
+
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include <cmath>
@@ -9,11 +11,7 @@
 namespace r3d {
 namespace {
 
-struct Traits : OpenMesh::DefaultTraits {
-  using Point = OpenMesh::Vec3d;
-  using Normal = OpenMesh::Vec3d;
-};
-using OmMesh = OpenMesh::TriMesh_ArrayKernelT<Traits>;
+using OmMesh = OpenMesh::TriMesh_ArrayKernelT<detail::OpenMeshTraits>;
 
 // Builds the OpenMesh view of the mesh. faces[i] is the OpenMesh face of triangle i, or
 // invalid when OpenMesh refused it (a non-manifold edge or vertex, or a repeated index).

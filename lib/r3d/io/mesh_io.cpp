@@ -3,6 +3,8 @@
 #include "r3d/core/error.h"
 #include "r3d/io/atomic_file.h"
 
+#include "r3d/geometry/openmesh_traits.h"
+
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/System/omstream.hh>
@@ -15,11 +17,7 @@
 namespace r3d {
 namespace {
 
-struct Traits : OpenMesh::DefaultTraits {
-  using Point = OpenMesh::Vec3d;
-  using Normal = OpenMesh::Vec3d;
-};
-using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<Traits>;
+using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<detail::OpenMeshTraits>;
 
 // OpenMesh reports on its own streams; the CLI reports itself.
 struct QuietOpenMesh {

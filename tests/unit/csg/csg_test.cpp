@@ -12,19 +12,13 @@
 #include <iostream>
 #include <map>
 
+#include "test_meshes.h"
+
 using namespace r3d;
+using r3d::test::signed_volume;
 using namespace r3d::csg;
 
 namespace {
-
-double signed_volume(const Mesh& m) {
-  double v = 0;
-  for (const auto& t : m.triangles) {
-    const vec3 &a = m.positions[t.x], &b = m.positions[t.y], &c = m.positions[t.z];
-    v += glm::dot(a, glm::cross(b, c)) / 6.0;
-  }
-  return v;
-}
 
 double volume(const std::vector<Part>& parts) {
   double v = 0;

@@ -8,18 +8,12 @@
 #include <map>
 #include <utility>
 
+#include "test_meshes.h"
+
 using namespace r3d;
+using r3d::test::signed_volume;
 
 namespace {
-
-double signed_volume(const Mesh& m) {
-  double v = 0;
-  for (const auto& t : m.triangles) {
-    const vec3 &a = m.positions[t.x], &b = m.positions[t.y], &c = m.positions[t.z];
-    v += glm::dot(a, glm::cross(b, c)) / 6.0;
-  }
-  return v;
-}
 
 // Every directed edge is matched by exactly one reverse edge: closed and consistently wound.
 bool closed_and_consistent(const Mesh& m) {
