@@ -134,7 +134,7 @@ void eval_one(const std::uint8_t* data, std::size_t size) {
   options.use_system_libraries = false;
   options.max_recursion = 200;
   options.stack_size = std::size_t(64) << 20;
-  options.max_steps = 200000;
+  options.max_steps = 20000;
   options.max_fragments = 100;
   Diagnostics diagnostics;
   try {

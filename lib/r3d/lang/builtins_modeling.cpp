@@ -9,6 +9,7 @@
 #include "r3d/modeling/tea_set.h"
 #include "r3d/modeling/torus.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -197,7 +198,7 @@ csg::NodePtr deformed_children(ModuleCall& c, const Deformation& d) {
   if (csg::operating_dimension(*g) != 3) c.fail(c.name() + "() deforms 3D children only");
   c.ev.step_exact_csg(*g, c.loc());
   Mesh m = csg::solid_mesh(g, c.ev.diagnostics());
-  c.ev.step(c.loc(), m.triangle_count() * std::uint64_t(std::max(1, d.slices > 0 ? d.slices : 16)));
+  c.ev.step(c.loc(), m.triangle_count());
   if (d.kind == Deformation::Kind::bend && d.angle != 0 && !m.positions.empty()) {
     // Points at or beyond the bend's centre line (distance extent/angle from the axis, on the
     // side it bends to) would fold the solid through itself.
@@ -208,9 +209,16 @@ csg::NodePtr deformed_children(ModuleCall& c, const Deformation& d) {
       c.warn("bend(): the children reach the bend's centre line (" + std::string(1, char('x' + toward)) + " = " +
              Value::number(r).to_echo() + "); the result folds through itself");
   }
+  // The refinement's size shows only as it is done: each triangle it makes is a step, and the
+  // steps left cap it.
+  const std::uint64_t budget = c.ev.steps_left();
+  const std::size_t max_triangles = std::size_t(std::min<std::uint64_t>(budget, 4'000'000));
   try {
-    return leaf_of(c, std::make_shared<const Mesh>(deform(m, d)));
+    auto out = std::make_shared<const Mesh>(deform(m, d, max_triangles));
+    c.ev.step(c.loc(), out->triangle_count());
+    return leaf_of(c, std::move(out));
   } catch (const std::length_error& e) {
+    if (max_triangles < 4'000'000) c.ev.step(c.loc(), budget + 1);  // over max_steps
     c.fail(c.name() + "(): " + e.what() + "; ask for fewer slices");
   }
 }

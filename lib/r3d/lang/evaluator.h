@@ -8,6 +8,8 @@
 #include "r3d/modeling/primitives.h"
 #include "r3d/scene/material.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <initializer_list>
 #include <map>
 #include <memory>
@@ -132,6 +134,11 @@ class Evaluator {
   // Counts n steps of work against EvalOptions::max_steps.
   void step(const SourceLoc& loc, std::uint64_t n = 1) {
     if (options_.max_steps && (steps_ += n) > options_.max_steps) over_budget(loc);
+  }
+  // The steps still allowed (all of them when there is no limit): a cap for work whose size is
+  // known only as it is done (a deformation's refinement).
+  std::uint64_t steps_left() const {
+    return options_.max_steps ? options_.max_steps - std::min(steps_, options_.max_steps) : UINT64_MAX;
   }
   [[noreturn]] void fail(const std::string& msg, const SourceLoc& loc, std::vector<Note> notes = {});
   void echo(const std::string& line);

@@ -115,4 +115,9 @@ TEST_CASE("modeling builtins: their work counts against EvalOptions::max_steps",
             .find("stopped after") != std::string::npos);
   // Ordinary uses stay well inside such a budget.
   CHECK(error_of("teapot(); x = bezier_curve([[0,0],[1,1],[2,0]], 32); twist(90) cube(1);", options) == "");
+  // A deformation's refinement counts each triangle it makes: twist(810) turns a 12-triangle box
+  // into tens of thousands (a 20000-step budget once let it run for seconds).
+  options.max_steps = 20'000;
+  CHECK(error_of("twist(810) cube([4, 4, 10]);", options).find("stopped after 20000 steps") != std::string::npos);
+  CHECK(error_of("twist(90) cube([4, 4, 10]);", options) == "");
 }
