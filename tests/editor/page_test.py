@@ -98,14 +98,17 @@ def main():
         f.write(SCENE)
     server = EditorServer(args.render3d, scene)
     browser = None
+    status = None
     try:
         browser = cdp.Browser(server.url + "/", width=1280, height=720, chromium=chromium)
         run(Page(browser), server, scene, args.screenshot)
     finally:
         if browser:
             browser.close()
-        server.stop()
+        status = server.stop()
         shutil.rmtree(work, ignore_errors=True)
+    # Under the sanitizers (CI's second stage) a leak or an error report makes this non-zero.
+    check(status == 0, f"Ctrl+C stops the server with status 0 (got {status})")
     print(f"{len(failures)} failure(s)" if failures else "all editor page checks passed")
     sys.exit(1 if failures else 0)
 
