@@ -98,9 +98,10 @@ from Python `render3d.views(scene_or_path, ...)` returns a `Drawing` (lines as n
 - No section views, no centre lines along the axes of holes seen from the side, no dimensions
   other than the overall ones; the isometric view has no hidden lines. A circle broken by other
   lines ending on it gets no centre lines.
-- Uniting overlapping objects needs closed, non-self-intersecting meshes: otherwise (a
-  molecule's overlapping spheres, say) the objects are drawn apart with a warning, and lines
-  inside other objects show (dashed). More than 64 objects or 200k triangles are not united.
+- Overlapping solids are united piece by piece: each connected piece of a closed object (a
+  molecule's balls and sticks, each its own piece) with the pieces it meets. More than 128 such
+  pieces or 200k triangles are not united, nor are pieces that intersect themselves: those are
+  drawn apart with a warning, and lines inside other solids show (dashed).
 - The drawing of an organic scanned mesh is correct but busy: every silhouette fold of a
   tessellated surface is a line.
 

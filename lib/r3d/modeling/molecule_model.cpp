@@ -13,21 +13,31 @@
 namespace r3d {
 namespace {
 
-// The cylinder of radius r from p to q (OpenSCAD's cylinder along +z, turned onto p->q).
-Mesh segment(const vec3& p, const vec3& q, double r, int fragments) {
-  const vec3 d = q - p;
-  const double len = glm::length(d);
-  Mesh m = make_cylinder(len, r, r, false, Resolution{double(fragments), 12, 2});
-  const vec3 w = d / len;
-  // Any axis not parallel to w gives a right-handed basis (u, v, w).
+// A right-handed basis (u, v, w) around the unit vector w (any axis not parallel to it helps).
+std::pair<vec3, vec3> across_axis(const vec3& w) {
   const vec3 helper = std::abs(w.z) < 0.9 ? vec3(0, 0, 1) : vec3(1, 0, 0);
-  const vec3 u = glm::normalize(glm::cross(helper, w)), v = glm::cross(w, u);
-  mat4 xf(1.0);
-  xf[0] = vec4(u, 0);
-  xf[1] = vec4(v, 0);
-  xf[2] = vec4(w, 0);
-  xf[3] = vec4(p, 1);
-  m.transform(xf);
+  const vec3 u = glm::normalize(glm::cross(helper, w));
+  return {u, glm::cross(w, u)};
+}
+
+// The stick from a to b (b - a along w of the basis u, v, w) through the rings a + u x + v y and
+// b + u x + v y of the circle's points (x, y). Two half-bonds made with the same basis share
+// the middle ring's positions bit for bit, so their union is exact: one disc where they meet,
+// not two nearly coincident ones that the union would turn into slivers.
+Mesh stick(const vec3& a, const vec3& b, const vec3& u, const vec3& v, const std::vector<vec2>& circle) {
+  Mesh m;
+  const auto n = std::uint32_t(circle.size());
+  for (const vec3& c : {a, b})
+    for (const vec2& p : circle) m.positions.push_back(c + u * p.x + v * p.y);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t j = (i + 1) % n;
+    m.triangles.push_back({j, n + j, n + i});  // the side quad, outward
+    m.triangles.push_back({j, n + i, i});
+  }
+  for (std::uint32_t k = 1; k + 1 < n; ++k) {
+    m.triangles.push_back({0, k + 1, k});          // the end at a faces back along w
+    m.triangles.push_back({n, n + k, n + k + 1});  // the end at b faces forward
+  }
   return m;
 }
 
@@ -136,12 +146,16 @@ std::vector<MoleculePart> molecule_parts(const Molecule& m, const MoleculeOption
       offsets = b.order == 2 ? std::vector<vec3>{x, -x} : std::vector<vec3>{x * 1.6, vec3(0.0), -x * 1.6};
       r = kMultipleBondRadius * bond_r / kBondRadius;
     }
+    if (!(glm::distance(p, q) > 0)) continue;  // two atoms at one place: no direction to draw
+    const auto [u, v] = across_axis(glm::normalize(q - p));
+    const std::vector<vec2> circle = circle_outline(r, std::max(3, o.cylinder_fragments));
     for (const vec3& off : offsets) {
       if (el[b.a]->rgb == el[b.b]->rgb) {
-        parts.push_back({segment(p + off, q + off, r, o.cylinder_fragments), el[b.a]->rgb, b.a, true});
+        parts.push_back({stick(p + off, q + off, u, v, circle), el[b.a]->rgb, b.a, true});
       } else {
-        parts.push_back({segment(p + off, mid + off, r, o.cylinder_fragments), el[b.a]->rgb, b.a, true});
-        parts.push_back({segment(mid + off, q + off, r, o.cylinder_fragments), el[b.b]->rgb, b.b, true});
+        const vec3 joint = mid + off;
+        parts.push_back({stick(p + off, joint, u, v, circle), el[b.a]->rgb, b.a, true});
+        parts.push_back({stick(joint, q + off, u, v, circle), el[b.b]->rgb, b.b, true});
       }
     }
   }

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <cctype>
 #include <cmath>
@@ -23,7 +24,7 @@ constexpr double kDimOffset = 8;     // dimension line from the view's edge
 constexpr double kExtensionGap = 1.5;
 constexpr double kArrow = 3, kArrowHalfWidth = 0.5;
 // Limits of the union a drawing makes of overlapping objects.
-constexpr std::size_t kMaxUnited = 64, kMaxUnitedTriangles = 200000;
+constexpr std::size_t kMaxUnited = 128, kMaxUnitedTriangles = 200000;
 
 // A view before placement: its frame and its extent in view-plane coordinates (world units).
 struct PlannedView {
@@ -208,40 +209,118 @@ void add_center_lines(std::vector<SheetLine>& lines, std::size_t first, std::siz
   }
 }
 
-// The scene a drawing shows: with merge, its closed objects united exactly into one solid
-// (open surfaces stay apart: they bound no volume to unite).
+// Whether every edge of the mesh is met in both directions: closed by its indices alone.
+bool closed_by_index(const Mesh& mesh) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;  // (low, high) -> forward - backward
+  for (const uvec3& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+      edges[{std::min(a, b), std::max(a, b)}] += a < b ? 1 : -1;
+    }
+  return std::all_of(edges.begin(), edges.end(), [](const auto& e) { return e.second == 0; });
+}
+
+// The connected pieces of a mesh, joined through shared vertices (by index, or by position
+// when `welded`). An object may hold several closed solids that overlap: the csg evaluator
+// gathers its results by material, and a molecule's balls and sticks are drawn as they were
+// made, not united.
+std::vector<Mesh> connected_pieces(const Mesh& mesh, bool welded) {
+  std::map<std::array<double, 3>, std::uint32_t> at;
+  std::vector<std::uint32_t> weld(mesh.positions.size());
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const vec3& p = mesh.positions[i];
+    weld[i] = welded ? at.emplace(std::array<double, 3>{p.x, p.y, p.z}, std::uint32_t(at.size())).first->second
+                     : std::uint32_t(i);
+  }
+  std::vector<std::uint32_t> parent(mesh.positions.size());
+  for (std::uint32_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto find = [&](std::uint32_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (const uvec3& t : mesh.triangles)
+    for (int k = 1; k < 3; ++k) parent[find(weld[t[k]])] = find(weld[t[0]]);
+  std::map<std::uint32_t, std::size_t> piece_of;  // root -> piece, numbered by first triangle
+  std::vector<Mesh> pieces;
+  std::vector<std::map<std::uint32_t, std::uint32_t>> index;  // mesh vertex -> piece vertex
+  for (const uvec3& t : mesh.triangles) {
+    const auto [it, fresh] = piece_of.emplace(find(weld[t[0]]), pieces.size());
+    if (fresh) pieces.emplace_back(), index.emplace_back();
+    Mesh& m = pieces[it->second];
+    uvec3 out;
+    for (int k = 0; k < 3; ++k) {
+      const auto [v, added] = index[it->second].emplace(t[k], std::uint32_t(m.positions.size()));
+      if (added) {
+        m.positions.push_back(mesh.positions[t[k]]);
+        if (mesh.has_normals()) m.normals.push_back(mesh.normals[t[k]]);
+      }
+      out[k] = v->second;
+    }
+    m.triangles.push_back(out);
+  }
+  return pieces;
+}
+
+// The solids of a closed object: its pieces by index when each is closed (balls and sticks
+// that touch stay apart: two half-bonds share their end disc's positions), else by position
+// (a mesh whose vertices were split for hard-edged normals).
+std::vector<Mesh> solid_pieces(const Mesh& mesh) {
+  std::vector<Mesh> pieces = connected_pieces(mesh, false);
+  if (std::all_of(pieces.begin(), pieces.end(), closed_by_index)) return pieces;
+  return connected_pieces(mesh, true);
+}
+
+// The scene a drawing shows: with merge, the pieces of its closed objects that meet another
+// are united exactly into one solid (open surfaces stay apart: they bound no volume to unite).
 Scene drawn_scene(const Scene& scene, bool merge, std::vector<std::string>& warnings) {
   if (!merge) return scene;
-  // Only closed objects whose boxes meet another closed object's need uniting.
   auto closed = [](const Object& o) { return !o.two_sided && !o.mesh->triangles.empty(); };
   auto touches = [](const Bounds& a, const Bounds& b) {
     return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y &&
            a.min.z <= b.max.z && b.min.z <= a.max.z;
   };
-  std::vector<Bounds> boxes;
-  for (const Object& o : scene.objects) boxes.push_back(o.mesh->bounds());
+  struct Piece {
+    std::size_t object;
+    Mesh mesh;
+    Bounds box;
+  };
+  std::vector<Piece> pieces;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    if (closed(scene.objects[i]))
+      for (Mesh& m : solid_pieces(*scene.objects[i].mesh)) {
+        const Bounds box = m.bounds();
+        pieces.push_back({i, std::move(m), box});
+      }
+  // Only pieces whose boxes meet another piece's need uniting.
+  std::vector<bool> meets(pieces.size(), false);
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    for (std::size_t j = i + 1; j < pieces.size(); ++j)
+      if (touches(pieces[i].box, pieces[j].box)) meets[i] = meets[j] = true;
   std::vector<csg::NodePtr> solids;
   std::size_t triangles = 0;
-  Scene out;
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const Object& o = scene.objects[i];
-    bool meets = false;
-    for (std::size_t j = 0; j < scene.objects.size() && closed(o) && !meets; ++j)
-      meets = j != i && closed(scene.objects[j]) && touches(boxes[i], boxes[j]);
-    if (!meets) {
-      out.objects.push_back(o);
-    } else {
-      solids.push_back(csg::leaf(*o.mesh, o.loc, o.name));
-      triangles += o.mesh->triangles.size();
-    }
-  }
-  if (solids.size() < 2) return scene;
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    if (meets[i]) triangles += pieces[i].mesh.triangles.size();
+  const std::size_t count = std::size_t(std::count(meets.begin(), meets.end(), true));
+  if (count < 2) return scene;
   // Exact unions of many solids take long (CGAL); a drawing should not.
-  if (solids.size() > kMaxUnited || triangles > kMaxUnitedTriangles) {
-    warnings.push_back(std::to_string(solids.size()) + " overlapping objects (" + std::to_string(triangles) +
+  if (count > kMaxUnited || triangles > kMaxUnitedTriangles) {
+    warnings.push_back(std::to_string(count) + " overlapping solids (" + std::to_string(triangles) +
                        " triangles) are too many to unite for a drawing; each is drawn on its own");
     return scene;
   }
+  Scene out;
+  std::vector<bool> taken(scene.objects.size(), false);  // some piece of it goes into the union
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    if (meets[i]) {
+      const Object& o = scene.objects[pieces[i].object];
+      solids.push_back(csg::leaf(std::move(pieces[i].mesh), o.loc, o.name));
+      taken[pieces[i].object] = true;
+    }
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    if (!taken[i]) out.objects.push_back(scene.objects[i]);
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    if (!meets[i] && taken[pieces[i].object]) out.add(std::move(pieces[i].mesh), scene.objects[pieces[i].object].material,
+                                                      scene.objects[pieces[i].object].name);
   Diagnostics diagnostics;
   Mesh united;
   try {

@@ -107,7 +107,11 @@ TEST_CASE("molecule(): overlapping parts are drawn as they are, union() merges t
   // The cube overlaps the oxygen ball: neither is merged (no boolean ran); H and O colours
   // and the cube's default colour make 3 objects.
   CHECK(loose_parts == 3);
-  for (const auto& p : parts_of("union() { " + w + " }")) merged += signed_volume(p.mesh);
+  Diagnostics d;
+  for (const auto& p : parts_of("union() { " + w + " }", &d)) merged += signed_volume(p.mesh);
+  // The halves of a bond share their middle ring bit for bit, so the union is exact there;
+  // nearly coincident discs left 799 intersecting triangles after rounding.
+  CHECK(d.all().empty());
   double sum = 0;
   for (const auto& p : parts_of(w)) sum += signed_volume(p.mesh);
   CHECK(loose == Approx(sum + 0.125));

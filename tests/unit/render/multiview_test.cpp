@@ -286,6 +286,15 @@ TEST_CASE("Overlapping objects are drawn as their union, material seams as nothi
   // Apart, the isometric view misses the creases where the cubes meet.
   o.iso = true;
   const Drawing merged_iso = draw_views(apart, o);
+  // Both cubes in one object (as a molecule's same-coloured balls and sticks come): united
+  // piece by piece, the same drawing, creases and all.
+  Scene one_object;
+  Mesh both = make_cube(1.0);
+  both.append(make_cube(1.0, vec3(1)));
+  one_object.add(both);
+  const Drawing pieces = draw_views(one_object, o);
+  CHECK(pieces.warnings.empty());
+  CHECK(sorted_lines(pieces) == sorted_lines(merged_iso));
   o.merge = false;
   const Drawing separate_iso = draw_views(apart, o);
   const SheetView &m_iso = *merged_iso.view("iso"), &s_iso = *separate_iso.view("iso");
@@ -299,6 +308,21 @@ TEST_CASE("Overlapping objects are drawn as their union, material seams as nothi
     CHECK(count(lines, false) == 4);
     CHECK(count(lines, true) == 0);
   }
+}
+
+TEST_CASE("A molecule is drawn as the union of its balls and sticks", "[render][views][molecule]") {
+  // One object per element colour, each holding balls and half-bonds that overlap.
+  const Scene water = scene_of("molecule(file=\"" + std::string(R3D_TEST_DATA_DIR) + "/molecules/sdf/water.sdf\");");
+  REQUIRE(water.objects.size() == 2);
+  DrawingOptions o;
+  o.scale = 20;
+  const Drawing united = draw_views(water, o);
+  CHECK(united.warnings.empty());
+  o.merge = false;
+  const Drawing apart = draw_views(water, o);
+  // Apart, the sticks show dashed inside the balls; united, only the far side of the molecule.
+  CHECK(united.count(LineKind::hidden) < apart.count(LineKind::hidden));
+  CHECK(united.count(LineKind::visible) > 0);
 }
 
 TEST_CASE("Dashes run on along a hidden curve's pieces", "[render][views]") {
