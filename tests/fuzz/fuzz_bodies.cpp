@@ -113,18 +113,23 @@ void check_round_trip(const lang::Expr& e) {
 
 void parse_one(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  try {
-    lang::lex(text, "fuzz.scad");
-  } catch (const ParseError&) {
-  }
-  lang::Program program;
-  try {
-    program = lang::parse(text, "fuzz.scad");
-  } catch (const ParseError&) {
-    return;
-  }
-  for (const auto& st : program.statements)
-    if (st->kind == lang::StmtKind::assignment && st->expr) check_round_trip(*st->expr);
+  // On a 64 MB stack, as eval_one's evaluation (render3d evaluates on 512 MB): a chain of
+  // binary operators is as deep as it is long, and printing a 25 KB one under ASan overflowed
+  // the main thread's 8 MB.
+  lang::run_with_stack(std::size_t(64) << 20, [&] {
+    try {
+      lang::lex(text, "fuzz.scad");
+    } catch (const ParseError&) {
+    }
+    lang::Program program;
+    try {
+      program = lang::parse(text, "fuzz.scad");
+    } catch (const ParseError&) {
+      return;
+    }
+    for (const auto& st : program.statements)
+      if (st->kind == lang::StmtKind::assignment && st->expr) check_round_trip(*st->expr);
+  });
 }
 
 void eval_one(const std::uint8_t* data, std::size_t size) {

@@ -14,10 +14,7 @@
 #include <sstream>
 
 namespace r3d::lang {
-namespace {
 
-// Runs f on a new thread with `stack_size` bytes of stack and rethrows what it throws. Falls
-// back to the calling thread when no such thread can be made.
 void run_with_stack(std::size_t stack_size, const std::function<void()>& f) {
   struct Job {
     const std::function<void()>* f;
@@ -47,8 +44,6 @@ void run_with_stack(std::size_t stack_size, const std::function<void()>& f) {
   pthread_join(thread, nullptr);
   if (job.error) std::rethrow_exception(job.error);
 }
-
-}  // namespace
 
 EvalResult evaluate_source(const std::string& text, const std::string& filename, const EvalOptions& options,
                            Diagnostics& diagnostics) {

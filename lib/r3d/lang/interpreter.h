@@ -45,6 +45,11 @@ struct EvalOptions {
   std::function<void(const std::string&)> on_echo;
 };
 
+// Runs f on a new thread with stack_size bytes of stack and rethrows what it throws (on the
+// calling thread when no such thread can be made). Evaluation runs there, and so should other
+// recursive work on syntax trees as deep as the parser allows (to_source, comparisons).
+void run_with_stack(std::size_t stack_size, const std::function<void()>& f);
+
 // What one statement of the main file's top level made (the editor maps objects to statements).
 struct TopLevelNode {
   SourceLoc loc;      // the statement's first token
