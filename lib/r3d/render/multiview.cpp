@@ -291,23 +291,39 @@ Scene drawn_scene(const Scene& scene, bool merge, std::vector<std::string>& warn
         const Bounds box = m.bounds();
         pieces.push_back({i, std::move(m), box});
       }
-  // Only pieces whose boxes meet another piece's need uniting.
+  // Only pieces whose boxes meet another piece's need uniting. The boxes are swept along the
+  // scene's longest axis (a model of thousands of separate parts is no n^2 affair), and the
+  // sweep stops once there are more than a drawing will unite.
+  Bounds all;
+  for (const Piece& p : pieces) all.add(p.box);
+  const vec3 size = all.empty() ? vec3(0) : all.size();
+  const int axis = size.x >= size.y && size.x >= size.z ? 0 : size.y >= size.z ? 1 : 2;
+  std::vector<std::size_t> order(pieces.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return pieces[a].box.min[axis] < pieces[b].box.min[axis] || (pieces[a].box.min[axis] == pieces[b].box.min[axis] && a < b);
+  });
   std::vector<bool> meets(pieces.size(), false);
-  for (std::size_t i = 0; i < pieces.size(); ++i)
-    for (std::size_t j = i + 1; j < pieces.size(); ++j)
-      if (touches(pieces[i].box, pieces[j].box)) meets[i] = meets[j] = true;
-  std::vector<csg::NodePtr> solids;
-  std::size_t triangles = 0;
-  for (std::size_t i = 0; i < pieces.size(); ++i)
-    if (meets[i]) triangles += pieces[i].mesh.triangles.size();
-  const std::size_t count = std::size_t(std::count(meets.begin(), meets.end(), true));
+  std::size_t count = 0, triangles = 0;
+  auto mark = [&](std::size_t i) {
+    if (meets[i]) return;
+    meets[i] = true;
+    ++count;
+    triangles += pieces[i].mesh.triangles.size();
+  };
+  for (std::size_t a = 0; a < order.size() && count <= kMaxUnited; ++a)
+    for (std::size_t b = a + 1; b < order.size() && pieces[order[b]].box.min[axis] <= pieces[order[a]].box.max[axis]; ++b)
+      if (touches(pieces[order[a]].box, pieces[order[b]].box)) mark(order[a]), mark(order[b]);
   if (count < 2) return scene;
   // Exact unions of many solids take long (CGAL); a drawing should not.
   if (count > kMaxUnited || triangles > kMaxUnitedTriangles) {
-    warnings.push_back(std::to_string(count) + " overlapping solids (" + std::to_string(triangles) +
-                       " triangles) are too many to unite for a drawing; each is drawn on its own");
+    warnings.push_back(count > kMaxUnited ? "more than " + std::to_string(kMaxUnited) +
+                                                " overlapping solids are too many to unite for a drawing; each is drawn on its own"
+                                          : std::to_string(count) + " overlapping solids (" + std::to_string(triangles) +
+                                                " triangles) are too many to unite for a drawing; each is drawn on its own");
     return scene;
   }
+  std::vector<csg::NodePtr> solids;
   Scene out;
   std::vector<bool> taken(scene.objects.size(), false);  // some piece of it goes into the union
   for (std::size_t i = 0; i < pieces.size(); ++i)

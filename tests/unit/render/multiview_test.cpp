@@ -300,6 +300,18 @@ TEST_CASE("Overlapping objects are drawn as their union, material seams as nothi
   const SheetView &m_iso = *merged_iso.view("iso"), &s_iso = *separate_iso.view("iso");
   CHECK(m_iso.line_count > s_iso.line_count);
 
+  // A chain of 130 overlapping cubes in one object is more than a drawing unites.
+  Scene chain;
+  Mesh cubes;
+  for (int i = 0; i < 130; ++i) cubes.append(make_cube(1.0, vec3(1.5 * i, 0, 0)));
+  chain.add(cubes);
+  o.iso = false;
+  o.merge = true;
+  o.scale = 1;
+  const Drawing too_many = draw_views(chain, o);
+  REQUIRE(too_many.warnings.size() == 1);
+  CHECK(too_many.warnings[0].find("more than 128 overlapping solids") != std::string::npos);
+
   // Two colours on one flat face: the union comes as two open pieces, but no line between them.
   const Scene two_colours = scene_of("color(\"red\") cube([10, 10, 10]); color(\"blue\") translate([10, 0, 0]) cube([10, 10, 10]);");
   REQUIRE(two_colours.objects.size() == 2);
