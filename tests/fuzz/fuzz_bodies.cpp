@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -102,6 +103,11 @@ void check_round_trip(const lang::Expr& e) {
   try {
     parsed = lang::parse_expression(text, "round-trip");
   } catch (const Error& err) {
+    // Every binary operation prints in parentheses, as OpenSCAD echoes it, and each bracket
+    // is 3 levels of the parser's recursion: text nested near the parser's limit (2000) can
+    // print past it. Only echo prints, and nothing reads it back, so the check skips such
+    // text; a printer bug shows on shallow input as well.
+    if (err.message().find("nested too deeply") != std::string::npos) return;
     bug("to_source printed what does not parse: " + text + "\n" + err.formatted());
   }
   const std::string again = lang::to_source(*parsed);
