@@ -79,6 +79,7 @@ Scene make_scene(const std::string& name) {
   s.camera = cam;
   Light l;
   l.direction = {-1, -1, 1};
+  l.shadows = false;  // the GL scene has none (render3d's lights cast shadows by default)
   s.lights = {l};
   return s;
 }

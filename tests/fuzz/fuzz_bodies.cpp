@@ -145,7 +145,8 @@ void eval_one(const std::uint8_t* data, std::size_t size) {
   options.use_system_libraries = false;
   options.max_recursion = 200;
   options.stack_size = std::size_t(64) << 20;
-  options.max_steps = 20000;
+  // Small scenes: ten times the executions a second of 20000 steps (docs/testing.md).
+  options.max_steps = 2000;
   options.max_fragments = 100;
   Diagnostics diagnostics;
   try {
