@@ -333,13 +333,14 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
     }
     // Without supersampling the samples are the pixels.
     stream_copy(rgba_out, aa > 1 ? pixels.data() : samples.data(), std::size_t(opt.width) * 4);
-    for (int px = 0; px < opt.width; ++px) {
-      const int c = px * aa + centre;
-      if (opt.want_depth) out.depth.at(px, oy, 0) = depth[c];
-      if (opt.want_id) out.id.at(px, oy, 0) = id[c];
-      if (opt.want_normal)
-        for (int k = 0; k < 3; ++k) out.normal.at(px, oy, k) = normal[c][k];
-    }
+    if (opt.want_depth || opt.want_id || opt.want_normal)
+      for (int px = 0; px < opt.width; ++px) {
+        const int c = px * aa + centre;
+        if (opt.want_depth) out.depth.at(px, oy, 0) = depth[c];
+        if (opt.want_id) out.id.at(px, oy, 0) = id[c];
+        if (opt.want_normal)
+          for (int k = 0; k < 3; ++k) out.normal.at(px, oy, k) = normal[c][k];
+      }
   }
 }
 

@@ -77,7 +77,92 @@ struct RowScratch {
   std::vector<int> column;  // sample column of each batch entry
   // Runs of batch entries sharing a material: (first entry, material).
   std::vector<std::pair<std::size_t, const Material*>> runs;
+
+  // Room for `count` entries of material m for columns col, col + 1, ...; returns the first.
+  std::size_t add(const Material* m, int col, int count = 1) {
+    if (runs.empty() || runs.back().second != m) runs.emplace_back(batch.size, m);
+    const std::size_t first = batch.size;
+    for (int k = 0; k < count; ++k) column[first + k] = col + k;
+    batch.size += std::size_t(count);
+    return first;
+  }
 };
+
+bool batched(const PreparedObject& o) {
+  const Shading s = o.material.shading;
+  return s == Shading::flat || s == Shading::phong || (s == Shading::gouraud && o.lit.empty());
+}
+
+// The common case, for the whole run of samples of the triangle starting at `col`: positions
+// and normals stepped from the run's first sample, without a division or square root (the
+// batch divides the position by w and normalises the normal, vectorized), in loops the compiler
+// vectorizes. The values are those the per-sample path below computes. Returns the samples
+// taken: 0 when the run needs that path (AOVs, other shadings, a sample with a zero weight).
+int batch_run(const Frame& f, TriangleCache& tc, const VisKey* keys, int col, float sy, const RowAovs& aovs,
+              RowScratch& s) {
+  const PreparedObject& o = *tc.obj;
+  if (!batched(o) || aovs.depth || aovs.normal) return 0;
+  int end = col + 1;
+  while (end < f.width && keys[end] != kEmptyKey && key_prim(keys[end]) == tc.prim) ++end;
+  const int n = end - col;
+  const float k = 2.0f / f.width;  // d(sx)/d(col)
+  const glm::vec3 de(tc.edge[0].x * k, tc.edge[1].x * k, tc.edge[2].x * k);
+  const float sum_step = de.x + de.y + de.z;
+  const glm::vec3* ed = tc.edge;
+  const float sx0 = (col + 0.5f) / f.width * 2.0f - 1.0f;
+  const glm::vec3 e(sx0 * ed[0].x + sy * ed[0].y + ed[0].z, sx0 * ed[1].x + sy * ed[1].y + ed[1].z,
+                    sx0 * ed[2].x + sy * ed[2].y + ed[2].z);
+  const float sum_base = e.x + e.y + e.z;
+  int zeros = 0;
+  for (int j = 0; j < n; ++j) {
+    const float sx = (col + j + 0.5f) / f.width * 2.0f - 1.0f;
+    const float sum = (sx * ed[0].x + sy * ed[0].y + ed[0].z) + (sx * ed[1].x + sy * ed[1].y + ed[1].z) +
+                      (sx * ed[2].x + sy * ed[2].y + ed[2].z);
+    const float w = sum_base + float(j) * sum_step;
+    zeros += (sum == 0.0f) | (w == 0.0f);
+  }
+  if (zeros) return 0;
+  const uvec3 t = tc.tri;
+  tc.base_col = col;
+  tc.sum_base = sum_base;
+  tc.sum_step = sum_step;
+  tc.p_base = e.x * o.pos[t.x] + e.y * o.pos[t.y] + e.z * o.pos[t.z];
+  tc.p_step = de.x * o.pos[t.x] + de.y * o.pos[t.y] + de.z * o.pos[t.z];
+  const bool smooth = !o.nrm.empty() && o.material.shading != Shading::flat;
+  if (smooth) {
+    tc.n_base = e.x * o.nrm[t.x] + e.y * o.nrm[t.y] + e.z * o.nrm[t.z];
+    tc.n_step = de.x * o.nrm[t.x] + de.y * o.nrm[t.y] + de.z * o.nrm[t.z];
+  }
+  const std::size_t i0 = s.add(&o.material, col, n);
+  LightingBatch& bt = s.batch;
+  float *px = bt.px.data() + i0, *py = bt.py.data() + i0, *pz = bt.pz.data() + i0, *pw = bt.pw.data() + i0;
+  float *nx = bt.nx.data() + i0, *ny = bt.ny.data() + i0, *nz = bt.nz.data() + i0;
+  const glm::vec3 pb = tc.p_base, ps = tc.p_step, nb = tc.n_base, ns = tc.n_step, face = tc.face;
+  const float side = tc.side;
+  for (int j = 0; j < n; ++j) {
+    const float step = float(j);
+    const float w = sum_base + step * sum_step;
+    px[j] = pb.x + step * ps.x;
+    py[j] = pb.y + step * ps.y;
+    pz[j] = pb.z + step * ps.z;
+    pw[j] = w;
+  }
+  if (smooth) {
+    for (int j = 0; j < n; ++j) {
+      const float step = float(j);
+      const float sgn = sum_base + step * sum_step < 0 ? -side : side;
+      nx[j] = sgn * (nb.x + step * ns.x);
+      ny[j] = sgn * (nb.y + step * ns.y);
+      nz[j] = sgn * (nb.z + step * ns.z);
+    }
+  } else {
+    std::fill_n(nx, n, face.x);
+    std::fill_n(ny, n, face.y);
+    std::fill_n(nz, n, face.z);
+  }
+  if (aovs.id) std::fill_n(aovs.id + col, n, float(tc.obj_index + 1));
+  return n;
+}
 
 void put(float* rgba, const glm::vec4& c) {
   rgba[0] = c.r;
@@ -95,27 +180,31 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
   if (scratch.column.size() < std::size_t(f.width)) scratch.column.resize(f.width);
   bt.clear();
   scratch.runs.clear();
-  auto add_entry = [&](const Material* m, int col) {
-    if (scratch.runs.empty() || scratch.runs.back().second != m) scratch.runs.emplace_back(bt.size, m);
-    scratch.column[bt.size] = col;
-    return bt.size++;
-  };
+  auto add_entry = [&](const Material* m, int col) { return scratch.add(m, col); };
   TriangleCache tc;
   const float sy = 1.0f - (row + 0.5f) / f.height * 2.0f;
   const float inf = std::numeric_limits<float>::infinity();
   for (int col = 0; col < f.width; ++col) {
     const VisKey key = keys[col];
     if (key == kEmptyKey) {
-      put(rgba + 4 * col, f.background);
-      if (aovs.depth) aovs.depth[col] = inf;
-      if (aovs.id) aovs.id[col] = 0.0f;
-      if (aovs.normal) aovs.normal[col] = glm::vec3(0);
+      int end = col + 1;
+      while (end < f.width && keys[end] == kEmptyKey) ++end;
+      const glm::vec4 bg = f.background;
+      for (int c = col; c < end; ++c) put(rgba + 4 * c, bg);
+      if (aovs.depth) std::fill(aovs.depth + col, aovs.depth + end, inf);
+      if (aovs.id) std::fill(aovs.id + col, aovs.id + end, 0.0f);
+      if (aovs.normal) std::fill(aovs.normal + col, aovs.normal + end, glm::vec3(0));
+      col = end - 1;
       continue;
     }
     const std::uint32_t prim = key_prim(key);
     if (prim != tc.prim) {
       load_triangle(f, prim, tc);
       tc.base_col = -1;
+      if (const int taken = batch_run(f, tc, keys, col, sy, aovs, scratch)) {
+        col += taken - 1;
+        continue;
+      }
     }
     const PreparedObject& o = *tc.obj;
     const Material& m = o.material;
@@ -126,8 +215,7 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
     const float sum = e.x + e.y + e.z;
     const uvec3 t = tc.tri;
     const float a = m.color.a;
-    const bool batch = m.shading == Shading::flat || m.shading == Shading::phong ||
-                       (m.shading == Shading::gouraud && o.lit.empty());
+    const bool batch = batched(o);
     const bool smooth = !o.nrm.empty() && m.shading != Shading::flat;
     if (batch && !aovs.depth && !aovs.normal && sum != 0.0f) {
       // The common case, without a division or square root: the batch divides the position

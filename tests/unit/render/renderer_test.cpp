@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -77,6 +78,29 @@ TEST_CASE("the image does not depend on threads, scanline mode or band order", "
         CHECK(same_bytes(r.normal, ref.normal));
       }
   }
+}
+
+TEST_CASE("runs of samples shaded as one batch give the colours of the per-sample path",
+          "[render][determinism]") {
+  // Without AOVs each run of a triangle's samples in a row is stepped and lit as a batch;
+  // asking for depth sends every sample of a 1x image through the per-sample path instead.
+  // The two round differently, so the colours agree to float precision, not bit for bit.
+  // Triangles tens of samples wide, smooth (15 degrees apart), flat and Gouraud shaded.
+  Scene scene = busy_scene();
+  scene.objects[0].mesh = std::make_shared<const Mesh>(make_uv_sphere(1.0, 24, 16, {0, 0, 1}));
+  RenderOptions opt;
+  opt.width = 320;
+  opt.height = 240;
+  opt.threads = 1;
+  const RenderResult batched = render(scene, opt);
+  opt.want_depth = true;
+  const RenderResult single = render(scene, opt);
+  float worst = 0;
+  for (int y = 0; y < opt.height; ++y)
+    for (int x = 0; x < opt.width; ++x)
+      for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(batched.color.at(x, y, k) - single.color.at(x, y, k)));
+  CHECK(worst < 1e-4f);
+  CHECK(covered_pixels(batched.color) == opt.width * opt.height);
 }
 
 TEST_CASE("the image does not depend on the order of the objects' triangles at equal depth",
