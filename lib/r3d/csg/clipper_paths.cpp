@@ -1,6 +1,7 @@
 #include "r3d/csg/clipper_paths.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace r3d::csg {
 namespace {
@@ -13,15 +14,19 @@ namespace {
 
 }  // namespace
 
-ClipperLib::Paths to_paths(const Polygon2d& shape) {
+ClipperLib::Paths to_paths(const Polygon2d& shape, const SourceLoc& loc) {
+  auto grid = [&](double x) {
+    const double g = x * kClipperScale;
+    // Checked here, not left to Clipper: converting a larger double is undefined.
+    if (!(std::fabs(g) <= kClipperMax)) out_of_range(loc);
+    return ClipperLib::cInt(g);  // truncates toward zero, as OpenSCAD's conversion does
+  };
   ClipperLib::Paths paths;
   paths.reserve(shape.outlines.size());
   for (const auto& o : shape.outlines) {
     ClipperLib::Path p;
     p.reserve(o.size());
-    // A plain conversion truncates toward zero, as OpenSCAD's does.
-    for (const vec2& v : o)
-      p.emplace_back(ClipperLib::cInt(v.x * kClipperScale), ClipperLib::cInt(v.y * kClipperScale));
+    for (const vec2& v : o) p.emplace_back(grid(v.x), grid(v.y));
     paths.push_back(std::move(p));
   }
   return paths;
@@ -46,7 +51,7 @@ Polygon2d sanitize(const Polygon2d& shape, const SourceLoc& loc) {
   ClipperLib::Clipper c;
   ClipperLib::PolyTree tree;
   try {
-    c.AddPaths(to_paths(shape), ClipperLib::ptSubject, true);
+    c.AddPaths(to_paths(shape, loc), ClipperLib::ptSubject, true);
     c.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftEvenOdd, ClipperLib::pftEvenOdd);
   } catch (...) {
     out_of_range(loc);

@@ -13,8 +13,11 @@
 namespace r3d::csg {
 
 constexpr double kClipperScale = 65536.0;
+// Clipper's coordinate range (its hiRange), in grid units.
+constexpr double kClipperMax = double(0x3FFFFFFFFFFFFFFFLL);
 
-ClipperLib::Paths to_paths(const Polygon2d& shape);
+// Throws a GeometryError at loc for a coordinate outside Clipper's range (or not finite).
+ClipperLib::Paths to_paths(const Polygon2d& shape, const SourceLoc& loc);
 // Outlines of a Clipper result: outers counter-clockwise, holes clockwise; sanitized.
 Polygon2d from_tree(const ClipperLib::PolyTree& tree);
 

@@ -77,7 +77,7 @@ class Evaluator2d {
       return Polygon2d{{}, true};
     std::vector<ClipperLib::Paths> paths;
     for (const auto& k : kids)
-      if (!k.empty()) paths.push_back(to_paths(k));
+      if (!k.empty()) paths.push_back(to_paths(k, n.loc));
     return clip(paths, op, n.loc);
   }
 

@@ -49,8 +49,8 @@ ClipperLib::Paths sum(const ClipperLib::Paths& a, const ClipperLib::Paths& b) {
 Polygon2d minkowski_2d(const std::vector<Polygon2d>& operands, const SourceLoc& loc) {
   if (operands.empty()) return Polygon2d{{}, true};
   try {
-    ClipperLib::Paths acc = to_paths(operands[0]);
-    for (std::size_t i = 1; i < operands.size(); ++i) acc = sum(acc, to_paths(operands[i]));
+    ClipperLib::Paths acc = to_paths(operands[0], loc);
+    for (std::size_t i = 1; i < operands.size(); ++i) acc = sum(acc, to_paths(operands[i], loc));
     ClipperLib::Clipper c;
     c.AddPaths(acc, ClipperLib::ptSubject, true);
     ClipperLib::PolyTree tree;

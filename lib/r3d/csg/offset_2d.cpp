@@ -20,8 +20,11 @@ Polygon2d offset_2d(const Polygon2d& shape, double delta, OffsetJoin join, const
                                   : join == OffsetJoin::miter ? ClipperLib::jtMiter
                                                               : ClipperLib::jtSquare;
   ClipperLib::PolyTree tree;
+  // Clipper rounds offset points to its integers inside the library, unchecked.
+  if (!(std::fabs(delta) * kClipperScale <= 0.5 * kClipperMax))
+    throw GeometryError("2D coordinates too large for offset()", loc);
   try {
-    co.AddPaths(to_paths(shape), jt, ClipperLib::etClosedPolygon);
+    co.AddPaths(to_paths(shape, loc), jt, ClipperLib::etClosedPolygon);
     co.Execute(tree, delta * kClipperScale);
   } catch (...) {
     throw GeometryError("2D coordinates too large for offset()", loc);

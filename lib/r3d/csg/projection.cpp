@@ -9,10 +9,10 @@
 namespace r3d::csg {
 namespace {
 
-ClipperLib::Path triangle_path(const vec3& a, const vec3& b, const vec3& c) {
+ClipperLib::Path triangle_path(const vec3& a, const vec3& b, const vec3& c, const SourceLoc& loc) {
   Polygon2d t;
   t.outlines.push_back({vec2(a), vec2(b), vec2(c)});
-  ClipperLib::Path p = to_paths(t).front();
+  ClipperLib::Path p = to_paths(t, loc).front();
   if (!ClipperLib::Orientation(p)) std::reverse(p.begin(), p.end());  // shadows count upward
   return p;
 }
@@ -74,7 +74,7 @@ Polygon2d project_shadow(const Mesh& solid, const SourceLoc& loc) {
     for (const auto& t : solid.triangles) {
       const vec3 &a = solid.positions[t.x], &b = solid.positions[t.y], &c = solid.positions[t.z];
       if ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) <= 0) continue;  // facing down or edge-on
-      batch.push_back(triangle_path(a, b, c));
+      batch.push_back(triangle_path(a, b, c, loc));
       if (batch.size() == 64) flush();
     }
     flush();
@@ -184,8 +184,8 @@ Polygon2d assemble_cut(const CutPieces& pieces, const SourceLoc& loc) {
     for (auto& o : section.outlines) std::reverse(o.begin(), o.end());
   section.sanitized = true;
   if (pieces.flat.empty()) return section;
-  ClipperLib::Paths paths = to_paths(section);
-  for (const auto& f : pieces.flat) paths.push_back(triangle_path(vec3(f[0], 0.0), vec3(f[1], 0.0), vec3(f[2], 0.0)));
+  ClipperLib::Paths paths = to_paths(section, loc);
+  for (const auto& f : pieces.flat) paths.push_back(triangle_path(vec3(f[0], 0.0), vec3(f[1], 0.0), vec3(f[2], 0.0), loc));
   return union_of(paths, ClipperLib::pftNonZero, loc);
 }
 

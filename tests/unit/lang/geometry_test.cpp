@@ -191,3 +191,24 @@ TEST_CASE("geometry: include and use with OpenSCAD's search rules", "[lang][geom
   CHECK_THROWS_WITH(lang::evaluate_file(dir.file("cycle.scad"), o, d), Catch::Contains("include cycle"));
   CHECK_THROWS_AS(lang::evaluate_file(dir.file("does-not-exist.scad"), o, d), IoError);
 }
+
+TEST_CASE("geometry: 2D coordinates past the clipping grid's range are a located error", "[lang][geometry]") {
+  // Clipper works on a 1/65536 grid of 64-bit integers; a larger coordinate once reached an
+  // undefined float-to-integer conversion (found by fuzz_eval).
+  const std::string clip = error_of("linear_extrude(1) intersection() { square(6); rotate(30) square(6e55); }\n");
+  CHECK_THAT(clip, Catch::Contains("test.scad:1:19") && Catch::Contains("too large for polygon clipping"));
+  const std::string big = error_of("linear_extrude(1) difference() { square(6); square(1e14); }\n");
+  CHECK_THAT(big, Catch::Contains("test.scad:1:") && Catch::Contains("too large"));
+  CHECK_THAT(error_of("linear_extrude(1) offset(1) square(1e300);\n"), Catch::Contains("test.scad:1:") && Catch::Contains("too large"));
+  CHECK_THAT(error_of("linear_extrude(1) minkowski() { square(1); square(1e300); }\n"),
+             Catch::Contains("test.scad:1:") && Catch::Contains("too large"));
+  CHECK_THAT(error_of("linear_extrude(1) polygon([[0, 0], [1e300, 0], [0, 1]]);\n"),
+             Catch::Contains("test.scad:1:") && Catch::Contains("too large"));
+  CHECK(error_of("linear_extrude(1) difference() { square(6); square(1e13); }\n").empty());  // within range
+}
+
+TEST_CASE("geometry: an offset past the clipping grid's range is a located error", "[lang][geometry]") {
+  CHECK_THAT(error_of("linear_extrude(1) offset(delta = 1e300) square(1);\n"),
+             Catch::Contains("test.scad:1:19") && Catch::Contains("too large for offset()"));
+  CHECK(error_of("linear_extrude(1) offset(delta = 1e6) square(1);\n").empty());
+}
