@@ -8,6 +8,7 @@ set(R3D_TEST_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 
 add_executable(r3d_unit_tests
   unit/main.cpp
+  unit/core/saturate_test.cpp
   unit/core/thread_pool_test.cpp
   unit/csg/csg_test.cpp
   unit/csg/clean_mesh_test.cpp

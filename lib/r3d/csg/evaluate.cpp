@@ -16,7 +16,6 @@
 #include "r3d/csg/triangulate_2d.h"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -43,27 +42,6 @@ bool overlap(const Bounds& a, const Bounds& b) {
   for (int d = 0; d < 3; ++d)
     if (a.max[d] < b.min[d] || b.max[d] < a.min[d]) return false;
   return true;
-}
-
-// Every edge (between welded positions) has exactly one triangle on each side.
-bool closed_surface(const Mesh& m) {
-  std::map<std::array<double, 3>, std::uint32_t> weld;
-  std::vector<std::uint32_t> id(m.positions.size());
-  for (std::size_t i = 0; i < m.positions.size(); ++i) {
-    const vec3& p = m.positions[i];
-    id[i] = weld.emplace(std::array<double, 3>{p.x + 0.0, p.y + 0.0, p.z + 0.0}, std::uint32_t(weld.size())).first->second;
-  }
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
-  for (const auto& t : m.triangles) {
-    const std::uint32_t v[3] = {id[t.x], id[t.y], id[t.z]};
-    if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) continue;
-    for (int k = 0; k < 3; ++k) ++edges[{v[k], v[(k + 1) % 3]}];
-  }
-  for (const auto& [e, n] : edges) {
-    auto it = edges.find({e.second, e.first});
-    if (it == edges.end() || it->second != n) return false;
-  }
-  return !edges.empty();
 }
 
 struct Component {
@@ -354,7 +332,7 @@ class Evaluator {
         Component& c = all[i];
         if (lenient && !c.exact) {
           // Open surfaces (patches, terrain) are meant to be drawn, not merged: a note only.
-          if (!closed_surface(*c.mesh)) {
+          if (!closed_surface(*c.mesh, welded_ids(*c.mesh))) {
             diag_.add({Diagnostic::Severity::note,
                        label(c.origin) + ": an open surface overlapping other objects is drawn as it is, not merged",
                        c.origin ? c.origin->loc : SourceLoc{}, {}});

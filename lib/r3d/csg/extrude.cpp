@@ -2,6 +2,7 @@
 
 #include "r3d/csg/triangulate_2d.h"
 #include "r3d/math/degree_trig.h"
+#include "r3d/math/saturate.h"
 
 #include <algorithm>
 #include <array>
@@ -25,12 +26,12 @@ double max_radius_sqr(const Polygon2d& shape) {
 // pieces, or the twist cut into $fa pieces, whichever is fewer; never over 120 degrees a slice.
 int helix_slices(double r_sqr, double h, double twist, const Resolution& res) {
   twist = std::fabs(twist);
-  const int min_slices = std::max(int(std::ceil(twist / 120.0)), 1);
+  const int min_slices = std::max(saturate<int>(std::ceil(twist / 120.0)), 1);
   if (std::sqrt(r_sqr) < kGridFine || !std::isfinite(res.fn)) return min_slices;
-  if (res.fn > 0) return std::max(int(std::ceil(twist / 360.0 * res.fn)), min_slices);
+  if (res.fn > 0) return std::max(saturate<int>(std::ceil(twist / 360.0 * res.fn)), min_slices);
   const double arc = 2 * kPi * std::sqrt(r_sqr) * twist / 360.0;
-  const int fa_slices = int(std::ceil(twist / res.fa));
-  const int fs_slices = int(std::ceil(std::sqrt(h * h + arc * arc) / res.fs));
+  const int fa_slices = saturate<int>(std::ceil(twist / res.fa));
+  const int fs_slices = saturate<int>(std::ceil(std::sqrt(h * h + arc * arc) / res.fs));
   return std::max(std::min(fa_slices, fs_slices), min_slices);
 }
 
@@ -39,18 +40,18 @@ int helix_slices(double r_sqr, double h, double twist, const Resolution& res) {
 // does (for a growing shape that undercounts; kept so the slice counts agree).
 int conical_helix_slices(double r_sqr, double h, double twist, double scale, const Resolution& res) {
   twist = std::fabs(twist);
-  const int min_slices = std::max(int(std::ceil(twist / 120.0)), 1);
+  const int min_slices = std::max(saturate<int>(std::ceil(twist / 120.0)), 1);
   const double r = std::sqrt(r_sqr);
   if (r < kGridFine || !std::isfinite(res.fn)) return min_slices;
-  if (res.fn > 0) return std::max(int(std::ceil(twist * res.fn / 360.0)), min_slices);
+  if (res.fn > 0) return std::max(saturate<int>(std::ceil(twist * res.fn / 360.0)), min_slices);
   const double rads = twist * kPi / 180.0;
   const double end = scale > 1 ? rads * scale / (scale - 1) : rads / (1 - scale);
   const double start = end - rads;
   const double a = r / end;
   auto arc = [](double t) { return t * std::sqrt(1 + t * t) + std::asinh(t); };
   const double len = a / 2 * (arc(end) - arc(start));
-  const int fa_slices = int(std::ceil(twist / res.fa));
-  const int fs_slices = int(std::ceil(std::sqrt(h * h + len * len) / res.fs));
+  const int fa_slices = saturate<int>(std::ceil(twist / res.fa));
+  const int fs_slices = saturate<int>(std::ceil(std::sqrt(h * h + len * len) / res.fs));
   return std::max(std::min(fa_slices, fs_slices), min_slices);
 }
 
@@ -58,8 +59,8 @@ int conical_helix_slices(double r_sqr, double h, double twist, double scale, con
 // when $fn is set).
 int diagonal_slices(double delta_sqr, double h, const Resolution& res) {
   if (std::sqrt(delta_sqr) < kGridFine || !std::isfinite(res.fn)) return 1;
-  if (res.fn > 0) return std::max(int(res.fn), 1);
-  return std::max(int(std::ceil(std::sqrt(delta_sqr + h * h) / res.fs)), 1);
+  if (res.fn > 0) return std::max(saturate<int>(res.fn), 1);
+  return std::max(saturate<int>(std::ceil(std::sqrt(delta_sqr + h * h) / res.fs)), 1);
 }
 
 using Key = std::array<double, 3>;
@@ -123,9 +124,11 @@ int linear_extrude_slices(const Polygon2d& shape, const LinearExtrude& p) {
   if (p.slices > 0) return p.slices;
   if (p.twist != 0) {
     const double r_sqr = max_radius_sqr(shape);
+    // At most as many as slices= may ask for (the language caps it at a million).
+    constexpr int kMost = 1000000;
     if (p.scale_x == p.scale_y && p.scale_x != 1)
-      return conical_helix_slices(r_sqr, p.height, p.twist, p.scale_x, p.resolution);
-    return helix_slices(r_sqr, p.height, p.twist, p.resolution);
+      return std::min(conical_helix_slices(r_sqr, p.height, p.twist, p.scale_x, p.resolution), kMost);
+    return std::min(helix_slices(r_sqr, p.height, p.twist, p.resolution), kMost);
   }
   if (p.scale_x != p.scale_y) {
     double d = 0;
@@ -182,7 +185,7 @@ bool crosses_axis(const Polygon2d& shape, double& min_x, double& max_x) {
 int rotate_extrude_fragments(const Polygon2d& shape, double angle, const Resolution& res) {
   double min_x, max_x;
   crosses_axis(shape, min_x, max_x);
-  return int(std::fmax(circle_fragments(max_x - min_x, res) * std::fabs(angle) / 360.0, 1.0));
+  return saturate<int>(std::fmax(circle_fragments(max_x - min_x, res) * std::fabs(angle) / 360.0, 1.0));
 }
 
 Mesh rotate_extrude(const Polygon2d& shape, double angle, const Resolution& res) {

@@ -36,6 +36,15 @@ struct MeshTopology {
 
 MeshTopology analyze_topology(const Mesh& mesh);
 
+// One id per vertex, equal for vertices at the same position (-0 and +0 alike): the surface
+// of a mesh whose vertices were split (for hard-edged normals, per face) joined up again.
+std::vector<std::uint32_t> welded_ids(const Mesh& mesh);
+
+// Whether every edge between the vertices' ids (welded_ids, or the indices themselves when
+// `ids` is empty) is met as often in one direction as in the other, triangles degenerate
+// under the ids left out: a closed, consistently oriented surface. False for no triangles.
+bool closed_surface(const Mesh& mesh, const std::vector<std::uint32_t>& ids = {});
+
 // Returns the mesh with area-weighted vertex normals computed through OpenMesh's halfedge
 // structure. Around each vertex, faces meeting across an edge whose dihedral angle exceeds
 // crease_degrees get separate normals (the vertex is split). crease_degrees >= 180 never splits;

@@ -2,6 +2,7 @@
 #include "r3d/io/dxf_io.h"
 
 #include "r3d/core/error.h"
+#include "r3d/math/saturate.h"
 
 #include <dxflib/dl_creationadapter.h>
 #include <dxflib/dl_dxf.h>
@@ -76,7 +77,7 @@ class Reader : public DL_CreationAdapter {
     finish();
     double a1 = d.angle1, a2 = d.angle2;
     while (a1 > a2) a2 += 360;
-    const int n = std::max(1, int(std::ceil(fragments(d.radius) * (a2 - a1) / 360)));
+    const int n = std::max(1, saturate<int>(std::ceil(fragments(d.radius) * (a2 - a1) / 360)));
     std::vector<vec2> pts;
     for (int i = 0; i <= n; ++i) {
       const double a = (a1 + (a2 - a1) * i / n) * kPi / 180;
@@ -95,7 +96,7 @@ class Reader : public DL_CreationAdapter {
     while (t1 > t2) t2 += 2 * kPi;
     const bool full = std::abs(t2 - t1 - 2 * kPi) < 1e-9 || t1 == t2;
     if (t1 == t2) t2 = t1 + 2 * kPi;
-    const int n = std::max(1, int(std::ceil(fragments(glm::length(major)) * (t2 - t1) / (2 * kPi))));
+    const int n = std::max(1, saturate<int>(std::ceil(fragments(glm::length(major)) * (t2 - t1) / (2 * kPi))));
     std::vector<vec2> pts;
     for (int i = 0; i < (full ? n : n + 1); ++i) {
       const double t = t1 + (t2 - t1) * i / n;

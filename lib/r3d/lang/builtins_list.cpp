@@ -1,6 +1,7 @@
 // String, list and type builtins (OpenSCAD 2021.01 semantics, including its warnings).
 #include "r3d/lang/evaluator.h"
 #include "r3d/lang/utf8.h"
+#include "r3d/math/saturate.h"
 
 #include <cmath>
 
@@ -82,7 +83,7 @@ Value b_str(FunctionCall& c) {
 void append_chr(const Value& v, std::string& out) {
   auto code = [&](double d) {
     if (!std::isfinite(d)) return;
-    const long long cp = static_cast<long long>(d);
+    const long long cp = saturate<long long>(d);
     if (cp > 0 && cp < 0x110000 && !(cp >= 0xd800 && cp < 0xe000)) out += utf8_encode(unsigned(cp));
   };
   switch (v.type()) {

@@ -1,6 +1,7 @@
 // Expressions: values, operators, calls (with tail calls turned into a loop), list comprehensions.
 #include "r3d/lang/evaluator.h"
 #include "r3d/lang/operators.h"
+#include "r3d/math/saturate.h"
 
 #include <cmath>
 #include <set>
@@ -159,7 +160,7 @@ Value Evaluator::eval_index(const Expr& e, const ScopePtr& scope) {
     case Value::Type::range: {
       // OpenSCAD 2021.01: a range's elements are begin, step and end.
       const Range& r = v.as_range();
-      const std::size_t k = std::size_t(d);
+      const std::size_t k = saturate<std::size_t>(d);
       if (k > 2) return {};
       return Value::number(k == 0 ? r.begin : k == 1 ? r.step : r.end);
     }

@@ -1,5 +1,7 @@
 #include "r3d/modeling/bezier.h"
 
+#include "r3d/math/saturate.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -187,7 +189,7 @@ Mesh tessellate_patch(const BezierPatch& patch, int steps_u, int steps_v) {
 Mesh weld_vertices(const Mesh& mesh, double tolerance) {
   struct CellHash {
     std::size_t operator()(const glm::i64vec3& c) const {
-      return std::size_t(c.x * 73856093) ^ std::size_t(c.y * 19349663) ^ std::size_t(c.z * 83492791);
+      return std::size_t(c.x) * 73856093u ^ std::size_t(c.y) * 19349663u ^ std::size_t(c.z) * 83492791u;
     }
   };
   const bool normals = mesh.has_normals();
@@ -197,7 +199,7 @@ Mesh weld_vertices(const Mesh& mesh, double tolerance) {
   std::vector<std::uint32_t> remap(mesh.positions.size());
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     const vec3& p = mesh.positions[i];
-    const glm::i64vec3 cell(glm::floor(p / tolerance));
+    const glm::i64vec3 cell(grid_cell(p.x / tolerance), grid_cell(p.y / tolerance), grid_cell(p.z / tolerance));
     // The first earlier vertex within the tolerance gives the position; a normal match the vertex.
     long at = -1, same = -1;
     for (int dx = -1; dx <= 1 && same < 0; ++dx)

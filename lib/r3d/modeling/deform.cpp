@@ -1,5 +1,7 @@
 #include "r3d/modeling/deform.h"
 
+#include "r3d/math/saturate.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -152,7 +154,7 @@ Mesh deform(const Mesh& mesh, const Deformation& d, std::size_t max_triangles) {
   f.hi = b.max[f.a];
   int slices = d.slices;
   if (slices <= 0)
-    slices = d.kind == Deformation::Kind::taper ? 16 : std::max(1, int(std::ceil(std::fabs(d.angle) / 5.0)));
+    slices = d.kind == Deformation::Kind::taper ? 16 : std::max(1, saturate<int>(std::ceil(std::fabs(d.angle) / 5.0)));
   const double slice = (f.hi - f.lo) / slices * (1 + 1e-9);
   Mesh m = refine_along_axis(mesh, f.a, slice, std::max(slice, glm::length(b.size()) / 64), max_triangles);
   const double eps = 1e-6 * (1 + glm::length(b.size()));

@@ -1,6 +1,7 @@
 #include "r3d/modeling/molecule_model.h"
 
 #include "r3d/modeling/primitives.h"
+#include "r3d/math/saturate.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -81,17 +82,17 @@ std::vector<Bond> perceive_bonds(const Molecule& m, const std::vector<const Elem
   double rmax = 0;
   for (const Element* e : el) rmax = std::max(rmax, e->covalent);
   const double cell = std::max(2 * rmax * tolerance, 1e-3);
-  std::map<std::array<long, 3>, std::vector<std::uint32_t>> grid;
+  std::map<std::array<std::int64_t, 3>, std::vector<std::uint32_t>> grid;
   auto key = [&](const vec3& p) {
-    return std::array<long, 3>{long(std::floor(p.x / cell)), long(std::floor(p.y / cell)), long(std::floor(p.z / cell))};
+    return std::array<std::int64_t, 3>{grid_cell(p.x / cell), grid_cell(p.y / cell), grid_cell(p.z / cell)};
   };
   for (std::uint32_t i = 0; i < m.atoms.size(); ++i) grid[key(m.atoms[i].position)].push_back(i);
   std::vector<Bond> out;
   for (std::uint32_t i = 0; i < m.atoms.size(); ++i) {
     const auto k = key(m.atoms[i].position);
-    for (long dx = -1; dx <= 1; ++dx)
-      for (long dy = -1; dy <= 1; ++dy)
-        for (long dz = -1; dz <= 1; ++dz) {
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+        for (std::int64_t dz = -1; dz <= 1; ++dz) {
           auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
           if (it == grid.end()) continue;
           for (std::uint32_t j : it->second) {

@@ -4,6 +4,7 @@
 
 #include "r3d/core/error.h"
 #include "r3d/math/degree_trig.h"
+#include "r3d/math/saturate.h"
 
 #include <algorithm>
 #include <array>
@@ -107,10 +108,10 @@ void ear_clip(const std::vector<vec2>& p, std::vector<int> ring, std::vector<std
 
 int circle_fragments(double r, const Resolution& res) {
   if (r < kGridFine || std::isinf(res.fn) || std::isnan(res.fn)) return 3;
-  if (res.fn > 0.0) return static_cast<int>(res.fn >= 3 ? res.fn : 3);
+  if (res.fn > 0.0) return saturate<int>(res.fn >= 3 ? res.fn : 3);
   // OpenSCAD clamps $fa and $fs to 0.01 (with a warning) before they get here.
   const double fa = std::max(res.fa, 0.01), fs = std::max(res.fs, 0.01);
-  return static_cast<int>(std::ceil(std::fmax(std::fmin(360.0 / fa, r * 2 * kPi / fs), 5)));
+  return saturate<int>(std::ceil(std::fmax(std::fmin(360.0 / fa, r * 2 * kPi / fs), 5)));
 }
 
 Mesh make_cube(const vec3& size, bool center) {

@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <array>
 #include <map>
 #include <cctype>
 #include <cmath>
@@ -209,29 +208,13 @@ void add_center_lines(std::vector<SheetLine>& lines, std::size_t first, std::siz
   }
 }
 
-// Whether every edge of the mesh is met in both directions: closed by its indices alone.
-bool closed_by_index(const Mesh& mesh) {
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;  // (low, high) -> forward - backward
-  for (const uvec3& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-      edges[{std::min(a, b), std::max(a, b)}] += a < b ? 1 : -1;
-    }
-  return std::all_of(edges.begin(), edges.end(), [](const auto& e) { return e.second == 0; });
-}
-
-// The connected pieces of a mesh, joined through shared vertices (by index, or by position
-// when `welded`). An object may hold several closed solids that overlap: the csg evaluator
-// gathers its results by material, and a molecule's balls and sticks are drawn as they were
-// made, not united.
-std::vector<Mesh> connected_pieces(const Mesh& mesh, bool welded) {
-  std::map<std::array<double, 3>, std::uint32_t> at;
-  std::vector<std::uint32_t> weld(mesh.positions.size());
-  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    const vec3& p = mesh.positions[i];
-    weld[i] = welded ? at.emplace(std::array<double, 3>{p.x, p.y, p.z}, std::uint32_t(at.size())).first->second
-                     : std::uint32_t(i);
-  }
+// The connected pieces of a mesh, joined through shared vertex ids (welded_ids, or the
+// indices when `weld` is empty). An object may hold several closed solids that overlap: the
+// csg evaluator gathers its results by material, and a molecule's balls and sticks are drawn
+// as they were made, not united.
+std::vector<Mesh> connected_pieces(const Mesh& mesh, std::vector<std::uint32_t> weld) {
+  if (weld.empty())
+    for (std::uint32_t i = 0; i < mesh.positions.size(); ++i) weld.push_back(i);
   std::vector<std::uint32_t> parent(mesh.positions.size());
   for (std::uint32_t i = 0; i < parent.size(); ++i) parent[i] = i;
   auto find = [&](std::uint32_t i) {
@@ -261,13 +244,12 @@ std::vector<Mesh> connected_pieces(const Mesh& mesh, bool welded) {
   return pieces;
 }
 
-// The solids of a closed object: its pieces by index when each is closed (balls and sticks
-// that touch stay apart: two half-bonds share their end disc's positions), else by position
-// (a mesh whose vertices were split for hard-edged normals).
+// The solids of a closed object: its pieces by index when it is closed by index, as each
+// piece then is (balls and sticks that touch stay apart: two half-bonds share their end
+// disc's positions), else by position (a mesh whose vertices were split for hard-edged normals).
 std::vector<Mesh> solid_pieces(const Mesh& mesh) {
-  std::vector<Mesh> pieces = connected_pieces(mesh, false);
-  if (std::all_of(pieces.begin(), pieces.end(), closed_by_index)) return pieces;
-  return connected_pieces(mesh, true);
+  if (closed_surface(mesh)) return connected_pieces(mesh, {});
+  return connected_pieces(mesh, welded_ids(mesh));
 }
 
 // The scene a drawing shows: with merge, the pieces of its closed objects that meet another

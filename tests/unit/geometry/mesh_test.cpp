@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <set>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 using namespace r3d;
@@ -99,4 +101,36 @@ TEST_CASE("Mesh::append offsets indices and keeps normals only when both have th
   CHECK(n1.normals[5] == vec3(0, 0, -1));
   n1.append(make_quad());  // without normals: all are dropped
   CHECK_FALSE(n1.has_normals());
+}
+
+TEST_CASE("closed_surface: by index, or by welded position; open, flipped and empty are not", "[geometry][mesh]") {
+  const Mesh cube = make_cube(1.0, vec3(1, 0, 0));  // x in {0, 2}
+  CHECK(closed_surface(cube));
+  // Every triangle with its own corners, as for per-face normals; the copies at x = 0 say -0.
+  Mesh split;
+  for (const uvec3& t : cube.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      vec3 p = cube.positions[t[k]];
+      if (p.x == 0 && split.positions.size() % 2) p.x = -0.0;
+      split.positions.push_back(p);
+    }
+    const auto n = std::uint32_t(split.positions.size());
+    split.triangles.push_back({n - 3, n - 2, n - 1});
+  }
+  CHECK_FALSE(closed_surface(split));
+  const std::vector<std::uint32_t> ids = welded_ids(split);
+  CHECK(std::set<std::uint32_t>(ids.begin(), ids.end()).size() == 8);
+  CHECK(closed_surface(split, ids));
+  // A degenerate triangle changes nothing; a flipped one, a missing one or none at all do.
+  Mesh degenerate = cube;
+  degenerate.triangles.push_back({0, 0, 1});
+  CHECK(closed_surface(degenerate));
+  Mesh flipped = cube;
+  std::swap(flipped.triangles[0].y, flipped.triangles[0].z);
+  CHECK_FALSE(closed_surface(flipped));
+  Mesh open = cube;
+  open.triangles.pop_back();
+  CHECK_FALSE(closed_surface(open));
+  CHECK_FALSE(closed_surface(Mesh{}));
+  CHECK_FALSE(closed_surface(make_quad()));
 }
