@@ -1,7 +1,7 @@
-// Shading the visibility buffer a row at a time: per sample, the visible triangle's
-// perspective-correct barycentrics and interpolated attributes (scalar, with the triangle's
-// set-up cached along the row), then the lighting of all flat and Phong samples of the row as
-// one vectorized batch.
+// Shading the visibility buffer a row at a time: each run of a triangle's samples has its
+// position and normal stepped along the row into a batch (the per-sample path, with
+// perspective-correct barycentrics, serves AOVs, Gouraud, line modes and degenerate cases),
+// then all flat and Phong samples of the row are lit as one vectorized batch.
 #include "r3d/render/frame.h"
 
 #include "r3d/shading/lighting_batch.h"
@@ -24,11 +24,6 @@ struct TriangleCache {
   glm::vec3 edge[3]{};
   glm::vec3 face{0};  // unit face normal turned towards the viewer
   float side = 1;     // -1 when the viewer sees the triangle's back
-  // Along a row, the edge values and everything linear in them (the unnormalised position
-  // and normal) change by a constant step per column: value(col) = base + (col - base_col) * step.
-  int base_col = -1;
-  float sum_base = 0, sum_step = 0;
-  glm::vec3 p_base{0}, p_step{0}, n_base{0}, n_step{0};
 };
 
 void load_triangle(const Frame& f, std::uint32_t prim, TriangleCache& c) {
@@ -96,8 +91,8 @@ bool batched(const PreparedObject& o) {
 // The common case, for the whole run of samples of the triangle starting at `col`: positions
 // and normals stepped from the run's first sample, without a division or square root (the
 // batch divides the position by w and normalises the normal, vectorized), in loops the compiler
-// vectorizes. The values are those the per-sample path below computes. Returns the samples
-// taken: 0 when the run needs that path (AOVs, other shadings, a sample with a zero weight).
+// vectorizes. Returns the samples taken: 0 when the run needs the per-sample path of
+// shade_row (AOVs, other shadings, a sample with a zero weight).
 int batch_run(const Frame& f, TriangleCache& tc, const VisKey* keys, int col, float sy, const RowAovs& aovs,
               RowScratch& s) {
   const PreparedObject& o = *tc.obj;
@@ -122,22 +117,22 @@ int batch_run(const Frame& f, TriangleCache& tc, const VisKey* keys, int col, fl
     zeros += (sum == 0.0f) | (w == 0.0f);
   }
   if (zeros) return 0;
+  // The edge values and everything linear in them (the unnormalised position and normal)
+  // change by a constant step per column: value(col + j) = base + j * step.
   const uvec3 t = tc.tri;
-  tc.base_col = col;
-  tc.sum_base = sum_base;
-  tc.sum_step = sum_step;
-  tc.p_base = e.x * o.pos[t.x] + e.y * o.pos[t.y] + e.z * o.pos[t.z];
-  tc.p_step = de.x * o.pos[t.x] + de.y * o.pos[t.y] + de.z * o.pos[t.z];
+  const glm::vec3 pb = e.x * o.pos[t.x] + e.y * o.pos[t.y] + e.z * o.pos[t.z];
+  const glm::vec3 ps = de.x * o.pos[t.x] + de.y * o.pos[t.y] + de.z * o.pos[t.z];
   const bool smooth = !o.nrm.empty() && o.material.shading != Shading::flat;
+  glm::vec3 nb{0}, ns{0};
   if (smooth) {
-    tc.n_base = e.x * o.nrm[t.x] + e.y * o.nrm[t.y] + e.z * o.nrm[t.z];
-    tc.n_step = de.x * o.nrm[t.x] + de.y * o.nrm[t.y] + de.z * o.nrm[t.z];
+    nb = e.x * o.nrm[t.x] + e.y * o.nrm[t.y] + e.z * o.nrm[t.z];
+    ns = de.x * o.nrm[t.x] + de.y * o.nrm[t.y] + de.z * o.nrm[t.z];
   }
   const std::size_t i0 = s.add(&o.material, col, n);
   LightingBatch& bt = s.batch;
   float *px = bt.px.data() + i0, *py = bt.py.data() + i0, *pz = bt.pz.data() + i0, *pw = bt.pw.data() + i0;
   float *nx = bt.nx.data() + i0, *ny = bt.ny.data() + i0, *nz = bt.nz.data() + i0;
-  const glm::vec3 pb = tc.p_base, ps = tc.p_step, nb = tc.n_base, ns = tc.n_step, face = tc.face;
+  const glm::vec3 face = tc.face;
   const float side = tc.side;
   for (int j = 0; j < n; ++j) {
     const float step = float(j);
@@ -180,7 +175,6 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
   if (scratch.column.size() < std::size_t(f.width)) scratch.column.resize(f.width);
   bt.clear();
   scratch.runs.clear();
-  auto add_entry = [&](const Material* m, int col) { return scratch.add(m, col); };
   TriangleCache tc;
   const float sy = 1.0f - (row + 0.5f) / f.height * 2.0f;
   const float inf = std::numeric_limits<float>::infinity();
@@ -200,7 +194,6 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
     const std::uint32_t prim = key_prim(key);
     if (prim != tc.prim) {
       load_triangle(f, prim, tc);
-      tc.base_col = -1;
       if (const int taken = batch_run(f, tc, keys, col, sy, aovs, scratch)) {
         col += taken - 1;
         continue;
@@ -215,37 +208,7 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
     const float sum = e.x + e.y + e.z;
     const uvec3 t = tc.tri;
     const float a = m.color.a;
-    const bool batch = batched(o);
     const bool smooth = !o.nrm.empty() && m.shading != Shading::flat;
-    if (batch && !aovs.depth && !aovs.normal && sum != 0.0f) {
-      // The common case, without a division or square root: the batch divides the position
-      // by `sum` and normalises the normal, vectorized. The unnormalised values are stepped
-      // from the triangle's first sample in this row.
-      if (tc.base_col < 0) {
-        const float k = 2.0f / f.width;  // d(sx)/d(col)
-        const glm::vec3 de(tc.edge[0].x * k, tc.edge[1].x * k, tc.edge[2].x * k);
-        tc.base_col = col;
-        tc.sum_base = sum;
-        tc.sum_step = de.x + de.y + de.z;
-        tc.p_base = e.x * o.pos[t.x] + e.y * o.pos[t.y] + e.z * o.pos[t.z];
-        tc.p_step = de.x * o.pos[t.x] + de.y * o.pos[t.y] + de.z * o.pos[t.z];
-        if (smooth) {
-          tc.n_base = e.x * o.nrm[t.x] + e.y * o.nrm[t.y] + e.z * o.nrm[t.z];
-          tc.n_step = de.x * o.nrm[t.x] + de.y * o.nrm[t.y] + de.z * o.nrm[t.z];
-        }
-      }
-      const float step = float(col - tc.base_col);
-      const float w = tc.sum_base + step * tc.sum_step;
-      if (w != 0.0f) {
-        const glm::vec3 p = tc.p_base + step * tc.p_step;
-        const glm::vec3 n = smooth ? (w < 0 ? -tc.side : tc.side) * (tc.n_base + step * tc.n_step) : tc.face;
-        if (aovs.id) aovs.id[col] = float(tc.obj_index + 1);
-        const std::size_t i = add_entry(&m, col);
-        bt.px[i] = p.x; bt.py[i] = p.y; bt.pz[i] = p.z; bt.pw[i] = w;
-        bt.nx[i] = n.x; bt.ny[i] = n.y; bt.nz[i] = n.z;
-        continue;
-      }
-    }
     const glm::vec3 b = sum != 0.0f ? e / sum : glm::vec3(1.0f / 3);
     const glm::vec3 p = b.x * o.pos[t.x] + b.y * o.pos[t.y] + b.z * o.pos[t.z];
     glm::vec3 n = tc.face;
@@ -273,7 +236,7 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
       put(rgba + 4 * col, d <= 0.5f * f.aa ? glm::vec4(glm::vec3(m.color) * kLineDarkening, 1.0f) : f.background);
       continue;
     }
-    const std::size_t i = add_entry(&m, col);
+    const std::size_t i = scratch.add(&m, col);
     bt.px[i] = p.x; bt.py[i] = p.y; bt.pz[i] = p.z; bt.pw[i] = 1.0f;
     bt.nx[i] = n.x; bt.ny[i] = n.y; bt.nz[i] = n.z;
   }
