@@ -103,7 +103,7 @@ TEST_CASE("Mesh::append offsets indices and keeps normals only when both have th
   CHECK_FALSE(n1.has_normals());
 }
 
-TEST_CASE("closed_surface: by index, or by welded position; open, flipped and empty are not", "[geometry][mesh]") {
+TEST_CASE("closed_surface by index or by welded position and not when open or flipped or empty", "[geometry][mesh]") {
   const Mesh cube = make_cube(1.0, vec3(1, 0, 0));  // x in {0, 2}
   CHECK(closed_surface(cube));
   // Every triangle with its own corners, as for per-face normals; the copies at x = 0 say -0.
