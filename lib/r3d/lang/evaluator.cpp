@@ -298,6 +298,12 @@ Resolution ModuleCall::resolution() const {
     warn("$fa too small - clamping to 0.010000");
     r.fa = kMin;
   }
+  // Whatever the options: no model wants more, and past 2^31 the count would not even fit
+  // an int (OpenSCAD's conversion is undefined there; here it was a run out of memory).
+  constexpr int kMostFragments = 10'000'000;
+  if (r.fn > kMostFragments)
+    fail("$fn = " + Value::number(r.fn).to_echo() + " is more fragments per circle than render3d makes (at most " +
+         std::to_string(kMostFragments) + ")");
   if (const int limit = ev.options_.max_fragments) {
     const double most = r.fn > 0 ? r.fn : 360.0 / r.fa;
     if (std::isfinite(most) && most > limit)

@@ -43,6 +43,10 @@ TEST_CASE("huge numbers where the language wants an integer: no undefined conver
                           "linear_extrude(height = 1, twist = 1e300, scale = 2) square(1);",
                           "twist(angle = 1e300) cube(1);"})
     CHECK_THAT(error_of(src, limited), Catch::Contains("steps"));
+  // A circle of more fragments than an int holds is an error where it is asked for.
+  CHECK_THAT(error_of("cube(1);\ncylinder(h = 1, r = 1, $fn = 1e300);"),
+             Catch::Contains("test.scad:2:1") && Catch::Contains("at most 10000000"));
+  CHECK(error_of("cylinder(h = 1, r = 1, $fn = 1000);").empty());
   // A Bezier patch with control points far out welds its vertices on a clamped grid.
   CHECK(error_of("bezier_patch([[[0, 0, 0], [1e300, 0, 0]], [[0, 1, 0], [1, 1, -1e300]]]);", limited).empty());
 }
