@@ -199,9 +199,9 @@ csg::NodePtr m_projection(ModuleCall& c) {
     c.warn("Ignoring 2D child object for 3D operation");
     return shape_leaf(c, Polygon2d{{}, true});
   }
+  c.ev.step_exact_csg(*group, c.loc());  // the cut evaluates its child exactly too
   if (cut) return shape_leaf(c, csg::evaluate_cut(group, c.ev.diagnostics(), c.loc()));
   Mesh solid;
-  c.ev.step_exact_csg(*group, c.loc());
   for (const auto& part : csg::evaluate(group, c.ev.diagnostics())) solid.append(part.mesh);
   return shape_leaf(c, csg::project_shadow(solid, c.loc()));
 }

@@ -77,6 +77,14 @@ TEST_CASE("EvalOptions::max_steps stops endless work with a located error", "[fu
                     Catch::Contains("stopped after 10000 steps"));
   CHECK_NOTHROW(r3d::lang::evaluate_source("linear_extrude(1) text(\"Ok\");\n", "budget.scad", options, diagnostics));
   // The same scenes are fine without a budget when small.
+  // projection() evaluates its child exactly, cut or not (the cut was not charged: 7.9 s of
+  // CGAL under the sanitizers within 2000 steps, found by fuzz_eval).
+  for (const char* cut : {"false", "true"}) {
+    const std::string proj = std::string("projection(cut = ") + cut +
+                             ") difference() { sphere(25, $fn = 24); cylinder(h = 60, r = 9, center = true); }\n";
+    CHECK_THROWS_WITH(r3d::lang::evaluate_source(proj, "budget.scad", options, diagnostics),
+                      Catch::Contains("stopped after 10000 steps"));
+  }
   options.max_steps = 0;
   CHECK_NOTHROW(r3d::lang::evaluate_source("for (i = [0:9]) cube(i);\n", "budget.scad", options, diagnostics));
 }
