@@ -146,7 +146,12 @@ void eval_one(const std::uint8_t* data, std::size_t size) {
   options.max_recursion = 200;
   options.stack_size = std::size_t(64) << 20;
   // Small scenes: ten times the executions a second of 20000 steps (docs/testing.md).
-  options.max_steps = 2000;
+  // R3D_FUZZ_MAX_STEPS=30000 lets exact CSG of two cubes (1000 steps a triangle) through.
+  static const std::uint64_t max_steps = [] {
+    const char* env = std::getenv("R3D_FUZZ_MAX_STEPS");
+    return env ? std::strtoull(env, nullptr, 10) : 2000;
+  }();
+  options.max_steps = max_steps;
   options.max_fragments = 100;
   Diagnostics diagnostics;
   try {
