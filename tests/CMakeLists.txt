@@ -15,6 +15,7 @@ add_executable(r3d_unit_tests
   unit/csg/solids_test.cpp
   unit/fuzz/fuzz_regressions_test.cpp
   fuzz/fuzz_bodies.cpp
+  fuzz/fuzz_csg_body.cpp
   unit/geometry/mesh_test.cpp
   unit/geometry/normals_test.cpp
   unit/geometry/edges_test.cpp

@@ -16,7 +16,7 @@ python3 "$here/seed_corpus.py" "$corpus" ${R3D_TEST_DATA_DIR:+"$R3D_TEST_DATA_DI
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:${ASAN_OPTIONS:-}"
 export LSAN_OPTIONS="suppressions=$here/../sanitizers/lsan.supp:${LSAN_OPTIONS:-}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
-for target in parse eval mesh; do
+for target in parse eval mesh csg; do
   echo "== fuzz_$target, $seconds s"
   # -timeout: one input taking over 10 s is a hang; -rss_limit_mb: 2 GB is out of memory;
   # -seed: the same mutations on every run, so a CI failure replays (later flags override it).

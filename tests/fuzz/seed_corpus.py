@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Seed corpora for the fuzz targets (docs/testing.md, Fuzzing):
     seed_corpus.py OUT_DIR [SHARED_DATA_DIR]
-makes OUT_DIR/{parse,eval,mesh}/ from the repository's scenes (every .scad/.r3d: tests/lang,
+makes OUT_DIR/{parse,eval,mesh,csg}/ from the repository's scenes (every .scad/.r3d: tests/lang,
 reference/, docs/examples, the library), OpenSCAD's examples in the shared data, and small mesh
 files (each prefixed with the byte fuzz_mesh uses to pick the format), plus a few made here.
 The inputs that once failed (tests/fuzz/regressions/) are added too."""
@@ -47,6 +47,18 @@ def made_meshes():
     return [(".stl", stl), (".stl", binary), (".ply", ply_ascii), (".ply", ply_binary), (".obj", obj), (".off", off)]
 
 
+# fuzz_csg's stack programs (fuzz_csg_body.cpp): two cubes overlapping, sharing a face, sharing
+# an edge; a tetrahedron turned and cut by a box; a hull of eight points against a turned box.
+CSG_SEEDS = [
+    [1, 0, 4, 0, 4, 0, 4, 1, 2, 6, 2, 6, 2, 6, 3, 0],
+    [1, 0, 4, 0, 4, 0, 4, 1, 4, 8, 0, 4, 0, 4, 3, 2],
+    [1, 0, 4, 0, 4, 0, 4, 1, 4, 8, 4, 8, 0, 4, 3, 0],
+    [0, 0, 0, 0, 0, 8, 0, 0, 0, 8, 0, 0, 0, 8, 2, 1, 2, 6, 1, 0, 8, 0, 8, 0, 8, 3, 2],
+    [0, 4, 1, 2, 3, 7, 1, 5, 2, 2, 8, 4, 0, 6, 6, 5, 3, 2, 2, 2, 1, 1, 1, 1, 7, 1,
+     1, 0, 8, 0, 8, 0, 8, 2, 1, 1, 3, 3, 1],
+]
+
+
 def main():
     out = sys.argv[1]
     data_dir = sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "..", "shared", "data")
@@ -62,12 +74,14 @@ def main():
                 open(path, "rb").read())
     for ext, data in made_meshes():
         put(os.path.join(out, "mesh"), bytes([FORMATS.index(ext)]) + data)
-    for target in ("parse", "eval", "mesh"):
+    for program in CSG_SEEDS:
+        put(os.path.join(out, "csg"), bytes(program))
+    for target in ("parse", "eval", "mesh", "csg"):
         reg = os.path.join(HERE, "regressions", target)
         if os.path.isdir(reg):
             for n in sorted(os.listdir(reg)):
                 put(os.path.join(out, target), open(os.path.join(reg, n), "rb").read())
-    for target in ("parse", "eval", "mesh"):
+    for target in ("parse", "eval", "mesh", "csg"):
         print(f"{target}: {len(os.listdir(os.path.join(out, target)))} seeds")
 
 

@@ -366,6 +366,44 @@ TEST_CASE("touching solids: regularized results", "[csg]") {
   }
 }
 
+// A corner of one solid on a face of the other, inside the face: in the Nef polyhedron that
+// face has the corner as an isolated vertex (a shalfloop facet cycle). CGAL's own conversion
+// to triangles crashed on it (found by fuzz_csg); the face must now be triangulated around the
+// corner, so that the solids' triangles meet at a shared vertex, not inside a triangle.
+TEST_CASE("Nef path: a corner touching the inside of a face", "[csg]") {
+  // A tetrahedron with its apex at (1, 1, 1), the middle of the unit box's top face.
+  Mesh apex_down;
+  apex_down.positions = {{1, 1, 1}, {0, 0, 2}, {1, 2, 2}, {2, 0, 2}};
+  apex_down.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
+  const double tetra = 2.0 / 3.0;  // base area 2, height 1
+  const auto cube = nef::from_mesh(make_cube({2, 2, 1}, false), 0, {}).solid;
+  const auto outside = nef::from_mesh(apex_down, 0, {}).solid;
+  // The same tetrahedron inside the box, its apex on the face x = 0.
+  Mesh apex_left;
+  apex_left.positions = {{0, 1, 0.5}, {1, 0.5, 0.25}, {1, 1.5, 0.25}, {1, 1, 0.75}};
+  apex_left.triangles = {{0, 2, 1}, {0, 3, 2}, {0, 1, 3}, {1, 2, 3}};
+  const auto inside = nef::from_mesh(apex_left, 0, {}).solid;
+  const double small = nef::volume(inside);
+  REQUIRE(small > 0);
+  struct Case {
+    const char* what;
+    nef::ExactMesh result;
+    double volume;
+  };
+  const Case cases[] = {
+      {"union, apex on the top face", nef::boolean(cube, outside, nef::BoolOp::union_op, true, {}), 4 + tetra},
+      {"difference, apex on the face x = 0", nef::boolean(cube, inside, nef::BoolOp::difference, true, {}), 4 - small},
+  };
+  for (const auto& c : cases) {
+    INFO(c.what);
+    CHECK(nef::volume(c.result) == Approx(c.volume).epsilon(1e-14));
+    const auto rounded = nef::to_meshes(c.result);
+    REQUIRE(rounded.parts.size() == 1);
+    CHECK(r3d::test::closed_and_consistent(rounded.parts[0].mesh));
+    CHECK(rounded.self_intersections == 0);
+  }
+}
+
 TEST_CASE("self-intersection count of a double mesh", "[csg]") {
   CHECK(nef::count_self_intersections(make_cube({1, 1, 1}, false)) == 0);
   CHECK(nef::count_self_intersections(make_sphere(1, {16, 12, 2})) == 0);

@@ -46,6 +46,26 @@ void replay(const std::string& target, void (*body)(const std::uint8_t*, std::si
 TEST_CASE("fuzz regressions: parser", "[fuzz]") { replay("parse", r3d::fuzz::parse_one); }
 TEST_CASE("fuzz regressions: evaluator", "[fuzz]") { replay("eval", r3d::fuzz::eval_one); }
 TEST_CASE("fuzz regressions: mesh readers", "[fuzz]") { replay("mesh", r3d::fuzz::mesh_one); }
+TEST_CASE("fuzz regressions: exact booleans", "[fuzz]") { replay("csg", r3d::fuzz::csg_one); }
+
+// fuzz_csg's checks on the cases exact booleans find hardest (its stack programs, see
+// fuzz_csg_body.cpp: 1 = box from six grid bytes, 0 = hull, 2 = move, 3 = combine; a grid
+// byte b is the coordinate (b % 9) / 2). Each aborts the tests if the two boolean paths or the
+// set identities disagree.
+TEST_CASE("fuzz_csg: corefinement and Nef agree on overlapping, touching and moved solids", "[fuzz][csg]") {
+  const std::vector<std::vector<std::uint8_t>> programs = {
+      {1, 0, 4, 0, 4, 0, 4, 1, 2, 6, 2, 6, 2, 6, 3, 0},  // overlapping cubes, union kept
+      {1, 0, 4, 0, 4, 0, 4, 1, 4, 8, 0, 4, 0, 4, 3, 2},  // sharing a face
+      {1, 0, 4, 0, 4, 0, 4, 1, 4, 8, 4, 8, 0, 4, 3, 0},  // sharing an edge: a non-manifold union
+      {1, 0, 4, 0, 4, 0, 4, 1, 0, 4, 0, 4, 0, 4, 3, 1},  // the same cube twice
+      // A tetrahedron turned 90 degrees about z, cut by a box, then mirrored and joined again.
+      {0, 0, 0, 0, 0, 8, 0, 0, 0, 8, 0, 0, 0, 8, 2, 1, 2, 6, 1, 0, 8, 0, 8, 0, 8, 3, 2, 2, 3, 0, 1, 0, 4, 0, 4, 0, 4, 3, 0},
+      // A hull of eight points scaled, a box turned 45 degrees about y, intersected.
+      {0, 4, 1, 2, 3, 7, 1, 5, 2, 2, 8, 4, 0, 6, 6, 5, 3, 2, 2, 2, 1, 1, 1, 1, 7, 1,
+       2, 2, 1, 1, 1, 0, 8, 0, 8, 0, 8, 2, 1, 1, 3, 3, 1},
+  };
+  for (const auto& p : programs) r3d::fuzz::csg_one(p.data(), p.size());
+}
 
 TEST_CASE("EvalOptions::max_steps stops endless work with a located error", "[fuzz][lang]") {
   r3d::lang::EvalOptions options;

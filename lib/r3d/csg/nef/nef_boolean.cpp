@@ -6,7 +6,11 @@
 // preferring one with the same facing. Corefinement keeps materials by construction instead.
 #include "r3d/csg/nef/nef_types.h"
 
-#include <CGAL/boost/graph/convert_nef_polyhedron_to_polygon_mesh.h>
+#include "r3d/csg/nef/cdt_depths.h"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Projection_traits_3.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -60,10 +64,6 @@ Nef nef_from_manifold(const Impl& m) {
   return result.regularization();
 }
 
-struct Identity {
-  const Point& operator()(const Point& p) const { return p; }
-};
-
 }  // namespace
 
 const Nef& nef_of(const Impl& m) {
@@ -72,30 +72,107 @@ const Nef& nef_of(const Impl& m) {
   return m.nef->nef;
 }
 
-// CGAL's shell walk numbers vertices per shell, so shells touching at a vertex or an edge
-// would otherwise repeat them: vertices are welded by exact position.
+namespace {
+
+struct FacetFaceInfo {
+  int depth = -1;  // loops crossed from outside the facet (mark_nesting_depths)
+};
+
+using FacetCdt = CGAL::Constrained_Delaunay_triangulation_2<
+    CGAL::Projection_traits_3<Kernel>,
+    CGAL::Triangulation_data_structure_2<
+        CGAL::Triangulation_vertex_base_2<CGAL::Projection_traits_3<Kernel>>,
+        CGAL::Constrained_triangulation_face_base_2<
+            CGAL::Projection_traits_3<Kernel>,
+            CGAL::Triangulation_face_base_with_info_2<FacetFaceInfo, CGAL::Projection_traits_3<Kernel>>>>,
+    CGAL::Exact_predicates_tag>;
+
+// What visit_shell_objects meets on one shell: its vertices and its halffacets, in CGAL's
+// (deterministic) order.
+struct ShellParts {
+  std::vector<Nef::Vertex_const_handle> vertices;
+  std::vector<Nef::Halffacet_const_handle> facets;
+  void visit(Nef::Vertex_const_handle v) { vertices.push_back(v); }
+  void visit(Nef::Halffacet_const_handle f) { facets.push_back(f); }
+  void visit(Nef::Halfedge_const_handle) {}
+  void visit(Nef::SHalfedge_const_handle) {}
+  void visit(Nef::SHalfloop_const_handle) {}
+  void visit(Nef::SFace_const_handle) {}
+};
+
+// A facet's boundary loops, and the vertices of the solid that lie inside it without an edge in
+// it (where a notch's corner touches the face: the facet cycle is a shalfloop there). Those
+// are kept as corners of the facet's triangles, so the solid's triangles that meet there
+// share the vertex instead of touching a triangle inside. CGAL's own conversion
+// (convert_nef_polyhedron_to_polygon_soup) reads such a cycle as an empty loop and crashes,
+// found by fuzz_csg.
+struct FacetBoundary {
+  std::vector<std::vector<Point>> loops;
+  std::vector<Point> inner_vertices;
+};
+
+FacetBoundary facet_boundary(Nef::Halffacet_const_handle f) {
+  FacetBoundary out;
+  for (auto fc = f->facet_cycles_begin(); fc != f->facet_cycles_end(); ++fc) {
+    if (fc.is_shalfloop()) {
+      const Nef::SHalfloop_const_handle loop(fc);
+      out.inner_vertices.push_back(loop->incident_sface()->center_vertex()->point());
+      continue;
+    }
+    const Nef::SHalfedge_const_handle first(fc);
+    Nef::SHalfedge_around_facet_const_circulator c(first), end(c);
+    std::vector<Point> loop;
+    CGAL_For_all(c, end) loop.push_back(c->source()->center_vertex()->point());
+    if (loop.size() >= 3) out.loops.push_back(std::move(loop));
+  }
+  return out;
+}
+
+}  // namespace
+
+// Each marked volume's shells, facet by facet: a triangle as it is, any other facet (more
+// corners, holes or inner vertices) by a constrained triangulation in its plane, inside where an odd number
+// of loops enclose. Every triangle is turned to face out of the volume, exactly: the visited
+// halffacet bounds the marked volume, and its twin's normal points away from it.
 void boundary_soup(const Nef& n, std::vector<Point>& points, std::vector<std::array<std::uint32_t, 3>>& tris) {
-  std::vector<Point> raw;
-  std::vector<std::vector<std::size_t>> polys;
-  const Identity identity;
+  std::map<Point, std::uint32_t> index;  // welded by exact position: shells may share vertices
+  auto id = [&](const Point& p) {
+    auto [it, added] = index.emplace(p, static_cast<std::uint32_t>(points.size()));
+    if (added) points.push_back(p);
+    return it->second;
+  };
+  auto emit = [&](const Point& a, const Point& b, const Point& c, const Kernel::Vector_3& outward) {
+    const bool flip = CGAL::cross_product(b - a, c - a) * outward < 0;
+    tris.push_back({id(a), id(flip ? c : b), id(flip ? b : c)});
+  };
   // Only the marked volumes: the outside and cavities are unmarked (and their shells are the
   // solid's shells seen from the other side). The outside is not always the first volume
   // (measured after an intersection), so no volume is skipped by position.
   for (auto vol = n.volumes_begin(); vol != n.volumes_end(); ++vol) {
     if (!vol->mark()) continue;
-    for (auto shell = vol->shells_begin(); shell != vol->shells_end(); ++shell)
-      CGAL::nef_to_pm::collect_polygon_mesh_info(raw, polys, n, shell, identity, true);
-  }
-  std::map<Point, std::uint32_t> index;
-  std::vector<std::uint32_t> remap(raw.size());
-  for (std::size_t i = 0; i < raw.size(); ++i) {
-    auto [it, added] = index.emplace(raw[i], static_cast<std::uint32_t>(points.size()));
-    if (added) points.push_back(raw[i]);
-    remap[i] = it->second;
-  }
-  for (const auto& p : polys) {
-    if (p.size() != 3) continue;  // triangulate_all_faces gives triangles only
-    tris.push_back({remap[p[0]], remap[p[1]], remap[p[2]]});
+    for (auto shell = vol->shells_begin(); shell != vol->shells_end(); ++shell) {
+      ShellParts parts;
+      n.visit_shell_objects(Nef::SFace_const_handle(shell), parts);
+      for (const auto& v : parts.vertices) id(v->point());  // vertex order as CGAL walks the shell
+      for (const auto& visited : parts.facets) {
+        const Nef::Halffacet_const_handle f = visited->twin();
+        const Kernel::Vector_3 outward = f->plane().orthogonal_vector();
+        const FacetBoundary b = facet_boundary(f);
+        if (b.loops.size() == 1 && b.loops[0].size() == 3 && b.inner_vertices.empty()) {
+          emit(b.loops[0][0], b.loops[0][1], b.loops[0][2], outward);
+          continue;
+        }
+        FacetCdt cdt{CGAL::Projection_traits_3<Kernel>(outward)};
+        for (const auto& loop : b.loops)
+          for (std::size_t i = 0; i < loop.size(); ++i)
+            cdt.insert_constraint(loop[i], loop[(i + 1) % loop.size()]);
+        for (const auto& p : b.inner_vertices) cdt.insert(p);
+        mark_nesting_depths(cdt);
+        for (auto t = cdt.finite_faces_begin(); t != cdt.finite_faces_end(); ++t)
+          if (t->info().depth % 2 == 1)
+            emit(t->vertex(0)->point(), t->vertex(1)->point(), t->vertex(2)->point(), outward);
+      }
+    }
   }
 }
 

@@ -1,0 +1,172 @@
+// fuzz_csg's body (fuzz_bodies.h): the exact booleans of csg/nef on small solids the input
+// describes. A file of its own, so that the other targets do not link CGAL's booleans through
+// it and keep their binaries when it changes.
+//
+// The input is a little stack program, one byte an instruction:
+//   0: push the convex hull of 4-11 points, 1: push a box, both on a half-unit grid of
+//   [0, 4]^3, so that coplanar faces, shared edges and touching corners are common;
+//   2: move the top solid (translate on the grid, rotate, scale or mirror), exactly;
+//   3: combine the top two solids (at most three times an input).
+// Each combination computes the union, intersection and difference both by corefinement and
+// by Nef polyhedra, and the exact volumes must agree with each other and with the set
+// identities; every result must round to a closed, consistently oriented surface.
+#include "fuzz_bodies.h"
+
+#include "r3d/core/error.h"
+#include "r3d/csg/nef/exact_mesh.h"
+#include "r3d/csg/solids.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace r3d::fuzz {
+namespace {
+
+using csg::nef::BoolOp;
+using csg::nef::ExactMesh;
+
+[[noreturn]] void bug(const std::string& what) {
+  std::fprintf(stderr, "fuzz_csg: %s\n", what.c_str());
+  std::abort();
+}
+
+struct Reader {
+  const std::uint8_t* data;
+  std::size_t size;
+  std::size_t at = 0;
+  bool more() const { return at < size; }
+  int next() { return at < size ? data[at++] : 0; }
+  double grid() { return (next() % 9) * 0.5; }  // 0, 0.5, ..., 4
+};
+
+struct Solid {
+  ExactMesh exact;
+  double volume = 0;
+};
+
+// Exact volumes rounded once: equal up to a few rounding steps of the largest involved.
+bool near(double a, double b, double scale) { return std::abs(a - b) <= 1e-9 * (1 + scale); }
+
+const char* name_of(BoolOp op) {
+  return op == BoolOp::union_op ? "union" : op == BoolOp::intersection ? "intersection" : "difference";
+}
+
+void check_surface(const ExactMesh& solid, const std::string& what) {
+  if (solid.empty()) return;
+  const csg::nef::Rounded rounded = csg::nef::to_meshes(solid, false);
+  if (rounded.parts.size() != 1) bug(what + ": one material in, " + std::to_string(rounded.parts.size()) + " parts out");
+  const Mesh& mesh = rounded.parts[0].mesh;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k)
+      if (t[k] >= mesh.positions.size()) bug(what + ": a triangle's vertex index is out of range");
+  if (!closed_surface(mesh)) bug(what + ": the rounded result is not a closed, oriented surface");
+}
+
+Solid push(const Mesh& mesh) {
+  const csg::nef::FromMeshResult r = csg::nef::from_mesh(mesh, 0, {"fuzz solid", {}});
+  if (r.reoriented) bug("a convex hull or box came out inside out");
+  return {r.solid, csg::nef::volume(r.solid)};
+}
+
+Mesh box(Reader& in) {
+  double lo[3], hi[3];
+  for (int d = 0; d < 3; ++d) {
+    const double a = in.grid(), b = in.grid();
+    lo[d] = std::min(a, b);
+    hi[d] = std::max(a, b);
+  }
+  std::vector<vec3> corners;
+  for (int i = 0; i < 8; ++i)
+    corners.emplace_back(i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]);
+  return csg::convex_hull(corners);  // empty for a flat box
+}
+
+Mesh hull(Reader& in) {
+  std::vector<vec3> points(4 + in.next() % 8);
+  for (auto& p : points) p = vec3(in.grid(), in.grid(), in.grid());
+  return csg::convex_hull(points);  // empty when the points span no volume
+}
+
+mat4 motion(Reader& in) {
+  const int kind = in.next() % 4;
+  if (kind == 0) return glm::translate(mat4(1.0), vec3(in.grid() - 2, in.grid() - 2, in.grid() - 2));
+  if (kind == 1) {
+    vec3 axis(0.0);
+    axis[in.next() % 3] = 1;
+    return glm::rotate(mat4(1.0), glm::radians(in.next() * 15.0), axis);  // multiples of 90 degrees are exact
+  }
+  if (kind == 2) return glm::scale(mat4(1.0), vec3(1 + in.next() % 3, 1, 0.5 + in.next() % 2));
+  vec3 mirror(1.0);
+  mirror[in.next() % 3] = -1;
+  return glm::scale(mat4(1.0), mirror);
+}
+
+// a op b both ways; returns the corefinement's result of `keep`.
+Solid combine(const Solid& a, const Solid& b, BoolOp keep) {
+  const double scale = a.volume + b.volume;
+  double volume[3] = {};
+  Solid kept;
+  for (BoolOp op : {BoolOp::union_op, BoolOp::intersection, BoolOp::difference}) {
+    const std::string what = std::string(name_of(op));
+    ExactMesh fast, nef;
+    try {
+      fast = csg::nef::boolean(a.exact, b.exact, op, false, {what, {}});
+      nef = csg::nef::boolean(a.exact, b.exact, op, true, {what, {}});
+    } catch (const Error& e) {
+      bug(what + " of two valid solids failed: " + e.formatted());
+    }
+    const double vf = csg::nef::volume(fast), vn = csg::nef::volume(nef);
+    if (!near(vf, vn, scale))
+      bug(what + ": corefinement's volume " + std::to_string(vf) + ", Nef's " + std::to_string(vn));
+    if (vf < -1e-9 * (1 + scale)) bug(what + ": negative volume " + std::to_string(vf));
+    check_surface(fast, what + " (corefinement)");
+    check_surface(nef, what + " (Nef)");
+    volume[int(op)] = vf;
+    if (op == keep) kept = {fast, vf};
+  }
+  const double vu = volume[int(BoolOp::union_op)], vi = volume[int(BoolOp::intersection)],
+               vd = volume[int(BoolOp::difference)];
+  if (!near(vu + vi, a.volume + b.volume, scale))
+    bug("|A u B| + |A n B| = " + std::to_string(vu + vi) + ", |A| + |B| = " + std::to_string(a.volume + b.volume));
+  if (!near(vd, a.volume - vi, scale))
+    bug("|A - B| = " + std::to_string(vd) + ", |A| - |A n B| = " + std::to_string(a.volume - vi));
+  return kept;
+}
+
+}  // namespace
+
+void csg_one(const std::uint8_t* data, std::size_t size) {
+  Reader in{data, size};
+  std::vector<Solid> stack;
+  int combinations = 0;
+  while (in.more() && stack.size() < 6) {
+    const int op = in.next() % 4;
+    if (op <= 1) {
+      const Mesh mesh = op == 0 ? hull(in) : box(in);
+      if (!mesh.triangles.empty()) stack.push_back(push(mesh));
+    } else if (op == 2 && !stack.empty()) {
+      const mat4 m = motion(in);
+      Solid& top = stack.back();
+      top.exact = csg::nef::transformed(top.exact, m);
+      const double expected = std::abs(glm::determinant(mat3(m))) * top.volume;
+      const double moved = csg::nef::volume(top.exact);
+      if (!near(moved, expected, expected)) bug("moving a solid changed its volume by more than the map's determinant");
+      top.volume = moved;
+      check_surface(top.exact, "moved solid");
+    } else if (op == 3 && stack.size() >= 2 && combinations < 3) {
+      ++combinations;
+      const BoolOp keep = static_cast<BoolOp>(in.next() % 3);
+      const Solid b = stack.back();
+      stack.pop_back();
+      stack.back() = combine(stack.back(), b, keep);
+    }
+  }
+}
+
+}  // namespace r3d::fuzz
