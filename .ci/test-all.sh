@@ -30,7 +30,7 @@ ctest --test-dir build --output-on-failure -j "$JOBS"
 # also instrumented for libFuzzer (coverage only; the tests and the CLI link no fuzzer), so the
 # library is compiled once for both. The unit, CLI and editor tests (the editor's server, driven
 # by the API test and by headless Chromium) run under the sanitizers, then the
-# three fuzz targets 20 s each from the seed corpus; a crash, hang, leak or out-of-memory fails
+# four fuzz targets 20 s each from the seed corpus; a crash, hang, leak or out-of-memory fails
 # the run. lsan.supp: fontconfig keeps 288 bytes for the process's lifetime (its bug, not ours).
 stage "sanitizer build"
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-san -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DR3D_FUZZ=ON \

@@ -9,7 +9,8 @@
 //   3: combine the top two solids (at most three times an input).
 // Each combination computes the union, intersection and difference both by corefinement and
 // by Nef polyhedra, and the exact volumes must agree with each other and with the set
-// identities; every result must round to a closed, consistently oriented surface.
+// identities; every result must round to a closed, consistently oriented surface (its parts,
+// one per material, together).
 #include "fuzz_bodies.h"
 
 #include "r3d/core/error.h"
@@ -59,17 +60,22 @@ const char* name_of(BoolOp op) {
 
 void check_surface(const ExactMesh& solid, const std::string& what) {
   if (solid.empty()) return;
+  // One part per material; together (welded across parts) they must close.
   const csg::nef::Rounded rounded = csg::nef::to_meshes(solid, false);
-  if (rounded.parts.size() != 1) bug(what + ": one material in, " + std::to_string(rounded.parts.size()) + " parts out");
-  const Mesh& mesh = rounded.parts[0].mesh;
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k)
-      if (t[k] >= mesh.positions.size()) bug(what + ": a triangle's vertex index is out of range");
-  if (!closed_surface(mesh)) bug(what + ": the rounded result is not a closed, oriented surface");
+  Mesh all;
+  for (const auto& part : rounded.parts) {
+    for (const auto& t : part.mesh.triangles)
+      for (int k = 0; k < 3; ++k)
+        if (t[k] >= part.mesh.positions.size()) bug(what + ": a triangle's vertex index is out of range");
+    all.append(part.mesh);
+  }
+  if (!closed_surface(all, welded_ids(all))) bug(what + ": the rounded result is not a closed, oriented surface");
 }
 
-Solid push(const Mesh& mesh) {
-  const csg::nef::FromMeshResult r = csg::nef::from_mesh(mesh, 0, {"fuzz solid", {}});
+// Solids take materials 0, 1, 2 in turn, so results mix them (the Nef path finds each
+// triangle's material geometrically, corefinement carries it).
+Solid push(const Mesh& mesh, int material) {
+  const csg::nef::FromMeshResult r = csg::nef::from_mesh(mesh, material, {"fuzz solid", {}});
   if (r.reoriented) bug("a convex hull or box came out inside out");
   return {r.solid, csg::nef::volume(r.solid)};
 }
@@ -144,12 +150,12 @@ Solid combine(const Solid& a, const Solid& b, BoolOp keep) {
 void csg_one(const std::uint8_t* data, std::size_t size) {
   Reader in{data, size};
   std::vector<Solid> stack;
-  int combinations = 0;
+  int combinations = 0, pushed = 0;
   while (in.more() && stack.size() < 6) {
     const int op = in.next() % 4;
     if (op <= 1) {
       const Mesh mesh = op == 0 ? hull(in) : box(in);
-      if (!mesh.triangles.empty()) stack.push_back(push(mesh));
+      if (!mesh.triangles.empty()) stack.push_back(push(mesh, pushed++ % 3));
     } else if (op == 2 && !stack.empty()) {
       const mat4 m = motion(in);
       Solid& top = stack.back();

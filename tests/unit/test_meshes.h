@@ -38,23 +38,19 @@ inline double signed_volume(const Mesh& m) {
   return v;
 }
 
-// One triangle.
-// The mesh with coincident positions merged into one vertex (normals dropped): surfaces that
-// split vertices for crisp normals (walls, bottoms) are closed once welded.
+// The mesh with coincident positions merged into one vertex (welded_ids: -0 and +0 alike;
+// normals dropped): surfaces that split vertices for crisp normals (walls, bottoms) are closed
+// once welded.
 inline Mesh welded(const Mesh& m) {
-  std::map<std::array<double, 3>, std::uint32_t> index;
+  const std::vector<std::uint32_t> id = welded_ids(m);
   Mesh out;
-  std::vector<std::uint32_t> id(m.positions.size());
-  for (std::size_t i = 0; i < m.positions.size(); ++i) {
-    const vec3& p = m.positions[i];
-    auto [it, fresh] = index.emplace(std::array<double, 3>{p.x, p.y, p.z}, std::uint32_t(out.positions.size()));
-    if (fresh) out.positions.push_back(p);
-    id[i] = it->second;
-  }
+  for (std::size_t i = 0; i < id.size(); ++i)
+    if (id[i] == out.positions.size()) out.positions.push_back(m.positions[i]);  // ids count up from 0
   for (const auto& t : m.triangles) out.triangles.push_back({id[t.x], id[t.y], id[t.z]});
   return out;
 }
 
+// One triangle.
 inline Mesh make_triangle(const vec3& a, const vec3& b, const vec3& c) {
   Mesh m;
   m.positions = {a, b, c};

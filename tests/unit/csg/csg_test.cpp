@@ -366,11 +366,13 @@ TEST_CASE("touching solids: regularized results", "[csg]") {
   }
 }
 
-// A corner of one solid on a face of the other, inside the face: in the Nef polyhedron that
-// face has the corner as an isolated vertex (a shalfloop facet cycle). CGAL's own conversion
-// to triangles crashed on it (found by fuzz_csg); the face must now be triangulated around the
-// corner, so that the solids' triangles meet at a shared vertex, not inside a triangle.
-TEST_CASE("Nef path: a corner touching the inside of a face", "[csg]") {
+// A corner of one solid on a face of the other, inside the face. In the Nef polyhedron that
+// face has the corner as an isolated vertex (a shalfloop facet cycle): CGAL's own conversion
+// to triangles crashed on it (found by fuzz_csg). Corefinement's result has two vertices
+// there, and the merge of coplanar faces took the face's away. Both paths must now keep the
+// corner as a vertex of the face, so the solids meet at a shared vertex, not inside a
+// triangle (which the rounding check counted as 6 intersections).
+TEST_CASE("a corner touching the inside of a face, Nef path and corefinement", "[csg]") {
   // A tetrahedron with its apex at (1, 1, 1), the middle of the unit box's top face.
   Mesh apex_down;
   apex_down.positions = {{1, 1, 1}, {0, 0, 2}, {1, 2, 2}, {2, 0, 2}};
@@ -393,6 +395,8 @@ TEST_CASE("Nef path: a corner touching the inside of a face", "[csg]") {
   const Case cases[] = {
       {"union, apex on the top face", nef::boolean(cube, outside, nef::BoolOp::union_op, true, {}), 4 + tetra},
       {"difference, apex on the face x = 0", nef::boolean(cube, inside, nef::BoolOp::difference, true, {}), 4 - small},
+      {"corefinement: union", nef::boolean(cube, outside, nef::BoolOp::union_op, false, {}), 4 + tetra},
+      {"corefinement: difference", nef::boolean(cube, inside, nef::BoolOp::difference, false, {}), 4 - small},
   };
   for (const auto& c : cases) {
     INFO(c.what);

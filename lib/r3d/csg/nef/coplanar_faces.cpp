@@ -14,6 +14,7 @@
 #include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
+#include <map>
 #include <numeric>
 #include <unordered_map>
 
@@ -48,6 +49,7 @@ class Merger {
   // The merged mesh, or false when no vertex can go.
   bool run(SurfaceMesh& out) {
     find_candidates();
+    keep_pinched_vertices();
     find_regions();
     find_removable_vertices();
     bool changed = false;
@@ -135,6 +137,22 @@ class Merger {
         planes[groups++] = u;
       }
       candidate_[v.idx()] = maybe;
+    }
+  }
+
+  // Where the solid touches itself at a point (a corner on a face, two cones tip to tip) the
+  // mesh has one vertex per sheet there. Each stays: removed from the face's polygon, the
+  // corner would touch a triangle inside instead of meeting the face at a shared vertex (which
+  // the rounding check counts as an intersection). Only candidates can go, so only points
+  // at a candidate's are compared (exactly, by the ordered map).
+  void keep_pinched_vertices() {
+    std::map<Point, VertexIndex> first;  // the first vertex at each candidate's point
+    for (auto v : sm_.vertices())
+      if (candidate_[v.idx()]) first.emplace(point(v), v);
+    if (first.empty()) return;
+    for (auto v : sm_.vertices()) {
+      const auto it = first.find(point(v));
+      if (it != first.end() && it->second != v) candidate_[it->second.idx()] = candidate_[v.idx()] = 0;
     }
   }
 

@@ -7,6 +7,7 @@
 #include "r3d/csg/nef/nef_types.h"
 
 #include "r3d/csg/nef/cdt_depths.h"
+#include "r3d/math/saturate.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Projection_traits_3.h>
@@ -211,8 +212,9 @@ class SourceGrid {
   glm::ivec3 cell_of(const vec3& p) const {
     glm::ivec3 c;
     for (int d = 0; d < 3; ++d) {
+      // Far outside for a domain thinner than doubles resolve (a sliver's): saturated.
       const double t = (p[d] - domain_.min[d]) / cell_[d];
-      c[d] = std::clamp(static_cast<int>(std::floor(t)), 0, n_ - 1);
+      c[d] = static_cast<int>(std::clamp<std::int64_t>(grid_cell(t), 0, n_ - 1));
     }
     return c;
   }
@@ -246,6 +248,7 @@ void attribute_materials(const Impl& a, const Impl& b, const std::vector<Point>&
                                    [&](const Source& s) { return s.material == sources.front().material; });
   out.clear();
   out.reserve(tris.size());
+  if (tris.empty()) return;
   if (sources.empty() || uniform) {
     const int m = sources.empty() ? 0 : sources.front().material;
     for (const auto& t : tris) out.push_back({t, m});
