@@ -132,9 +132,9 @@ FacetBoundary facet_boundary(Nef::Halffacet_const_handle f) {
 }  // namespace
 
 // Each marked volume's shells, facet by facet: a triangle as it is, any other facet (more
-// corners, holes or inner vertices) by a constrained triangulation in its plane, inside where an odd number
-// of loops enclose. Every triangle is turned to face out of the volume, exactly: the visited
-// halffacet bounds the marked volume, and its twin's normal points away from it.
+// corners, holes or inner vertices) by a constrained triangulation in its plane, inside where
+// an odd number of loops enclose. Every triangle is turned to face out of the volume, exactly:
+// the visited halffacet bounds the marked volume, and its twin's normal points away from it.
 void boundary_soup(const Nef& n, std::vector<Point>& points, std::vector<std::array<std::uint32_t, 3>>& tris) {
   std::map<Point, std::uint32_t> index;  // welded by exact position: shells may share vertices
   auto id = [&](const Point& p) {
