@@ -372,7 +372,9 @@ TEST_CASE("touching solids: regularized results", "[csg]") {
 // there, and the merge of coplanar faces took the face's away. Both paths must now keep the
 // corner as a vertex of the face, so the solids meet at a shared vertex, not inside a
 // triangle (which the rounding check counted as 6 intersections).
-TEST_CASE("a corner touching the inside of a face, Nef path and corefinement", "[csg]") {
+// An edge lying inside a face is a facet cycle of two in the Nef polyhedron, and was dropped
+// the same way.
+TEST_CASE("a corner or an edge touching the inside of a face, Nef path and corefinement", "[csg]") {
   // A tetrahedron with its apex at (1, 1, 1), the middle of the unit box's top face.
   Mesh apex_down;
   apex_down.positions = {{1, 1, 1}, {0, 0, 2}, {1, 2, 2}, {2, 0, 2}};
@@ -387,6 +389,11 @@ TEST_CASE("a corner touching the inside of a face, Nef path and corefinement", "
   const auto inside = nef::from_mesh(apex_left, 0, {}).solid;
   const double small = nef::volume(inside);
   REQUIRE(small > 0);
+  // A wedge standing on its edge (0.5, 1, 1)-(1.5, 1, 1) on the top face: a prism of section 0.5.
+  Mesh wedge;
+  wedge.positions = {{0.5, 1, 1}, {1.5, 1, 1}, {0.5, 0.5, 2}, {0.5, 1.5, 2}, {1.5, 0.5, 2}, {1.5, 1.5, 2}};
+  wedge.triangles = {{0, 2, 3}, {1, 5, 4}, {0, 1, 4}, {0, 4, 2}, {0, 3, 5}, {0, 5, 1}, {2, 4, 5}, {2, 5, 3}};
+  const auto on_edge = nef::from_mesh(wedge, 0, {}).solid;
   struct Case {
     const char* what;
     nef::ExactMesh result;
@@ -395,7 +402,9 @@ TEST_CASE("a corner touching the inside of a face, Nef path and corefinement", "
   const Case cases[] = {
       {"union, apex on the top face", nef::boolean(cube, outside, nef::BoolOp::union_op, true, {}), 4 + tetra},
       {"difference, apex on the face x = 0", nef::boolean(cube, inside, nef::BoolOp::difference, true, {}), 4 - small},
+      {"union, a wedge's edge on the top face", nef::boolean(cube, on_edge, nef::BoolOp::union_op, true, {}), 4.5},
       {"corefinement: union", nef::boolean(cube, outside, nef::BoolOp::union_op, false, {}), 4 + tetra},
+      {"corefinement: the wedge", nef::boolean(cube, on_edge, nef::BoolOp::union_op, false, {}), 4.5},
       {"corefinement: difference", nef::boolean(cube, inside, nef::BoolOp::difference, false, {}), 4 - small},
   };
   for (const auto& c : cases) {
@@ -403,7 +412,7 @@ TEST_CASE("a corner touching the inside of a face, Nef path and corefinement", "
     CHECK(nef::volume(c.result) == Approx(c.volume).epsilon(1e-14));
     const auto rounded = nef::to_meshes(c.result);
     REQUIRE(rounded.parts.size() == 1);
-    CHECK(r3d::test::closed_and_consistent(rounded.parts[0].mesh));
+    CHECK(closed_surface(rounded.parts[0].mesh));  // edges may have four triangles: balanced, not paired
     CHECK(rounded.self_intersections == 0);
   }
 }

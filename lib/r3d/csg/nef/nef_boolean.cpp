@@ -101,8 +101,9 @@ struct ShellParts {
   void visit(Nef::SFace_const_handle) {}
 };
 
-// A facet's boundary loops, and the vertices of the solid that lie inside it without an edge in
-// it (where a notch's corner touches the face: the facet cycle is a shalfloop there). Those
+// A facet's boundary loops (with the solid's edges that lie inside it), and the vertices of
+// the solid that lie inside it without an edge in it (where a notch's corner touches the face:
+// the facet cycle is a shalfloop there). Those
 // are kept as corners of the facet's triangles, so the solid's triangles that meet there
 // share the vertex instead of touching a triangle inside. CGAL's own conversion
 // (convert_nef_polyhedron_to_polygon_soup) reads such a cycle as an empty loop and crashes,
@@ -124,7 +125,10 @@ FacetBoundary facet_boundary(Nef::Halffacet_const_handle f) {
     Nef::SHalfedge_around_facet_const_circulator c(first), end(c);
     std::vector<Point> loop;
     CGAL_For_all(c, end) loop.push_back(c->source()->center_vertex()->point());
-    if (loop.size() >= 3) out.loops.push_back(std::move(loop));
+    // A cycle of two is an edge of the solid lying inside the facet (a wedge standing on its
+    // edge): a constraint too, so the facet's triangles have it as an edge. It encloses
+    // nothing, so the nesting depths flow around it.
+    out.loops.push_back(std::move(loop));
   }
   return out;
 }
