@@ -10,7 +10,7 @@
 // Each combination computes the union, intersection and difference both by corefinement and
 // by Nef polyhedra, and the exact volumes must agree with each other and with the set
 // identities; every result must round to a closed, consistently oriented surface (its parts,
-// one per material, together).
+// one per material, together), without intersecting triangles where rounding moved nothing.
 #include "fuzz_bodies.h"
 
 #include "r3d/core/error.h"
@@ -20,9 +20,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -49,6 +51,7 @@ struct Reader {
 struct Solid {
   ExactMesh exact;
   double volume = 0;
+  bool on_grid = true;  // never rotated: every vertex is exactly a double
 };
 
 // Exact volumes rounded once: equal up to a few rounding steps of the largest involved.
@@ -72,12 +75,40 @@ void check_surface(const ExactMesh& solid, const std::string& what) {
   if (!closed_surface(all, welded_ids(all))) bug(what + ": the rounded result is not a closed, oriented surface");
 }
 
+std::set<std::array<double, 3>> rounded_vertices(const ExactMesh& solid) {
+  std::set<std::array<double, 3>> out;
+  for (const auto& part : csg::nef::to_meshes(solid, false).parts)
+    for (const auto& p : part.mesh.positions) out.insert({p.x, p.y, p.z});
+  return out;
+}
+
+// Whether both operands have only vertices that are exactly doubles (never rotated) and the
+// result has no vertex the boolean made. New vertices are rationals of small denominators:
+// none rounds onto an input vertex without being it.
+bool exact_in_doubles(const ExactMesh& result, const Solid& a, const Solid& b) {
+  if (!a.on_grid || !b.on_grid) return false;
+  std::set<std::array<double, 3>> inputs = rounded_vertices(a.exact);
+  inputs.merge(rounded_vertices(b.exact));
+  for (const auto& v : rounded_vertices(result))
+    if (!inputs.count(v)) return false;
+  return true;
+}
+
+// Where rounding moved no vertex, the double mesh is the exact one, and any pair of its
+// triangles that intersect (other than at shared vertices) is a defect of the conversion,
+// such as a face that lost a touching corner or edge.
+void check_no_intersections(const ExactMesh& result, const std::string& what) {
+  if (result.empty()) return;
+  const std::size_t n = csg::nef::to_meshes(result, true).self_intersections;
+  if (n != 0) bug(what + ": " + std::to_string(n) + " intersecting triangles, with no vertex moved by rounding");
+}
+
 // Solids take materials 0, 1, 2 in turn, so results mix them (the Nef path finds each
 // triangle's material geometrically, corefinement carries it).
 Solid push(const Mesh& mesh, int material) {
   const csg::nef::FromMeshResult r = csg::nef::from_mesh(mesh, material, {"fuzz solid", {}});
   if (r.reoriented) bug("a convex hull or box came out inside out");
-  return {r.solid, csg::nef::volume(r.solid)};
+  return {r.solid, csg::nef::volume(r.solid), true};
 }
 
 Mesh box(Reader& in) {
@@ -133,8 +164,11 @@ Solid combine(const Solid& a, const Solid& b, BoolOp keep) {
     if (vf < -1e-9 * (1 + scale)) bug(what + ": negative volume " + std::to_string(vf));
     check_surface(fast, what + " (corefinement)");
     check_surface(nef, what + " (Nef)");
+    const bool exact = exact_in_doubles(fast, a, b);
+    if (exact) check_no_intersections(fast, what + " (corefinement)");
+    if (exact_in_doubles(nef, a, b)) check_no_intersections(nef, what + " (Nef)");
     volume[int(op)] = vf;
-    if (op == keep) kept = {fast, vf};
+    if (op == keep) kept = {fast, vf, exact};
   }
   const double vu = volume[int(BoolOp::union_op)], vi = volume[int(BoolOp::intersection)],
                vd = volume[int(BoolOp::difference)];
@@ -164,6 +198,8 @@ void csg_one(const std::uint8_t* data, std::size_t size) {
       const double moved = csg::nef::volume(top.exact);
       if (!near(moved, expected, expected)) bug("moving a solid changed its volume by more than the map's determinant");
       top.volume = moved;
+      top.on_grid = top.on_grid && glm::determinant(mat3(m)) != 0 && m[0][1] == 0 && m[0][2] == 0 &&
+                    m[1][0] == 0 && m[1][2] == 0 && m[2][0] == 0 && m[2][1] == 0;  // no rotation
       check_surface(top.exact, "moved solid");
     } else if (op == 3 && stack.size() >= 2 && combinations < 3) {
       ++combinations;

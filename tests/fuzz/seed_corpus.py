@@ -48,11 +48,13 @@ def made_meshes():
 
 
 # fuzz_csg's stack programs (fuzz_csg_body.cpp): two cubes overlapping, sharing a face, sharing
-# an edge; a tetrahedron turned and cut by a box; a hull of eight points against a turned box.
+# an edge; a wedge standing on its edge on a box; a tetrahedron turned and cut by a box; a hull
+# of eight points against a turned box.
 CSG_SEEDS = [
     [1, 0, 4, 0, 4, 0, 4, 1, 2, 6, 2, 6, 2, 6, 3, 0],
     [1, 0, 4, 0, 4, 0, 4, 1, 4, 8, 0, 4, 0, 4, 3, 2],
     [1, 0, 4, 0, 4, 0, 4, 1, 4, 8, 4, 8, 0, 4, 3, 0],
+    [1, 0, 8, 0, 8, 0, 2, 0, 2, 2, 4, 2, 6, 4, 2, 2, 2, 4, 2, 6, 4, 6, 2, 4, 6, 6, 4, 3, 0],
     [0, 0, 0, 0, 0, 8, 0, 0, 0, 8, 0, 0, 0, 8, 2, 1, 2, 6, 1, 0, 8, 0, 8, 0, 8, 3, 2],
     [0, 4, 1, 2, 3, 7, 1, 5, 2, 2, 8, 4, 0, 6, 6, 5, 3, 2, 2, 2, 1, 1, 1, 1, 7, 1,
      1, 0, 8, 0, 8, 0, 8, 2, 1, 1, 3, 3, 1],

@@ -58,6 +58,10 @@ TEST_CASE("fuzz_csg: corefinement and Nef agree on overlapping, touching and mov
       {1, 0, 4, 0, 4, 0, 4, 1, 4, 8, 0, 4, 0, 4, 3, 2},  // sharing a face
       {1, 0, 4, 0, 4, 0, 4, 1, 4, 8, 4, 8, 0, 4, 3, 0},  // sharing an edge: a non-manifold union
       {1, 0, 4, 0, 4, 0, 4, 1, 0, 4, 0, 4, 0, 4, 3, 1},  // the same cube twice
+      // A tetrahedron's apex, and a wedge's edge, inside a box's top face (united; no rotation,
+      // so the check for intersecting triangles applies).
+      {1, 0, 8, 0, 8, 0, 2, 0, 0, 4, 4, 2, 2, 2, 4, 6, 2, 4, 4, 6, 4, 3, 0},
+      {1, 0, 8, 0, 8, 0, 2, 0, 2, 2, 4, 2, 6, 4, 2, 2, 2, 4, 2, 6, 4, 6, 2, 4, 6, 6, 4, 3, 0},
       // A tetrahedron turned 90 degrees about z, cut by a box, then mirrored and joined again.
       {0, 0, 0, 0, 0, 8, 0, 0, 0, 8, 0, 0, 0, 8, 2, 1, 2, 6, 1, 0, 8, 0, 8, 0, 8, 3, 2, 2, 3, 0, 1, 0, 4, 0, 4, 0, 4, 3, 0},
       // A hull of eight points scaled, a box turned 45 degrees about y, intersected.
