@@ -199,6 +199,39 @@ class Cli(unittest.TestCase):
         self.assertEqual(run("export", cube, "-o", stl).returncode, 0)
         self.assertEqual(os.path.getsize(stl), 84 + 12 * 50)  # binary STL of 12 triangles
 
+    def test_touching_solids_export_clean(self):
+        # Solids touching at a corner or along an edge inside a face: the first crashed render3d
+        # on the Nef path (found by fuzz_csg), the others warned of intersecting triangles.
+        # Each must now export with --werror (no warning) and the right volume.
+        notch = ("polyhedron([[0, 1, 1], [1, 0.5, 0.5], [1, 1.5, 0.5], [1, 1, 1.5]], "
+                 "[[0, 1, 2], [0, 2, 3], [0, 3, 1], [1, 3, 2]])")
+        scenes = {
+            # A cavity's apex on the face x = 0 of a solid already non-manifold (two boxes
+            # sharing an edge), so the exact boolean takes the Nef path.
+            "notch": (f"difference() {{ union() {{ cube(2); translate([2, 2, 0]) cube(1); }} {notch}; }}\n",
+                      8 + 1 - 1 / 6),
+            "apex": ("cube([2, 2, 1]); polyhedron([[1, 1, 1], [0, 0, 2], [1, 2, 2], [2, 0, 2]], "
+                     "[[0, 2, 1], [0, 3, 2], [0, 1, 3], [1, 2, 3]]);\n", 4 + 2 / 3),
+            "wedge": ("cube([2, 2, 1]); hull() polyhedron([[0.5, 1, 1], [1.5, 1, 1], [0.5, 0.5, 2], "
+                      "[0.5, 1.5, 2], [1.5, 0.5, 2], [1.5, 1.5, 2]], [[0, 1, 2]]);\n", 4.5),
+        }
+        for name, (source, volume) in scenes.items():
+            with self.subTest(scene=name):
+                path, stl = self.out(name + ".scad"), self.out(name + ".stl")
+                with open(path, "w") as f:
+                    f.write(source)
+                p = run("export", path, "-o", stl, "--werror")
+                self.assertEqual((p.returncode, p.stderr), (0, ""))
+                data = open(stl, "rb").read()
+                count = struct.unpack("<I", data[80:84])[0]
+                total = 0.0
+                for t in range(count):
+                    v = struct.unpack("<9f", data[84 + 50 * t + 12:84 + 50 * t + 48])
+                    a, b, c = v[0:3], v[3:6], v[6:9]
+                    total += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                              a[2] * (b[0] * c[1] - b[1] * c[0])) / 6
+                self.assertAlmostEqual(total, volume, places=5)
+
     def test_2d_export_dxf_and_svg(self):
         scad = self.out("ring.scad")
         open(scad, "w").write("difference() { square(10, center=true); square(4, center=true); }\n")
