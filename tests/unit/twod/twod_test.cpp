@@ -148,6 +148,11 @@ TEST_CASE("triangulation covers the shape exactly, holes excluded", "[twod]") {
     CHECK(signed_area({t.points[tri[0]], t.points[tri[1]], t.points[tri[2]]}) > 0);
   // Outline vertices come first, in order.
   CHECK(t.points[0] == shape.outlines[0][0]);
+  // An outline of no area (its points on one line): no triangles. The triangulation has no
+  // faces then, and marking them read a null face (UBSan, found by fuzz_eval).
+  Polygon2d flat;
+  flat.outlines = {{{0, 0}, {1, 1}, {2, 2}, {3, 3}}};
+  CHECK(triangulate(flat).triangles.empty());
 }
 
 TEST_CASE("linear_extrude: closed solids with the expected volumes", "[twod]") {

@@ -13,6 +13,9 @@ namespace r3d::csg::nef {
 // unconstrained edges, and its constrained borders seed the next depth.
 template <class CDT>
 void mark_nesting_depths(CDT& cdt) {
+  // Fewer than three points off one line: no faces, and no infinite face to start from (a
+  // zero-area outline left by a 2D boolean; found by fuzz_eval).
+  if (cdt.dimension() < 2) return;
   std::deque<std::pair<typename CDT::Face_handle, int>> queue{{cdt.infinite_face(), 0}};
   while (!queue.empty()) {
     auto [seed, depth] = queue.front();
