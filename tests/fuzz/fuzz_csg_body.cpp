@@ -61,46 +61,43 @@ const char* name_of(BoolOp op) {
   return op == BoolOp::union_op ? "union" : op == BoolOp::intersection ? "intersection" : "difference";
 }
 
-void check_surface(const ExactMesh& solid, const std::string& what) {
-  if (solid.empty()) return;
-  // One part per material; together (welded across parts) they must close.
-  const csg::nef::Rounded rounded = csg::nef::to_meshes(solid, false);
+using VertexSet = std::set<std::array<double, 3>>;
+
+VertexSet vertex_set(const Mesh& mesh) {
+  VertexSet out;
+  for (const auto& p : mesh.positions) out.insert({p.x, p.y, p.z});
+  return out;
+}
+
+// The solid rounded to doubles, its parts (one per material) in one mesh.
+Mesh rounded(const ExactMesh& solid, const std::string& what) {
   Mesh all;
-  for (const auto& part : rounded.parts) {
+  if (solid.empty()) return all;
+  for (const auto& part : csg::nef::to_meshes(solid, false).parts) {
     for (const auto& t : part.mesh.triangles)
       for (int k = 0; k < 3; ++k)
         if (t[k] >= part.mesh.positions.size()) bug(what + ": a triangle's vertex index is out of range");
     all.append(part.mesh);
   }
-  if (!closed_surface(all, welded_ids(all))) bug(what + ": the rounded result is not a closed, oriented surface");
+  return all;
 }
 
-std::set<std::array<double, 3>> rounded_vertices(const ExactMesh& solid) {
-  std::set<std::array<double, 3>> out;
-  for (const auto& part : csg::nef::to_meshes(solid, false).parts)
-    for (const auto& p : part.mesh.positions) out.insert({p.x, p.y, p.z});
-  return out;
-}
-
-// Whether both operands have only vertices that are exactly doubles (never rotated) and the
-// result has no vertex the boolean made. New vertices are rationals of small denominators:
-// none rounds onto an input vertex without being it.
-bool exact_in_doubles(const ExactMesh& result, const Solid& a, const Solid& b) {
-  if (!a.on_grid || !b.on_grid) return false;
-  std::set<std::array<double, 3>> inputs = rounded_vertices(a.exact);
-  inputs.merge(rounded_vertices(b.exact));
-  for (const auto& v : rounded_vertices(result))
-    if (!inputs.count(v)) return false;
-  return true;
-}
-
-// Where rounding moved no vertex, the double mesh is the exact one, and any pair of its
-// triangles that intersect (other than at shared vertices) is a defect of the conversion,
-// such as a face that lost a touching corner or edge.
-void check_no_intersections(const ExactMesh& result, const std::string& what) {
-  if (result.empty()) return;
-  const std::size_t n = csg::nef::to_meshes(result, true).self_intersections;
+// A result must close (its parts together, welded). `inputs` are the operands' vertices when
+// neither was rotated (all exactly doubles), else null. When the result has no vertex the
+// boolean made, rounding moved none (new vertices are rationals of small denominators: none
+// rounds onto an input vertex without being it), the double mesh is the exact one, and any
+// pair of its triangles that intersect (other than at shared vertices) is a defect of the
+// conversion, such as a face that lost a touching corner or edge. Returns whether it was so.
+bool check_result(const ExactMesh& solid, const VertexSet* inputs, const std::string& what) {
+  const Mesh mesh = rounded(solid, what);
+  if (!solid.empty() && !closed_surface(mesh, welded_ids(mesh)))
+    bug(what + ": the rounded result is not a closed, oriented surface");
+  if (!inputs) return false;
+  for (const auto& v : vertex_set(mesh))
+    if (!inputs->count(v)) return false;
+  const std::size_t n = csg::nef::count_self_intersections(mesh);
   if (n != 0) bug(what + ": " + std::to_string(n) + " intersecting triangles, with no vertex moved by rounding");
+  return true;
 }
 
 // Solids take materials 0, 1, 2 in turn, so results mix them (the Nef path finds each
@@ -149,6 +146,12 @@ Solid combine(const Solid& a, const Solid& b, BoolOp keep) {
   const double scale = a.volume + b.volume;
   double volume[3] = {};
   Solid kept;
+  VertexSet inputs;
+  if (a.on_grid && b.on_grid) {
+    inputs = vertex_set(rounded(a.exact, "operand"));
+    inputs.merge(vertex_set(rounded(b.exact, "operand")));
+  }
+  const VertexSet* grid_inputs = a.on_grid && b.on_grid ? &inputs : nullptr;
   for (BoolOp op : {BoolOp::union_op, BoolOp::intersection, BoolOp::difference}) {
     const std::string what = std::string(name_of(op));
     ExactMesh fast, nef;
@@ -162,11 +165,8 @@ Solid combine(const Solid& a, const Solid& b, BoolOp keep) {
     if (!near(vf, vn, scale))
       bug(what + ": corefinement's volume " + std::to_string(vf) + ", Nef's " + std::to_string(vn));
     if (vf < -1e-9 * (1 + scale)) bug(what + ": negative volume " + std::to_string(vf));
-    check_surface(fast, what + " (corefinement)");
-    check_surface(nef, what + " (Nef)");
-    const bool exact = exact_in_doubles(fast, a, b);
-    if (exact) check_no_intersections(fast, what + " (corefinement)");
-    if (exact_in_doubles(nef, a, b)) check_no_intersections(nef, what + " (Nef)");
+    const bool exact = check_result(fast, grid_inputs, what + " (corefinement)");
+    check_result(nef, grid_inputs, what + " (Nef)");
     volume[int(op)] = vf;
     if (op == keep) kept = {fast, vf, exact};
   }
@@ -200,7 +200,7 @@ void csg_one(const std::uint8_t* data, std::size_t size) {
       top.volume = moved;
       top.on_grid = top.on_grid && glm::determinant(mat3(m)) != 0 && m[0][1] == 0 && m[0][2] == 0 &&
                     m[1][0] == 0 && m[1][2] == 0 && m[2][0] == 0 && m[2][1] == 0;  // no rotation
-      check_surface(top.exact, "moved solid");
+      check_result(top.exact, nullptr, "moved solid");
     } else if (op == 3 && stack.size() >= 2 && combinations < 3) {
       ++combinations;
       const BoolOp keep = static_cast<BoolOp>(in.next() % 3);
