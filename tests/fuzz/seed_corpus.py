@@ -47,18 +47,11 @@ def made_meshes():
     return [(".stl", stl), (".stl", binary), (".ply", ply_ascii), (".ply", ply_binary), (".obj", obj), (".off", off)]
 
 
-# fuzz_csg's stack programs (fuzz_csg_body.cpp): two cubes overlapping, sharing a face, sharing
-# an edge; a wedge standing on its edge on a box; a tetrahedron turned and cut by a box; a hull
-# of eight points against a turned box.
-CSG_SEEDS = [
-    [1, 0, 4, 0, 4, 0, 4, 1, 2, 6, 2, 6, 2, 6, 3, 0],
-    [1, 0, 4, 0, 4, 0, 4, 1, 4, 8, 0, 4, 0, 4, 3, 2],
-    [1, 0, 4, 0, 4, 0, 4, 1, 4, 8, 4, 8, 0, 4, 3, 0],
-    [1, 0, 8, 0, 8, 0, 2, 0, 2, 2, 4, 2, 6, 4, 2, 2, 2, 4, 2, 6, 4, 6, 2, 4, 6, 6, 4, 3, 0],
-    [0, 0, 0, 0, 0, 8, 0, 0, 0, 8, 0, 0, 0, 8, 2, 1, 2, 6, 1, 0, 8, 0, 8, 0, 8, 3, 2],
-    [0, 4, 1, 2, 3, 7, 1, 5, 2, 2, 8, 4, 0, 6, 6, 5, 3, 2, 2, 2, 1, 1, 1, 1, 7, 1,
-     1, 0, 8, 0, 8, 0, 8, 2, 1, 1, 3, 3, 1],
-]
+def csg_programs():
+    """fuzz_csg's stack programs, shared with the unit tests (csg_programs.txt)."""
+    for line in open(os.path.join(HERE, "csg_programs.txt")):
+        if line.strip() and not line.startswith("#"):
+            yield bytes(int(b) for b in line.split())
 
 
 def main():
@@ -76,8 +69,8 @@ def main():
                 open(path, "rb").read())
     for ext, data in made_meshes():
         put(os.path.join(out, "mesh"), bytes([FORMATS.index(ext)]) + data)
-    for program in CSG_SEEDS:
-        put(os.path.join(out, "csg"), bytes(program))
+    for program in csg_programs():
+        put(os.path.join(out, "csg"), program)
     for target in ("parse", "eval", "mesh", "csg"):
         reg = os.path.join(HERE, "regressions", target)
         if os.path.isdir(reg):

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -48,27 +49,23 @@ TEST_CASE("fuzz regressions: evaluator", "[fuzz]") { replay("eval", r3d::fuzz::e
 TEST_CASE("fuzz regressions: mesh readers", "[fuzz]") { replay("mesh", r3d::fuzz::mesh_one); }
 TEST_CASE("fuzz regressions: exact booleans", "[fuzz]") { replay("csg", r3d::fuzz::csg_one); }
 
-// fuzz_csg's checks on the cases exact booleans find hardest (its stack programs, see
-// fuzz_csg_body.cpp: 1 = box from six grid bytes, 0 = hull, 2 = move, 3 = combine; a grid
-// byte b is the coordinate (b % 9) / 2). Each aborts the tests if the two boolean paths or the
-// set identities disagree.
+// fuzz_csg's checks on the cases exact booleans find hardest: its seed programs
+// (tests/fuzz/csg_programs.txt). Each aborts the tests if the two boolean paths or the set
+// identities disagree.
 TEST_CASE("fuzz_csg: corefinement and Nef agree on overlapping, touching and moved solids", "[fuzz][csg]") {
-  const std::vector<std::vector<std::uint8_t>> programs = {
-      {1, 0, 4, 0, 4, 0, 4, 1, 2, 6, 2, 6, 2, 6, 3, 0},  // overlapping cubes, union kept
-      {1, 0, 4, 0, 4, 0, 4, 1, 4, 8, 0, 4, 0, 4, 3, 2},  // sharing a face
-      {1, 0, 4, 0, 4, 0, 4, 1, 4, 8, 4, 8, 0, 4, 3, 0},  // sharing an edge: a non-manifold union
-      {1, 0, 4, 0, 4, 0, 4, 1, 0, 4, 0, 4, 0, 4, 3, 1},  // the same cube twice
-      // A tetrahedron's apex, and a wedge's edge, inside a box's top face (united; no rotation,
-      // so the check for intersecting triangles applies).
-      {1, 0, 8, 0, 8, 0, 2, 0, 0, 4, 4, 2, 2, 2, 4, 6, 2, 4, 4, 6, 4, 3, 0},
-      {1, 0, 8, 0, 8, 0, 2, 0, 2, 2, 4, 2, 6, 4, 2, 2, 2, 4, 2, 6, 4, 6, 2, 4, 6, 6, 4, 3, 0},
-      // A tetrahedron turned 90 degrees about z, cut by a box, then mirrored and joined again.
-      {0, 0, 0, 0, 0, 8, 0, 0, 0, 8, 0, 0, 0, 8, 2, 1, 2, 6, 1, 0, 8, 0, 8, 0, 8, 3, 2, 2, 3, 0, 1, 0, 4, 0, 4, 0, 4, 3, 0},
-      // A hull of eight points scaled, a box turned 45 degrees about y, intersected.
-      {0, 4, 1, 2, 3, 7, 1, 5, 2, 2, 8, 4, 0, 6, 6, 5, 3, 2, 2, 2, 1, 1, 1, 1, 7, 1,
-       2, 2, 1, 1, 1, 0, 8, 0, 8, 0, 8, 2, 1, 1, 3, 3, 1},
-  };
-  for (const auto& p : programs) r3d::fuzz::csg_one(p.data(), p.size());
+  std::ifstream in(fs::path(R3D_TESTS_DIR) / "fuzz" / "csg_programs.txt");
+  REQUIRE(in);
+  int programs = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream bytes(line);
+    std::vector<std::uint8_t> program;
+    for (int b; bytes >> b;) program.push_back(static_cast<std::uint8_t>(b));
+    INFO(line);
+    r3d::fuzz::csg_one(program.data(), program.size());
+    ++programs;
+  }
+  CHECK(programs >= 10);
 }
 
 TEST_CASE("EvalOptions::max_steps stops endless work with a located error", "[fuzz][lang]") {
