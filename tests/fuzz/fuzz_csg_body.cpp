@@ -46,6 +46,14 @@ struct Reader {
   bool more() const { return at < size; }
   int next() { return at < size ? data[at++] : 0; }
   double grid() { return (next() % 9) * 0.5; }  // 0, 0.5, ..., 4
+  // x, then y, then z. Never several reads in one call's arguments: their order is unspecified
+  // (GCC read them right to left, clang left to right, so the unit tests replayed other solids
+  // than the fuzzer had found).
+  vec3 point() {
+    vec3 p;
+    for (int d = 0; d < 3; ++d) p[d] = grid();
+    return p;
+  }
 };
 
 struct Solid {
@@ -123,19 +131,23 @@ Mesh box(Reader& in) {
 
 Mesh hull(Reader& in) {
   std::vector<vec3> points(4 + in.next() % 8);
-  for (auto& p : points) p = vec3(in.grid(), in.grid(), in.grid());
+  for (auto& p : points) p = in.point();
   return csg::convex_hull(points);  // empty when the points span no volume
 }
 
 mat4 motion(Reader& in) {
   const int kind = in.next() % 4;
-  if (kind == 0) return glm::translate(mat4(1.0), vec3(in.grid() - 2, in.grid() - 2, in.grid() - 2));
+  if (kind == 0) return glm::translate(mat4(1.0), in.point() - vec3(2));
   if (kind == 1) {
     vec3 axis(0.0);
     axis[in.next() % 3] = 1;
     return glm::rotate(mat4(1.0), glm::radians(in.next() * 15.0), axis);  // multiples of 90 degrees are exact
   }
-  if (kind == 2) return glm::scale(mat4(1.0), vec3(1 + in.next() % 3, 1, 0.5 + in.next() % 2));
+  if (kind == 2) {
+    const double sx = 1 + in.next() % 3;
+    const double sz = 0.5 + in.next() % 2;
+    return glm::scale(mat4(1.0), vec3(sx, 1, sz));
+  }
   vec3 mirror(1.0);
   mirror[in.next() % 3] = -1;
   return glm::scale(mat4(1.0), mirror);
