@@ -417,6 +417,37 @@ TEST_CASE("a corner or an edge touching the inside of a face, Nef path and coref
   }
 }
 
+// Two prisms whose ridges cross at one point, (0, 0, 1): both paths split each ridge there,
+// a vertex of the boolean's own that lies on a straight edge between two planes, so the merge
+// of coplanar faces may take it away. It must keep both (the same exact point) or the other
+// ridge would touch an edge inside it instead of meeting it at a vertex.
+TEST_CASE("two ridges crossing at a point: the crossing stays a vertex of both", "[csg]") {
+  Mesh ridge_x;  // along x, ridge up at y = 0, z = 1
+  ridge_x.positions = {{-1, -1, 0}, {-1, 1, 0}, {-1, 0, 1}, {1, -1, 0}, {1, 1, 0}, {1, 0, 1}};
+  ridge_x.triangles = {{0, 2, 1}, {3, 4, 5}, {0, 1, 4}, {0, 4, 3}, {1, 2, 5}, {1, 5, 4}, {2, 0, 3}, {2, 3, 5}};
+  Mesh ridge_y = ridge_x;  // along y, upside down on top: ridge down at x = 0, z = 1
+  ridge_y.transform(glm::translate(mat4(1.0), vec3(0, 0, 2)) * glm::rotate(mat4(1.0), kPi / 2, vec3(0, 0, 1)) *
+                    glm::scale(mat4(1.0), vec3(1, 1, -1)));
+  for (auto& t : ridge_y.triangles) std::swap(t[1], t[2]);  // the mirror turned it inside out
+  for (auto& p : ridge_y.positions) p = glm::round(p);      // the turn's rounding (cos 90 degrees)
+  const auto a = nef::from_mesh(ridge_x, 0, {}).solid;
+  const auto b = nef::from_mesh(ridge_y, 0, {}).solid;
+  REQUIRE(nef::volume(a) == Approx(2.0));
+  REQUIRE(nef::volume(b) == Approx(2.0));
+  for (bool force_nef : {false, true}) {
+    INFO((force_nef ? "Nef" : "corefinement"));
+    const auto joined = nef::boolean(a, b, nef::BoolOp::union_op, force_nef, {});
+    CHECK(nef::volume(joined) == Approx(4.0).epsilon(1e-14));
+    const auto rounded = nef::to_meshes(joined);
+    REQUIRE(rounded.parts.size() == 1);
+    CHECK(closed_surface(rounded.parts[0].mesh));
+    CHECK(rounded.self_intersections == 0);
+    int at_crossing = 0;
+    for (const auto& p : rounded.parts[0].mesh.positions) at_crossing += p == vec3(0, 0, 1);
+    CHECK(at_crossing >= 1);
+  }
+}
+
 TEST_CASE("self-intersection count of a double mesh", "[csg]") {
   CHECK(nef::count_self_intersections(make_cube({1, 1, 1}, false)) == 0);
   CHECK(nef::count_self_intersections(make_sphere(1, {16, 12, 2})) == 0);

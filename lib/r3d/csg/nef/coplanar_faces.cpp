@@ -140,7 +140,7 @@ class Merger {
     }
   }
 
-  // Where the solid touches itself at a point (a corner on a face, two cones tip to tip) the
+  // Where the solid touches itself at a point (a corner on a face, two ridges crossing) the
   // mesh has one vertex per sheet there. Each stays: removed from the face's polygon, the
   // corner would touch a triangle inside instead of meeting the face at a shared vertex (which
   // the rounding check counts as an intersection). Only candidates can go, so only points
