@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -20,11 +19,6 @@
 
 namespace r3d::fuzz {
 namespace {
-
-[[noreturn]] void bug(const std::string& what) {
-  std::fprintf(stderr, "fuzz: %s\n", what.c_str());
-  std::abort();
-}
 
 // A private folder for the files an input becomes (shared memory when there is some).
 // Removed at a normal exit (the unit tests, a fuzz run's end); a crash leaves it to look at.

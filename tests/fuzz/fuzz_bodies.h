@@ -7,6 +7,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
 
 namespace r3d::fuzz {
 
@@ -25,5 +28,12 @@ void mesh_one(const std::uint8_t* data, std::size_t size);
 // The exact booleans (csg/nef) on small solids the bytes describe, by corefinement and by Nef
 // polyhedra: their volumes must agree and obey the set identities (fuzz_csg_body.cpp).
 void csg_one(const std::uint8_t* data, std::size_t size);
+
+// A broken property, reported the way a sanitizer's finding is: on stderr, then abort, which
+// libFuzzer saves as a crash and the unit tests report.
+[[noreturn]] inline void bug(const std::string& what) {
+  std::fprintf(stderr, "fuzz: %s\n", what.c_str());
+  std::abort();
+}
 
 }  // namespace r3d::fuzz

@@ -22,8 +22,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <set>
 #include <string>
 #include <vector>
@@ -33,11 +31,6 @@ namespace {
 
 using csg::nef::BoolOp;
 using csg::nef::ExactMesh;
-
-[[noreturn]] void bug(const std::string& what) {
-  std::fprintf(stderr, "fuzz_csg: %s\n", what.c_str());
-  std::abort();
-}
 
 struct Reader {
   const std::uint8_t* data;
