@@ -195,6 +195,9 @@ Value b_rands(FunctionCall& c) {
     return {};
   }
   const auto n = static_cast<std::size_t>(count);
+  // EvalOptions::max_steps: the list counts by its length once made (call_builtin); one too
+  // long for the steps left is refused before it is made (44 million numbers took 1.8 GB).
+  if (n > c.ev.steps_left()) c.ev.step(c.args.loc, n);
   std::mt19937& rng = c.ev.rng();
   if (c.size() == 4) rng.seed(static_cast<std::uint32_t>(hash_double(c.arg(3).as_number())));
   ValueList out;

@@ -85,6 +85,17 @@ TEST_CASE("EvalOptions::max_steps stops endless work with a located error", "[fu
   // str() doubling a string: few expressions, exponential size; counted by size.
   const std::string doubling = "function f(s, n) = n == 0 ? s : f(str(s, s), n - 1);\nx = f(\"ab\", 40);\n";
   CHECK_THROWS_AS(r3d::lang::evaluate_source(doubling, "budget.scad", options, diagnostics), r3d::EvalError);
+  // A builtin's list counts by its length, once: rands() made 44 million numbers (1.8 GB and
+  // 16 s under the sanitizers, found by fuzz_eval) before the call's result was counted; now
+  // it refuses first. Only the fuzzer's time and memory limits see that difference; this pins
+  // the error's place, and that 5000 numbers still fit in 10000 steps (counted once).
+  try {
+    r3d::lang::evaluate_source("echo(len(rands(0, 1, 44444440)));\n", "budget.scad", options, diagnostics);
+    FAIL("no error");
+  } catch (const r3d::EvalError& e) {
+    CHECK(e.loc().column == 10);  // at rands()
+  }
+  CHECK_NOTHROW(r3d::lang::evaluate_source("x = rands(0, 1, 5000);\n", "budget.scad", options, diagnostics));
   // Geometry made during evaluation counts too: 10^6 slices of a 100-gon (10^8 points), and a
   // long text (its glyphs' outline points).
   const std::string slices = "linear_extrude(height = 1, slices = 1e6) circle(1, $fn = 100);\n";
