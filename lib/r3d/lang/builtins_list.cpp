@@ -162,8 +162,9 @@ ValueList search_string_in_vector(FunctionCall& c, const std::string& find, cons
         return {};
       }
       const Value& e = table[j].as_vector()[col];
-      // OpenSCAD compares with the first character of the entry's string form.
-      const std::string text = e.to_str();
+      // OpenSCAD compares with the first character of the entry's string form (a list's is
+      // "[", whatever it holds: not printed, it may be huge).
+      const std::string text = e.is_vector() ? std::string("[") : e.to_str();
       const std::string first = text.empty() ? std::string() : utf8_chars(text)[0];
       if (f != first) continue;
       ++matches;
@@ -197,6 +198,11 @@ Value b_search(FunctionCall& c) {
   const unsigned col = c.size() > 3 ? to_uint(c.arg(3)) : 0;
   static const ValueList kEmpty;
   const ValueList& rows = table.is_vector() ? table.as_vector() : kEmpty;
+  // EvalOptions::max_steps: each term meets each row (and may match them all).
+  const double terms = find.is_vector() ? double(find.as_vector().size()) : find.is_string() ? double(find.as_string().size()) : 1;
+  const double against = table.is_string() ? double(table.as_string().size()) : double(rows.size());
+  const double cost = terms * against;
+  c.ev.step(c.args.loc, cost > double(c.ev.steps_left()) ? c.ev.steps_left() + 1 : std::uint64_t(cost));
   ValueList ret;
   if (find.is_number()) {
     unsigned matches = 0;

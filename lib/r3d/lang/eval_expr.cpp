@@ -35,6 +35,7 @@ Value Evaluator::eval(const Expr& e, const ScopePtr& scope) {
     case ExprKind::vector: return eval_vector(e, scope);
     case ExprKind::unary: {
       Value a = eval(*e.items[0], scope);
+      if (options_.max_steps && a.is_vector()) step(e.loc, unary_cost(a, steps_left()));
       std::string w;
       Value r = unary_op(e.op, a, w);
       if (!w.empty()) warn(w, e.loc);
@@ -51,6 +52,7 @@ Value Evaluator::eval(const Expr& e, const ScopePtr& scope) {
       }
       Value a = eval(*e.items[0], scope);
       Value b = eval(*e.items[1], scope);
+      if (options_.max_steps && (a.is_vector() || b.is_vector())) step(e.loc, binary_cost(e.op, a, b, steps_left()));
       std::string w;
       Value r = binary_op(e.op, a, b, w);
       if (!w.empty()) warn(w, e.loc);
@@ -280,6 +282,7 @@ void Evaluator::do_echo(const std::vector<Argument>& args, const ScopePtr& scope
   for (std::size_t i = 0; i < a.list.size(); ++i) {
     if (i) line += ", ";
     if (!a.list[i].name.empty()) line += a.list[i].name + " = ";
+    step_through(loc, a.list[i].value);
     line += a.list[i].value.to_echo();
   }
   echo(line);
@@ -297,7 +300,11 @@ void Evaluator::do_assert(const std::vector<Argument>& args, const ScopePtr& sco
   if (!cond) fail("assert() needs a condition", loc);
   if (eval(*cond->value, scope).truthy()) return;
   std::string msg = "assertion '" + to_source(*cond->value) + "' failed";
-  if (message) msg += ": " + eval(*message->value, scope).to_echo();
+  if (message) {
+    const Value m = eval(*message->value, scope);
+    step_through(loc, m);
+    msg += ": " + m.to_echo();
+  }
   fail(msg, loc);
 }
 

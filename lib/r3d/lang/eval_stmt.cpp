@@ -174,6 +174,8 @@ csg::NodePtr Evaluator::call_module(const Stmt& st, const ScopePtr& scope) {
 
 csg::NodePtr Evaluator::call_builtin_module(BuiltinModule fn, const Stmt& st, const ScopePtr& scope) {
   CallArgs args = eval_args(st.args, scope, st.loc, st.text);
+  // A builtin module goes through what it is given (points and faces that share rows).
+  for (const auto& a : args.list) step_through(st.loc, a.value);
   ScopePtr frame = scope;
   for (const auto& a : args.list) {
     if (a.name.empty() || a.name[0] != '$') continue;

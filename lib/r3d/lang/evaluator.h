@@ -135,6 +135,11 @@ class Evaluator {
   void step(const SourceLoc& loc, std::uint64_t n = 1) {
     if (options_.max_steps && (steps_ += n) > options_.max_steps) over_budget(loc);
   }
+  // Counts what a walk through v costs (Value::deep_count), before it is walked: printing,
+  // comparing or an operator on a list whose rows are shared.
+  void step_through(const SourceLoc& loc, const Value& v) {
+    if (options_.max_steps && v.is_vector()) step(loc, v.deep_count(steps_left()));
+  }
   // The steps still allowed (all of them when there is no limit): a cap for work whose size is
   // known only as it is done (a deformation's refinement).
   std::uint64_t steps_left() const {

@@ -216,6 +216,19 @@ Value unary_op(Op op, const Value& a, std::string& w) {
   return {};
 }
 
+std::uint64_t unary_cost(const Value& a, std::uint64_t cap) { return a.deep_count(cap); }
+
+std::uint64_t binary_cost(Op op, const Value& a, const Value& b, std::uint64_t cap) {
+  if (op == Op::mul && a.is_vector() && b.is_vector() && !a.as_vector().empty() && !b.as_vector().empty() &&
+      a.as_vector()[0].is_vector() && b.as_vector()[0].is_vector() && b.as_vector()[0].as_vector().size()) {
+    const double n = double(a.as_vector().size()) * double(b.as_vector().size()) *
+                     double(b.as_vector()[0].as_vector().size());
+    return n > double(cap) ? cap + 1 : std::uint64_t(n);
+  }
+  const std::uint64_t na = a.deep_count(cap);
+  return na > cap ? na : na + b.deep_count(cap - na);
+}
+
 Value binary_op(Op op, const Value& a, const Value& b, std::string& w) {
   switch (op) {
     case Op::add: return add_sub(true, a, b, w);

@@ -81,6 +81,17 @@ std::string Value::to_echo() const {
   return "";
 }
 
+std::uint64_t Value::deep_count(std::uint64_t cap) const {
+  if (is_string()) return std::max<std::uint64_t>(1, as_string().size());
+  if (!is_vector()) return 1;
+  std::uint64_t n = 1;
+  for (const auto& e : as_vector()) {
+    if (n > cap) break;
+    n += e.deep_count(cap - n);
+  }
+  return n;
+}
+
 std::string Value::to_str() const { return is_string() ? as_string() : to_echo(); }
 
 const char* Value::type_name() const {

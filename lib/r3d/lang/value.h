@@ -73,6 +73,10 @@ class Value {
   std::string to_echo() const;
   // "undef", "bool", "number", "string", "vector", "range", "function" (for messages).
   const char* type_name() const;
+  // The values a walk through this one meets, nested lists all the way (a string counts its
+  // bytes), counted up to a little past `cap`: lists may share rows, so one made in n steps
+  // can hold n * n numbers. What printing, comparing or an operator on it costs.
+  std::uint64_t deep_count(std::uint64_t cap) const;
 
   friend bool operator==(const Value& a, const Value& b);
   friend bool operator!=(const Value& a, const Value& b) { return !(a == b); }

@@ -96,6 +96,23 @@ TEST_CASE("EvalOptions::max_steps stops endless work with a located error", "[fu
     CHECK(e.loc().column == 10);  // at rands()
   }
   CHECK_NOTHROW(r3d::lang::evaluate_source("x = rands(0, 1, 5000);\n", "budget.scad", options, diagnostics));
+  // Lists whose rows are shared: 500 rows of one 500-list cost 1000 steps to make but hold
+  // 250,000 numbers, so what walks them counts what it goes through (operators, a matrix
+  // product's rows x inner x columns, echo, assert, a builtin module's arguments), and
+  // search() counts terms x rows.
+  const std::string shared = "r = [for (i = [0:499]) i]; m = [for (i = [0:499]) r];\n";
+  const std::string s1900(1900, 'a');
+  for (const std::string& walk : {std::string("x = m * m;"), std::string("x = m + m;"), std::string("x = -m;"),
+                                  std::string("x = m == m;"), std::string("echo(m);"), std::string("assert(false, m);"),
+                                  std::string("polyhedron(points = [[0, 0, 0]], faces = m);"),
+                                  "x = search(\"" + s1900 + "\", \"" + s1900 + "\", 0);"}) {
+    INFO(walk);
+    CHECK_THROWS_WITH(r3d::lang::evaluate_source(shared + walk + "\n", "budget.scad", options, diagnostics),
+                      Catch::Contains("stopped after 10000 steps"));
+  }
+  CHECK_NOTHROW(r3d::lang::evaluate_source(
+      "m = [[1, 2], [3, 4]] * [[5, 6], [7, 8]]; echo(m, -m, m + m, m == m, search(\"ab\", \"abc\", 0));\n",
+      "budget.scad", options, diagnostics));
   // Geometry made during evaluation counts too: 10^6 slices of a 100-gon (10^8 points), and a
   // long text (its glyphs' outline points).
   const std::string slices = "linear_extrude(height = 1, slices = 1e6) circle(1, $fn = 100);\n";
