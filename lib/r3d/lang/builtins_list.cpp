@@ -44,6 +44,7 @@ bool get_vec2(const Value& v, double& a, double& b) {
 Value b_lookup(FunctionCall& c) {
   if (c.size() != 2) return count_warning(c);
   if (!c.arg(0).is_number() || !std::isfinite(c.arg(0).as_number())) {
+    c.ev.step_through(c.args.loc, c.arg(0));  // printed
     c.warn("lookup(" + c.arg(0).to_echo() + ", ...) first argument is not a number");
     return {};
   }
@@ -115,6 +116,7 @@ Value b_ord(FunctionCall& c) {
     return {};
   }
   if (!c.arg(0).is_string()) {
+    c.ev.step_through(c.args.loc, c.arg(0));  // printed
     c.warn("ord() argument " + c.arg(0).to_echo() + " is not of type string");
     return {};
   }
@@ -156,6 +158,7 @@ ValueList search_string_in_vector(FunctionCall& c, const std::string& find, cons
     for (std::size_t j = 0; j < table.size(); ++j) {
       const bool row_ok = table[j].is_vector() && table[j].as_vector().size() > col;
       if (!row_ok) {
+        c.ev.step_through(c.args.loc, table[j]);  // printed
         c.warn("Invalid entry in search vector at index " + std::to_string(j) +
                ", required number of values in the entry: " + std::to_string(col + 1) +
                ". Invalid entry: " + table[j].to_echo());

@@ -98,13 +98,16 @@ TEST_CASE("EvalOptions::max_steps stops endless work with a located error", "[fu
   CHECK_NOTHROW(r3d::lang::evaluate_source("x = rands(0, 1, 5000);\n", "budget.scad", options, diagnostics));
   // Lists whose rows are shared: 500 rows of one 500-list cost 1000 steps to make but hold
   // 250,000 numbers, so what walks them counts what it goes through (operators, a matrix
-  // product's rows x inner x columns, echo, assert, a builtin module's arguments), and
-  // search() counts terms x rows.
+  // product's rows x inner x columns, echo, assert, a builtin module's arguments, a warning
+  // that prints one), and search() counts terms x rows.
   const std::string shared = "r = [for (i = [0:499]) i]; m = [for (i = [0:499]) r];\n";
   const std::string s1900(1900, 'a');
   for (const std::string& walk : {std::string("x = m * m;"), std::string("x = m + m;"), std::string("x = -m;"),
                                   std::string("x = m == m;"), std::string("echo(m);"), std::string("assert(false, m);"),
                                   std::string("polyhedron(points = [[0, 0, 0]], faces = m);"),
+                                  std::string("for (i = [0:99]) echo(lookup(m, []));"),
+                                  std::string("for (i = [0:99]) echo(ord(m));"),
+                                  std::string("for (i = [0:99]) echo(search(\"a\", [m], 1, 600));"),
                                   "x = search(\"" + s1900 + "\", \"" + s1900 + "\", 0);"}) {
     INFO(walk);
     CHECK_THROWS_WITH(r3d::lang::evaluate_source(shared + walk + "\n", "budget.scad", options, diagnostics),
