@@ -105,7 +105,10 @@ void append_chr(const Value& v, std::string& out) {
 
 Value b_chr(FunctionCall& c) {
   std::string s;
-  for (std::size_t i = 0; i < c.size(); ++i) append_chr(c.arg(i), s);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    c.ev.step_through(c.args.loc, c.arg(i));  // nested lists all the way, codes or not
+    append_chr(c.arg(i), s);
+  }
   return Value::string(std::move(s));
 }
 

@@ -69,6 +69,7 @@ Value min_max(FunctionCall& c, bool is_min) {
   if (c.size() == 0) return count_warning(c);
   const Value& v0 = c.arg(0);
   if (c.size() == 1 && v0.is_vector() && !v0.as_vector().empty()) {
+    c.ev.step_through(c.args.loc, v0);  // lists compare element by element
     const auto& v = v0.as_vector();
     std::size_t best = 0;
     for (std::size_t i = 1; i < v.size(); ++i) {

@@ -108,6 +108,9 @@ TEST_CASE("EvalOptions::max_steps stops endless work with a located error", "[fu
                                   std::string("for (i = [0:99]) echo(lookup(m, []));"),
                                   std::string("for (i = [0:99]) echo(ord(m));"),
                                   std::string("for (i = [0:99]) echo(search(\"a\", [m], 1, 600));"),
+                                  std::string("z = [for (i = [0:499]) 0]; n = [for (i = [0:499]) z];"
+                                              "for (i = [0:99]) echo(len(chr(n)));"),
+                                  std::string("for (i = [0:9]) echo(len(max(m)));"),
                                   "x = search(\"" + s1900 + "\", \"" + s1900 + "\", 0);"}) {
     INFO(walk);
     CHECK_THROWS_WITH(r3d::lang::evaluate_source(shared + walk + "\n", "budget.scad", options, diagnostics),
