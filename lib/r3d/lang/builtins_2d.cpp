@@ -186,7 +186,11 @@ csg::NodePtr m_offset(ModuleCall& c) {
   const Resolution res = c.resolution();
   const Polygon2d shape = children_shape(c);
   if (!std::isfinite(delta)) return shape_leaf(c, Polygon2d{{}, true});
-  return shape_leaf(c, csg::offset_2d(shape, delta, join, res, c.loc()));
+  Polygon2d out = csg::offset_2d(shape, delta, join, res, c.loc());
+  // EvalOptions::max_steps: the points it makes. A round offset adds at least one at every
+  // corner, so nested offsets double the points at each level (found by review).
+  c.ev.step(c.loc(), out.point_count());
+  return shape_leaf(c, std::move(out));
 }
 
 csg::NodePtr m_projection(ModuleCall& c) {

@@ -79,6 +79,10 @@ csg::NodePtr m_minkowski(ModuleCall& c) {
       if (!s.empty()) shapes.push_back(std::move(s));
     }
     if (shapes.empty()) return nullptr;
+    // EvalOptions::max_steps: every point of one meets every point of the next.
+    std::uint64_t cost = 1;
+    for (const auto& s : shapes) cost = std::min<std::uint64_t>(cost * std::max<std::size_t>(1, s.point_count()), 1ull << 40);
+    c.ev.step(c.loc(), cost);
     return csg::leaf2d(csg::minkowski_2d(shapes, c.loc()), c.loc(), "minkowski");
   }
   // EvalOptions::max_steps: a Minkowski sum costs about the product of its operands' sizes.

@@ -36,7 +36,8 @@ struct EvalOptions {
   // expression evaluated, statement run and list element made counts one, each triangle put
   // through exact CSG during evaluation (projection, resize) 1000; operators, echo, assert and
   // builtin modules count the values they go through, nested lists all the way (rows may be
-  // shared), a matrix product rows x inner x columns, search() terms x rows. max_fragments
+  // shared), a matrix product rows x inner x columns, search() terms x rows; offset() the
+  // points it makes, a 2D minkowski() the product of its operands' points. max_fragments
   // bounds the fragments of a circle: $fn, or 360/$fa when $fn is 0 (the most $fa can give).
   // Going over either is an EvalError at the place where it happens.
   std::uint64_t max_steps = 0;

@@ -134,6 +134,17 @@ TEST_CASE("EvalOptions::max_steps stops endless work with a located error", "[fu
   // The same scenes are fine without a budget when small.
   // projection() evaluates its child exactly, cut or not (the cut was not charged: 7.9 s of
   // CGAL under the sanitizers within 2000 steps, found by fuzz_eval).
+  // Nested round offsets double the points at each level (each counts the points it makes); a
+  // 2D Minkowski sum costs the product of its operands' points.
+  const std::string nested = "module o(n) { if (n > 0) offset(r = 0.1) o(n - 1); else circle(1, $fn = 100); }\n"
+                             "o(12);\n";
+  CHECK_THROWS_WITH(r3d::lang::evaluate_source(nested, "budget.scad", options, diagnostics),
+                    Catch::Contains("stopped after 10000 steps"));
+  CHECK_THROWS_WITH(r3d::lang::evaluate_source("minkowski() { circle(1, $fn = 100); circle(2, $fn = 100); }\n",
+                                               "budget.scad", options, diagnostics),
+                    Catch::Contains("stopped after 10000 steps"));
+  CHECK_NOTHROW(r3d::lang::evaluate_source(
+      "offset(r = 1) square(1); minkowski() { square(1); circle(1, $fn = 8); }\n", "budget.scad", options, diagnostics));
   for (const char* cut : {"false", "true"}) {
     const std::string proj = std::string("projection(cut = ") + cut +
                              ") difference() { sphere(25, $fn = 24); cylinder(h = 60, r = 9, center = true); }\n";
