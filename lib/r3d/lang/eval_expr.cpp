@@ -175,7 +175,13 @@ Value Evaluator::eval_vector(const Expr& e, const ScopePtr& scope) {
   ValueList out;
   out.reserve(e.items.size());
   for (const auto& item : e.items) eval_element(*item, scope, out);
-  return Value::vector(std::move(out));
+  Value v = Value::vector(std::move(out));
+  // The one place lists get deeper. Printing a list 3 million deep overflowed the 512 MB
+  // evaluation stack (SIGSEGV); 10000 is far past any model's and safe on a small stack.
+  if (v.depth() > kMaxListDepth)
+    fail("lists nested more than " + std::to_string(kMaxListDepth) + " deep (a recursion that wraps a list in a list?)",
+         e.loc);
+  return v;
 }
 
 void Evaluator::eval_element(const Expr& e, const ScopePtr& scope, ValueList& out) {

@@ -34,6 +34,9 @@ struct CallArgs {
 
 class Evaluator;
 
+// The deepest list the evaluator makes (Value::depth).
+inline constexpr std::uint32_t kMaxListDepth = 10000;
+
 // Binds arguments to parameter names as OpenSCAD's builtins do: positional arguments fill
 // `positional` in order, named ones match `positional` or `named` (named win). The result has
 // one value per name, positional first. Unknown names are warned about ($-names are not).

@@ -2,6 +2,7 @@
 
 #include "r3d/lang/number_format.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -79,6 +80,14 @@ std::string Value::to_echo() const {
     }
   }
   return "";
+}
+
+Value Value::vector(ValueList items) {
+  std::uint32_t deepest = 0;
+  for (const auto& e : items) deepest = std::max(deepest, e.depth());
+  Value v;
+  v.v_ = std::make_shared<const List>(List{std::move(items), deepest == UINT32_MAX ? deepest : deepest + 1});
+  return v;
 }
 
 std::uint64_t Value::deep_count(std::uint64_t cap) const {

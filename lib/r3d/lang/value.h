@@ -40,7 +40,7 @@ class Value {
   static Value boolean(bool b) { Value v; v.v_ = b; return v; }
   static Value number(double d) { Value v; v.v_ = d; return v; }
   static Value string(std::string s) { Value v; v.v_ = std::make_shared<const std::string>(std::move(s)); return v; }
-  static Value vector(ValueList items) { Value v; v.v_ = std::make_shared<const ValueList>(std::move(items)); return v; }
+  static Value vector(ValueList items);
   static Value range(Range r) { Value v; v.v_ = std::make_shared<const Range>(r); return v; }
   static Value function(FunctionValue f) { Value v; v.v_ = std::make_shared<const FunctionValue>(std::move(f)); return v; }
 
@@ -56,7 +56,10 @@ class Value {
   bool as_bool() const { return std::get<bool>(v_); }
   double as_number() const { return std::get<double>(v_); }
   const std::string& as_string() const { return *std::get<StringPtr>(v_); }
-  const ValueList& as_vector() const { return *std::get<VectorPtr>(v_); }
+  const ValueList& as_vector() const { return std::get<VectorPtr>(v_)->items; }
+  // How many lists deep this one goes, itself included (0: not a list). Printing, comparing
+  // and freeing a list recurse that deep, so the evaluator refuses lists nested too deep.
+  std::uint32_t depth() const { return is_vector() ? std::get<VectorPtr>(v_)->depth : 0; }
   const Range& as_range() const { return *std::get<RangePtr>(v_); }
   const FunctionValue& as_function() const { return *std::get<FunctionPtr>(v_); }
 
@@ -83,7 +86,11 @@ class Value {
 
  private:
   using StringPtr = std::shared_ptr<const std::string>;
-  using VectorPtr = std::shared_ptr<const ValueList>;
+  struct List {
+    ValueList items;
+    std::uint32_t depth;
+  };
+  using VectorPtr = std::shared_ptr<const List>;
   using RangePtr = std::shared_ptr<const Range>;
   using FunctionPtr = std::shared_ptr<const FunctionValue>;
   std::variant<std::monostate, bool, double, StringPtr, VectorPtr, RangePtr, FunctionPtr> v_;

@@ -155,6 +155,18 @@ TEST_CASE("EvalOptions::max_steps stops endless work with a located error", "[fu
   CHECK_NOTHROW(r3d::lang::evaluate_source("for (i = [0:9]) cube(i);\n", "budget.scad", options, diagnostics));
 }
 
+TEST_CASE("lists nested too deep are a located error, not a stack overflow", "[lang]") {
+  // Printing a list 3 million deep overflowed the 512 MB evaluation stack (SIGSEGV); with no
+  // budget at all, as the CLI runs.
+  r3d::lang::EvalOptions options;
+  r3d::Diagnostics diagnostics;
+  const std::string deep = "function f(x, n) = n == 0 ? x : f([x], n - 1);\nx = f(0, 3e6);\necho(str(x) == \"\");\n";
+  CHECK_THROWS_WITH(r3d::lang::evaluate_source(deep, "deep.scad", options, diagnostics),
+                    Catch::Contains("deep.scad:1:35") && Catch::Contains("nested more than 10000 deep"));
+  CHECK_NOTHROW(r3d::lang::evaluate_source("function f(x, n) = n == 0 ? x : f([x], n - 1);\necho(len(str(f(0, 9999))));\n",
+                                           "deep.scad", options, diagnostics));
+}
+
 TEST_CASE("EvalOptions::max_fragments refuses huge $fn and tiny $fa", "[fuzz][lang]") {
   r3d::lang::EvalOptions options;
   options.max_fragments = 100;
