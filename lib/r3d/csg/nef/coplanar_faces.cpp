@@ -277,7 +277,12 @@ class Merger {
       }
       return it->second;
     };
-    for (const auto& [a, b] : boundary_segments(r)) cdt.insert_constraint(vertex(a), vertex(b));
+    // a, then b: the order of a call's arguments is unspecified (GCC and clang differ), and it
+    // picks the diagonals where the points are cocircular (a rectangle).
+    for (const auto& [a, b] : boundary_segments(r)) {
+      const CDT::Vertex_handle va = vertex(a);
+      cdt.insert_constraint(va, vertex(b));
+    }
     if (cdt.number_of_vertices() != handle.size()) throw Failed{};
     mark_nesting_depths(cdt);
 

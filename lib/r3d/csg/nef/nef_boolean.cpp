@@ -53,7 +53,12 @@ Nef nef_from_manifold(const Impl& m) {
       if (added) it->second = part.add_vertex(pts[i]);
       return it->second;
     };
-    for (std::size_t t : members) part.add_face(vertex(tris[t].v[0]), vertex(tris[t].v[1]), vertex(tris[t].v[2]));
+    for (std::size_t t : members) {
+      // In order (a call's arguments are evaluated in an unspecified one): the part's vertex
+      // order, and so CGAL's, is the same whatever the compiler.
+      const auto a = vertex(tris[t].v[0]), b = vertex(tris[t].v[1]);
+      part.add_face(a, b, vertex(tris[t].v[2]));
+    }
     Nef n(part);
     if (first) {
       result = n;
