@@ -207,8 +207,7 @@ Value b_search(FunctionCall& c) {
   // EvalOptions::max_steps: each term meets each row (and may match them all).
   const double terms = find.is_vector() ? double(find.as_vector().size()) : find.is_string() ? double(find.as_string().size()) : 1;
   const double against = table.is_string() ? double(table.as_string().size()) : double(rows.size());
-  const double cost = terms * against;
-  c.ev.step(c.args.loc, cost > double(c.ev.steps_left()) ? c.ev.steps_left() + 1 : std::uint64_t(cost));
+  c.ev.step(c.args.loc, saturate<std::uint64_t>(terms * against));
   ValueList ret;
   if (find.is_number()) {
     unsigned matches = 0;

@@ -35,7 +35,7 @@ Value Evaluator::eval(const Expr& e, const ScopePtr& scope) {
     case ExprKind::vector: return eval_vector(e, scope);
     case ExprKind::unary: {
       Value a = eval(*e.items[0], scope);
-      if (options_.max_steps && a.is_vector()) step(e.loc, unary_cost(a, steps_left()));
+      step_through(e.loc, a);
       std::string w;
       Value r = unary_op(e.op, a, w);
       if (!w.empty()) warn(w, e.loc);

@@ -136,7 +136,10 @@ class Evaluator {
   static std::uint64_t triangles_in(const csg::Node& root);
   // Counts n steps of work against EvalOptions::max_steps.
   void step(const SourceLoc& loc, std::uint64_t n = 1) {
-    if (options_.max_steps && (steps_ += n) > options_.max_steps) over_budget(loc);
+    // Compared before adding, so any n (saturated counts included) is safe: steps_ <= max_steps.
+    if (!options_.max_steps) return;
+    if (n > options_.max_steps - steps_) over_budget(loc);
+    steps_ += n;
   }
   // Counts what a walk through v costs (Value::deep_count), before it is walked: printing,
   // comparing or an operator on a list whose rows are shared.

@@ -216,8 +216,6 @@ Value unary_op(Op op, const Value& a, std::string& w) {
   return {};
 }
 
-std::uint64_t unary_cost(const Value& a, std::uint64_t cap) { return a.deep_count(cap); }
-
 std::uint64_t binary_cost(Op op, const Value& a, const Value& b, std::uint64_t cap) {
   if (op == Op::mul && a.is_vector() && b.is_vector() && !a.as_vector().empty() && !b.as_vector().empty() &&
       a.as_vector()[0].is_vector() && b.as_vector()[0].is_vector() && b.as_vector()[0].as_vector().size()) {

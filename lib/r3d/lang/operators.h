@@ -13,10 +13,9 @@ namespace r3d::lang {
 Value unary_op(Op op, const Value& a, std::string& warning);
 Value binary_op(Op op, const Value& a, const Value& b, std::string& warning);
 
-// The numbers an operator goes through, for EvalOptions::max_steps (counted up to a little
-// past `cap`): a product of matrices rows x inner x columns, anything else its operands,
-// nested lists all the way.
-std::uint64_t unary_cost(const Value& a, std::uint64_t cap);
+// The numbers a binary operator goes through, for EvalOptions::max_steps (counted up to a
+// little past `cap`): a product of matrices rows x inner x columns, anything else its operands,
+// nested lists all the way. (A unary operator costs Evaluator::step_through.)
 std::uint64_t binary_cost(Op op, const Value& a, const Value& b, std::uint64_t cap);
 
 }  // namespace r3d::lang
