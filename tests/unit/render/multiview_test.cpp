@@ -379,9 +379,13 @@ TEST_CASE("A cube turned any way shows 9 visible edges and its 3 back edges hidd
   auto next = [&] { seed = seed * 1664525u + 1013904223u; return double(seed >> 8) / double(1u << 24); };
   for (int trial = 0; trial < 40; ++trial) {
     Mesh cube = make_cube(1.0);
-    const mat4 m = glm::rotate(glm::rotate(glm::rotate(mat4(1.0), 6.283 * next(), vec3(1, 0, 0)), 6.283 * next(), vec3(0, 1, 0)),
-                               6.283 * next(), vec3(0, 0, 1));
-    cube.transform(glm::translate(mat4(1.0), vec3(next(), next(), next()) * 10.0) * m);
+    // One draw per statement: arguments are evaluated in an unspecified order, and a trial
+    // that fails should be the same cube whichever compiler built the test.
+    double draw[6];
+    for (double& d : draw) d = next();
+    const mat4 m = glm::rotate(glm::rotate(glm::rotate(mat4(1.0), 6.283 * draw[0], vec3(1, 0, 0)), 6.283 * draw[1], vec3(0, 1, 0)),
+                               6.283 * draw[2], vec3(0, 0, 1));
+    cube.transform(glm::translate(mat4(1.0), vec3(draw[3], draw[4], draw[5]) * 10.0) * m);
     Scene s;
     s.add(cube);
     for (const ViewFrame& f : {kFront, kTop, kRight}) {
