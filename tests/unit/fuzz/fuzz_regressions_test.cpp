@@ -4,6 +4,7 @@
 #include "../../fuzz/fuzz_bodies.h"
 
 #include "r3d/core/error.h"
+#include "r3d/lang/evaluator.h"
 #include "r3d/lang/interpreter.h"
 
 #include <catch2/catch.hpp>
@@ -153,6 +154,24 @@ TEST_CASE("EvalOptions::max_steps stops endless work with a located error", "[fu
   }
   options.max_steps = 0;
   CHECK_NOTHROW(r3d::lang::evaluate_source("for (i = [0:9]) cube(i);\n", "budget.scad", options, diagnostics));
+}
+
+TEST_CASE("EvalOptions::max_steps: a count of any size stops when over the steps left", "[fuzz][lang]") {
+  r3d::lang::EvalOptions options;
+  options.max_steps = 100;
+  r3d::Diagnostics diagnostics;
+  r3d::lang::Evaluator ev(options, diagnostics);
+  const r3d::SourceLoc loc{"count.scad", 1, 1};
+  ev.step(loc, 50);
+  CHECK(ev.steps_left() == 50);
+  // Saturated counts (search()'s terms x rows, converted from a double) are UINT64_MAX at most;
+  // added first, they wrapped the total back under max_steps.
+  CHECK_THROWS_AS(ev.step(loc, UINT64_MAX), r3d::EvalError);
+  CHECK_THROWS_AS(ev.step(loc, UINT64_MAX - 40), r3d::EvalError);
+  CHECK_THROWS_AS(ev.step(loc, 51), r3d::EvalError);
+  ev.step(loc, 50);
+  CHECK(ev.steps_left() == 0);
+  CHECK_THROWS_AS(ev.step(loc), r3d::EvalError);
 }
 
 TEST_CASE("lists nested too deep are a located error, not a stack overflow", "[lang]") {
