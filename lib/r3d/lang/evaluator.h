@@ -136,9 +136,10 @@ class Evaluator {
   static std::uint64_t triangles_in(const csg::Node& root);
   // Counts n steps of work against EvalOptions::max_steps.
   void step(const SourceLoc& loc, std::uint64_t n = 1) {
-    // Compared before adding, so any n (saturated counts included) is safe: steps_ <= max_steps.
+    // Compared before adding, so any n (saturated counts included) is safe: steps_ stays at
+    // most max_steps.
     if (!options_.max_steps) return;
-    if (n > options_.max_steps - steps_) over_budget(loc);
+    if (n > steps_left()) over_budget(loc);
     steps_ += n;
   }
   // Counts what a walk through v costs (Value::deep_count), before it is walked: printing,
@@ -149,7 +150,7 @@ class Evaluator {
   // The steps still allowed (all of them when there is no limit): a cap for work whose size is
   // known only as it is done (a deformation's refinement).
   std::uint64_t steps_left() const {
-    return options_.max_steps ? options_.max_steps - std::min(steps_, options_.max_steps) : UINT64_MAX;
+    return options_.max_steps ? options_.max_steps - steps_ : UINT64_MAX;
   }
   [[noreturn]] void fail(const std::string& msg, const SourceLoc& loc, std::vector<Note> notes = {});
   void echo(const std::string& line);
