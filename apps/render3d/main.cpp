@@ -41,11 +41,13 @@ struct OutputGuard {
   }
 };
 
-LoadResult load(const std::string& path, const cli::RenderArgs& args) {
+// geometry false: the language only, with the echo lines kept for the caller (`-o x.echo`).
+LoadResult load(const std::string& path, const cli::RenderArgs& args, bool geometry = true) {
   LoadOptions options;
   options.eval.defines = args.defines;
+  options.geometry = geometry;
   // Echo lines as they come, as OpenSCAD prints them (on stderr).
-  options.eval.on_echo = [](const std::string& line) { std::cerr << line << "\n"; };
+  if (geometry) options.eval.on_echo = [](const std::string& line) { std::cerr << line << "\n"; };
   options.csg.progress = !args.quiet;
   Diagnostics diagnostics;
   LoadResult r;
@@ -117,9 +119,25 @@ int run_render(const cli::RenderArgs& args) {
 int run_export(const cli::RenderArgs& args) {
   const RenderOptions opt = cli::render_options(args);
   const std::string ext = lower_extension(args.output);
-  if (ext != ".pov" && !is_mesh_path(args.output) && !is_shape_path(args.output))
-    throw UsageError("cannot export to '" + args.output + "': use .pov .stl .off .obj .ply .dxf .svg");
+  if (ext != ".pov" && ext != ".echo" && !is_mesh_path(args.output) && !is_shape_path(args.output))
+    throw UsageError("cannot export to '" + args.output + "': use .pov .stl .off .obj .ply .dxf .svg .echo");
+  if (ext == ".echo") {
+    // As OpenSCAD's echo export: the ECHO lines, one a line; no geometry is made.
+    const LoadResult loaded = load(args.scene, args, false);
+    write_atomically(args.output, [&](const std::string& temp) {
+      std::FILE* f = std::fopen(temp.c_str(), "wb");
+      if (!f) throw IoError("cannot write '" + args.output + "'");
+      bool ok = true;
+      for (const std::string& line : loaded.echo) ok = ok && std::fprintf(f, "%s\n", line.c_str()) >= 0;
+      if (std::fclose(f) != 0 || !ok) throw IoError("cannot write '" + args.output + "'");
+    });
+    return 0;
+  }
   const LoadResult loaded = load(args.scene, args);
+  // As OpenSCAD: nothing to export is a failure, and no file is written.
+  if (loaded.empty())
+    throw GeometryError("nothing to export to '" + args.output + "': the top level object is empty",
+                        SourceLoc{args.scene, 0, 0});
   if (ext == ".pov") {
     write_pov(loaded.scene, opt, args.output);
   } else if (is_shape_path(args.output)) {

@@ -107,6 +107,13 @@ void quad(Builder& b, const vec3& pa, const vec3& pb, const vec3& pc, const vec3
   }
 }
 
+// OpenSCAD's sgn_vdiff: -1 when a is the shorter, 1 when b is, 0 when their lengths agree
+// to 10 parts per million.
+int compare_lengths(const vec2& a, const vec2& b) {
+  const double la = glm::length(a), lb = glm::length(b);
+  return 2 * std::fabs(la - lb) * 1e5 > la + lb ? (la < lb ? -1 : 1) : 0;
+}
+
 // The cap of the shape, every point mapped by `place`; up = counter-clockwise seen from +z.
 template <class Place>
 void cap(Builder& b, const Triangulation2d& t, bool up, Place&& place) {
@@ -148,9 +155,9 @@ Mesh linear_extrude(const Polygon2d& shape, const LinearExtrude& p) {
   const double h1 = p.center ? -p.height / 2 : 0, h2 = p.center ? p.height / 2 : p.height;
   // Slice j: rotated by -twist*j/slices (OpenSCAD's twist is clockwise), then scaled.
   auto place = [&](const vec2& v, int j) {
+    // In whole degrees where exact, as OpenSCAD's rotate_degrees() turns the slices.
     const double rot = p.twist * j / slices;
-    const double rad = -rot * kPi / 180.0;
-    const double c = std::cos(rad), s = std::sin(rad);
+    const double c = cos_degrees(-rot), s = sin_degrees(-rot);
     const double sx = 1 - (1 - p.scale_x) * j / slices, sy = 1 - (1 - p.scale_y) * j / slices;
     const double z = j == slices ? h2 : h1 + (h2 - h1) * j / slices;
     return vec3(sx * (c * v.x - s * v.y), sy * (s * v.x + c * v.y), z);
@@ -158,15 +165,35 @@ Mesh linear_extrude(const Polygon2d& shape, const LinearExtrude& p) {
   Builder b;
   const Triangulation2d t = triangulate(shape);
   cap(b, t, false, [&](const vec2& v) { return place(v, 0); });
-  if (p.scale_x > 0 || p.scale_y > 0) cap(b, t, true, [&](const vec2& v) { return place(v, slices); });
-  for (const auto& o : shape.outlines) {
-    const std::size_t n = o.size();
-    for (int j = 0; j < slices; ++j)
+  // A scale with a zero component leaves no top (OpenSCAD skips it too).
+  if (p.scale_x > 0 && p.scale_y > 0) cap(b, t, true, [&](const vec2& v) { return place(v, slices); });
+  // The side quads are split as OpenSCAD 2021.01 splits them, so that non-planar ones (under
+  // twist or a non-uniform scale) give its volume: along the diagonal shorter in the plane;
+  // equal ones by the direction of the turn, mirrored for holes; the other diagonal in the top
+  // slice of a scale with a zero component (where the shorter one would make zero-thickness
+  // ears). Triangles that the merge of equal points makes degenerate are dropped.
+  for (int j = 0; j < slices; ++j) {
+    const bool back_twist = p.twist * (j + 1) / slices <= p.twist * j / slices;
+    const double top_sx = 1 - (1 - p.scale_x) * (j + 1) / slices, top_sy = 1 - (1 - p.scale_y) * (j + 1) / slices;
+    const bool any_zero = top_sx == 0 || top_sy == 0;
+    for (const auto& o : shape.outlines) {
+      const bool flip = (signed_area(o) < 0) != back_twist;
+      const std::size_t n = o.size();
       for (std::size_t i = 0; i < n; ++i) {
-        const vec2& u = o[i];
-        const vec2& w = o[(i + 1) % n];
-        quad(b, place(u, j), place(w, j), place(w, j + 1), place(u, j + 1));
+        const vec3 prev1 = place(o[i], j), curr1 = place(o[(i + 1) % n], j);
+        const vec3 prev2 = place(o[i], j + 1), curr2 = place(o[(i + 1) % n], j + 1);
+        const int shorter = compare_lengths(vec2(prev1 - curr2), vec2(curr1 - prev2));
+        const bool along_prev1_curr2 = (shorter == -1 || (shorter == 0 && !flip)) != any_zero;
+        const std::uint32_t a = b.vertex(prev1), bb = b.vertex(curr1), c = b.vertex(curr2), d = b.vertex(prev2);
+        if (along_prev1_curr2) {
+          b.triangle(a, bb, c);
+          b.triangle(a, c, d);
+        } else {
+          b.triangle(a, bb, d);
+          b.triangle(bb, c, d);
+        }
       }
+    }
   }
   return b.finish();
 }

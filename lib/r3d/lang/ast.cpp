@@ -47,7 +47,7 @@ std::string print_postfix_operand(const Expr* e) {
   }
 }
 
-// An operand of a unary, binary or ternary operator: let, assert, echo and function literals
+// An operand of a unary or binary operator, or a ternary's condition: let, assert, echo and function literals
 // take everything after them as their body, so they go in parentheses (`(let(a = 1) a) + b`).
 std::string print_operand(const Expr* e) {
   if (!e) return {};
@@ -139,7 +139,10 @@ std::string to_source(const Expr& e) {
       return "(" + l + " " + op_text(e.op) + " " + print_operand(e.item(1)) + ")";
     }
     case ExprKind::ternary:
-      return "(" + print_operand(e.item(0)) + " ? " + print_operand(e.item(1)) + " : " + print_operand(e.item(2)) + ")";
+      // The branches as OpenSCAD prints them, a let, echo, assert or function literal without
+      // parentheses: the meaning stays, as `:` ends the first and the ternary's ")" the second.
+      // The condition keeps them (`(function(y) y) ? 1 : 2` is not `function(y) (y ? 1 : 2)`).
+      return "(" + print_operand(e.item(0)) + " ? " + print(e.item(1)) + " : " + print(e.item(2)) + ")";
     case ExprKind::call: return print_postfix_operand(e.item(0)) + "(" + to_source(e.args) + ")";
     case ExprKind::index: return print_postfix_operand(e.item(0)) + "[" + print(e.item(1)) + "]";
     case ExprKind::member: {

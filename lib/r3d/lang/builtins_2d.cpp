@@ -7,6 +7,7 @@
 #include "r3d/csg/offset_2d.h"
 #include "r3d/csg/projection.h"
 #include "r3d/lang/evaluator.h"
+#include "r3d/lang/solid_modules.h"
 
 #include <cmath>
 #include <cstdio>
@@ -118,20 +119,13 @@ Polygon2d children_shape(ModuleCall& c) {
   return csg::evaluate_2d(csg::make(csg::Op::group, std::move(kids), c.loc(), c.name()), c.ev.diagnostics());
 }
 
-void no_file(ModuleCall& c, const Value& file) {
-  if (!file.is_undef())
-    c.fail(c.name() + "(file=...) is not supported: import() the file as a child instead");
-}
-
 csg::NodePtr m_linear_extrude(ModuleCall& c) {
   auto a = c.bind({"file", "layer", "height", "origin", "scale", "center", "twist", "slices"}, {"convexity"});
   // OpenSCAD: a number as the first positional argument is the height.
   const Value* height = &a[2];
-  if (height->is_undef() && !c.args.list.empty() && c.args.list[0].name.empty() && c.args.list[0].value.is_number()) {
-    height = &c.args.list[0].value;
-  } else {
-    no_file(c, a[0]);
-  }
+  const bool first_is_height =
+      height->is_undef() && !c.args.list.empty() && c.args.list[0].name.empty() && c.args.list[0].value.is_number();
+  if (first_is_height) height = &c.args.list[0].value;
   csg::LinearExtrude p;
   if (height->is_number() && std::isfinite(height->as_number())) p.height = height->as_number();
   p.center = a[5].is_bool() && a[5].as_bool();
@@ -144,7 +138,8 @@ csg::NodePtr m_linear_extrude(ModuleCall& c) {
   p.scale_x = std::isfinite(sx) && sx > 0 ? sx : 0;
   p.scale_y = std::isfinite(sy) && sy > 0 ? sy : 0;
   p.resolution = c.resolution();
-  const Polygon2d shape = children_shape(c);
+  const Polygon2d shape = !first_is_height && !a[0].is_undef() ? extrude_file_shape(c, a[0], a[1], a[3], a[4])
+                                                                : children_shape(c);
   // EvalOptions::max_steps: the extrusion makes about a shape's worth of points per slice.
   c.ev.step(c.loc(), shape.point_count() * (std::uint64_t(csg::linear_extrude_slices(shape, p)) + 1));
   return csg::leaf(csg::linear_extrude(shape, p), c.loc(), c.name());
@@ -152,12 +147,11 @@ csg::NodePtr m_linear_extrude(ModuleCall& c) {
 
 csg::NodePtr m_rotate_extrude(ModuleCall& c) {
   auto a = c.bind({"file", "layer", "origin", "scale"}, {"convexity", "angle"});
-  no_file(c, a[0]);
   double angle = 360;
   if (a[5].is_number() && std::isfinite(a[5].as_number())) angle = a[5].as_number();
   if (angle <= -360 || angle > 360) angle = 360;
   const Resolution res = c.resolution();
-  const Polygon2d shape = children_shape(c);
+  const Polygon2d shape = a[0].is_undef() ? children_shape(c) : extrude_file_shape(c, a[0], a[1], a[2], a[3]);
   double min_x, max_x;
   if (csg::crosses_axis(shape, min_x, max_x)) {
     char range[96];

@@ -2,6 +2,7 @@
 // functions dxf_dim() and dxf_cross(), as OpenSCAD 2021.01 has them. A mesh becomes a leaf as
 // it is: an open one is drawn (with a warning) but fails clearly in a boolean.
 #include "r3d/csg/evaluate.h"
+#include "r3d/csg/evaluate_2d.h"
 #include "r3d/io/dxf_io.h"
 #include "r3d/io/mesh_io.h"
 #include "r3d/io/off_io.h"
@@ -40,7 +41,37 @@ DxfReadOptions dxf_options(const Value& layer, const Value& origin, const Value&
   return o;
 }
 
+Polygon2d read_dxf_shape(ModuleCall& c, const std::string& path, const Value& layer, const Value& origin,
+                         const Value& scale) {
+  DxfDrawing d;
+  try {
+    d = read_dxf(path, dxf_options(layer, origin, scale, c.resolution()));
+  } catch (const Error& e) {
+    c.fail(e.what());
+  }
+  for (const auto& w : d.warnings) c.warn(w);
+  const std::size_t open = std::count_if(d.paths.begin(), d.paths.end(), [](const DxfPath& p) { return !p.closed; });
+  if (open)
+    c.warn(c.name() + "(): " + std::to_string(open) + " open path" + (open == 1 ? "" : "s") + " in '" + path +
+           "' closed from the last point to the first (as OpenSCAD does)");
+  return dxf_shape(d);
+}
+
 }  // namespace
+
+Polygon2d extrude_file_shape(ModuleCall& c, const Value& file, const Value& layer, const Value& origin,
+                             const Value& scale) {
+  c.warn("DEPRECATED: Support for reading files in " + c.name() +
+         " will be removed in future releases. Use a child import() instead.");
+  c.warn_if_children();
+  if (!file.is_string()) c.fail(c.name() + "(file=...) needs the name of a DXF file");
+  const std::string path = data_file_path(file.as_string(), c.loc());
+  if (!exists(path)) c.fail("cannot open the DXF file '" + path + "'");
+  if (extension_of(path) != ".dxf") c.fail(c.name() + "(file=...) reads DXF files only, not '" + path + "'");
+  // Cleaned as a child's shape would be (the drawing's paths may overlap or nest).
+  return csg::evaluate_2d(csg::leaf2d(read_dxf_shape(c, path, layer, origin, scale), c.loc(), c.name()),
+                          c.ev.diagnostics());
+}
 
 csg::NodePtr m_import(ModuleCall& c) {
   auto a = c.bind({"file", "layer", "convexity", "origin", "scale"},
@@ -58,18 +89,7 @@ csg::NodePtr m_import(ModuleCall& c) {
   if (!exists(path)) c.fail("cannot open the imported file '" + path + "'");
   const std::string ext = extension_of(path);
   if (ext == ".dxf") {
-    DxfDrawing d;
-    try {
-      d = read_dxf(path, dxf_options(layer, a[3], a[4], c.resolution()));
-    } catch (const Error& e) {
-      c.fail(e.what());
-    }
-    for (const auto& w : d.warnings) c.warn(w);
-    const std::size_t open = std::count_if(d.paths.begin(), d.paths.end(), [](const DxfPath& p) { return !p.closed; });
-    if (open)
-      c.warn("import(): " + std::to_string(open) + " open path" + (open == 1 ? "" : "s") + " in '" + path +
-             "' closed from the last point to the first (as OpenSCAD does)");
-    Polygon2d shape = dxf_shape(d);
+    Polygon2d shape = read_dxf_shape(c, path, layer, a[3], a[4]);
     if (shape.empty()) return nullptr;
     return csg::leaf2d(std::move(shape), c.loc(), "import");
   }

@@ -121,6 +121,25 @@ Value Evaluator::lookup_or_fail(const Expr& e, const Scope& scope) {
   fail("unknown variable '" + e.text + "'", e.loc, std::move(notes));
 }
 
+namespace {
+
+// OpenSCAD's isLiteral(): a constant, possibly signed, or a vector or range of them.
+bool is_literal(const Expr& e) {
+  switch (e.kind) {
+    case ExprKind::number:
+    case ExprKind::string:
+    case ExprKind::boolean:
+    case ExprKind::undef: return true;
+    case ExprKind::unary: return e.item(0) && is_literal(*e.item(0));
+    case ExprKind::vector:
+    case ExprKind::range:
+      return std::all_of(e.items.begin(), e.items.end(), [](const ExprPtr& x) { return !x || is_literal(*x); });
+    default: return false;
+  }
+}
+
+}  // namespace
+
 Value Evaluator::eval_range(const Expr& e, const ScopePtr& scope) {
   Value b = eval(*e.items[0], scope);
   Value en = eval(*e.items[1], scope);
@@ -136,6 +155,9 @@ Value Evaluator::eval_range(const Expr& e, const ScopePtr& scope) {
            e.loc);
       std::swap(r.begin, r.end);
     }
+  } else if (!is_literal(e)) {
+    // OpenSCAD 2021.01 checks the direction of literal ranges only: computed ranges that go
+    // the wrong way are how libraries write "no values" (`[len(v):1:len(v) - 1]`).
   } else if (r.begin < r.end && r.step < 0) {
     warn("begin is smaller than the end, but step is negative", e.loc);
   } else if (r.begin > r.end && r.step > 0) {
@@ -202,14 +224,15 @@ void Evaluator::eval_element(const Expr& e, const ScopePtr& scope, ValueList& ou
       eval_element(*e.items[0], bind_let(e.args, scope), out);
       return;
     case ExprKind::lc_each: {
+      // each undef adds nothing; each of a number, bool or function adds it; each of a
+      // generator (for, if, let, each) spreads every element it makes (OpenSCAD 2021.01:
+      // `[each for (i = [0:1]) [i, 9]]` is [0, 9, 1, 9]).
       const Expr& body = *e.items[0];
-      if (is_lc(body.kind)) {
-        eval_element(body, scope, out);
-        return;
-      }
-      // each undef adds nothing; each of a number, bool or function adds it.
-      Value v = eval(body, scope);
-      for_each_item(*this, v, kMaxComprehensionRange, e.loc, [&](Value x) { out.push_back(std::move(x)); });
+      ValueList made;
+      if (is_lc(body.kind)) eval_element(body, scope, made);
+      else made.push_back(eval(body, scope));
+      for (Value& v : made)
+        for_each_item(*this, v, kMaxComprehensionRange, e.loc, [&](Value x) { out.push_back(std::move(x)); });
       return;
     }
     default:
@@ -232,27 +255,36 @@ void Evaluator::eval_lc_for(const Expr& e, std::size_t binding, const ScopePtr& 
 }
 
 void Evaluator::eval_lc_for_c(const Expr& e, const ScopePtr& scope, ValueList& out) {
-  ScopePtr s = bind_let(e.args, scope);
+  ScopePtr s = bind_let(e.args, scope, "for loop");
+  // The loop's variables: the initial ones and any the update adds (OpenSCAD keeps them too).
+  std::vector<const std::string*> names;
+  auto known = [&](const std::string& n) {
+    return std::any_of(names.begin(), names.end(), [&](const std::string* m) { return *m == n; });
+  };
+  for (const auto& a : e.args)
+    if (!known(a.name)) names.push_back(&a.name);
+  for (const auto& u : e.update)
+    if (!known(u.name)) names.push_back(&u.name);
   std::size_t n = 0;
   while (eval(*e.items[0], s).truthy()) {
     if (++n > kMaxLoopIterations)
       fail("for loop ran more than " + std::to_string(kMaxLoopIterations) + " times", e.loc);
     eval_element(*e.items[1], s, out);
-    // The update is evaluated in this iteration's scope; the next iteration sees the new
-    // values and keeps the other loop variables (a flat scope, so long loops stay shallow).
-    std::vector<std::pair<const std::string*, Value>> updated;
-    for (const auto& u : e.update) updated.emplace_back(&u.name, eval(*u.value, s));
+    // The update runs left to right, each assignment seeing the ones before it, as in
+    // OpenSCAD: `d = i + 1, s = s + d, i = d`. The next iteration gets a flat scope with every
+    // loop variable, so long loops stay shallow.
+    ScopePtr updated = bind_let(e.update, s, "for loop's update");
     auto next = Scope::child_of(scope);
-    for (const auto& a : e.args) {
-      const Value* v = s->find(a.name);
-      next->set(a.name, v ? *v : Value());
+    for (const std::string* name : names) {
+      const Value* v = updated->find(*name);
+      if (!v) v = s->find(*name);
+      next->set(*name, v ? *v : Value());
     }
-    for (auto& [name, v] : updated) next->set(*name, std::move(v));
     s = std::move(next);
   }
 }
 
-ScopePtr Evaluator::bind_let(const std::vector<Argument>& args, const ScopePtr& scope) {
+ScopePtr Evaluator::bind_let(const std::vector<Argument>& args, const ScopePtr& scope, const char* what) {
   auto s = Scope::child_of(scope);
   for (std::size_t i = 0; i < args.size(); ++i) {
     const Argument& a = args[i];
@@ -262,7 +294,7 @@ ScopePtr Evaluator::bind_let(const std::vector<Argument>& args, const ScopePtr& 
     }
     for (std::size_t j = 0; j < i; ++j)
       if (args[j].name == a.name)
-        fail("'" + a.name + "' is assigned twice in the same let()", a.loc,
+        fail("'" + a.name + "' is assigned twice in the same " + what, a.loc,
              {Note("the first assignment is", args[j].loc)});
     // Evaluated in the new scope: later bindings see earlier ones; `x = x + 1` sees the
     // outer x because this x is not set yet.
@@ -401,18 +433,27 @@ Value Evaluator::call_function_value(const Value& f, const CallArgs& args, const
 void Evaluator::bind_params(const std::vector<Parameter>& params, const CallArgs& args, const ScopePtr& frame,
                             const char* kind, const std::string& name) {
   const std::size_t n = params.size();
+  // A name listed twice binds as in OpenSCAD: arguments in call order, the last one that
+  // reaches the name wins; unbound, the name takes its last listing's default. Each listing
+  // stands for its name's last one (`module m(a, r, b, r)`: m(1, r = 2) gives r = 2).
+  std::vector<std::size_t> last(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    last[i] = i;
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (params[j].name == params[i].name) last[i] = j;
+  }
   std::vector<const Value*> bound(n, nullptr);
   std::size_t pos = 0;
   for (const CallArg& a : args.list) {
     if (a.name.empty()) {
-      if (pos < n) bound[pos] = &a.value;
+      if (pos < n) bound[last[pos]] = &a.value;
       else if (pos == n) warn(std::string("too many arguments to ") + kind + " '" + name + "'", a.loc);
       ++pos;
       continue;
     }
     std::size_t i = 0;
     while (i < n && params[i].name != a.name) ++i;
-    if (i < n) bound[i] = &a.value;
+    if (i < n) bound[last[i]] = &a.value;
     else if (a.name[0] == '$') frame->set(a.name, a.value);
     else warn(std::string(kind) + " '" + name + "' has no parameter '" + a.name + "'", a.loc);
   }
@@ -420,8 +461,9 @@ void Evaluator::bind_params(const std::vector<Parameter>& params, const CallArgs
   // exactly as OpenSCAD evaluates them.
   std::vector<Value> defaults(n);
   for (std::size_t i = 0; i < n; ++i)
-    if (!bound[i] && params[i].default_value) defaults[i] = eval(*params[i].default_value, frame);
-  for (std::size_t i = 0; i < n; ++i) frame->set(params[i].name, bound[i] ? *bound[i] : std::move(defaults[i]));
+    if (last[i] == i && !bound[i] && params[i].default_value) defaults[i] = eval(*params[i].default_value, frame);
+  for (std::size_t i = 0; i < n; ++i)
+    if (last[i] == i) frame->set(params[i].name, bound[i] ? *bound[i] : std::move(defaults[i]));
 }
 
 Value Evaluator::call_user_function(const Callee& c0, const CallArgs& args0, const ScopePtr& caller) {

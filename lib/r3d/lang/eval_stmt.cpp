@@ -60,14 +60,12 @@ void Evaluator::flatten(const std::vector<StmtPtr>& stmts, FlatBlock& fb, std::m
         fb.assignments.push_back(&s);
         break;
       }
+      // A second definition replaces the first without a word, as in OpenSCAD (libraries
+      // such as BOSL2 rely on it).
       case StmtKind::module_def:
-        if (fb.modules.count(s.text) && fb.modules[s.text] != &s)
-          warn("module '" + s.text + "' is defined twice in the same scope; the last definition is used", s.loc);
         fb.modules[s.text] = &s;
         break;
       case StmtKind::function_def:
-        if (fb.functions.count(s.text) && fb.functions[s.text] != &s)
-          warn("function '" + s.text + "' is defined twice in the same scope; the last definition is used", s.loc);
         fb.functions[s.text] = &s;
         break;
       case StmtKind::instantiation:

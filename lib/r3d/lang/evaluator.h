@@ -219,7 +219,8 @@ class Evaluator {
   void eval_element(const Expr& e, const ScopePtr& scope, ValueList& out);
   void eval_lc_for(const Expr& e, std::size_t binding, const ScopePtr& scope, ValueList& out);
   void eval_lc_for_c(const Expr& e, const ScopePtr& scope, ValueList& out);
-  ScopePtr bind_let(const std::vector<Argument>& args, const ScopePtr& scope);
+  // `what` names the construct in the error for a name assigned twice.
+  ScopePtr bind_let(const std::vector<Argument>& args, const ScopePtr& scope, const char* what = "let()");
   void do_echo(const std::vector<Argument>& args, const ScopePtr& scope, const SourceLoc& loc);
   void do_assert(const std::vector<Argument>& args, const ScopePtr& scope, const SourceLoc& loc);
   Value make_function(const Expr& e, const ScopePtr& scope);

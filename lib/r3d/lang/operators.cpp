@@ -166,8 +166,8 @@ Value divide(const Value& a, const Value& b, std::string& w) {
 }
 
 // Returns -1 (a < b), 1 (a > b), 0 (neither) or 2 (not comparable). Vectors compare
-// lexicographically (an element pair of different types makes them not comparable), ranges
-// as (begin, step, end), as OpenSCAD 2021.01 does.
+// lexicographically (an element pair of different types makes them not comparable), as
+// OpenSCAD 2021.01 does.
 int compare_numbers(double x, double y) { return x < y ? -1 : (y < x ? 1 : 0); }
 
 int compare(const Value& a, const Value& b) {
@@ -180,11 +180,15 @@ int compare(const Value& a, const Value& b) {
       return c < 0 ? -1 : (c > 0 ? 1 : 0);
     }
     case T::range: {
+      // OpenSCAD 2021.01: an empty range is below any other and equal to every empty one;
+      // others compare as (begin, step, number of values).
       const Range& x = a.as_range();
       const Range& y = b.as_range();
+      const std::uint32_t nx = x.count(), ny = y.count();
+      if (nx == 0 || ny == 0) return compare_numbers(nx, ny);
       if (int c = compare_numbers(x.begin, y.begin)) return c;
       if (int c = compare_numbers(x.step, y.step)) return c;
-      return compare_numbers(x.end, y.end);
+      return compare_numbers(nx, ny);
     }
     case T::vector: {
       const auto& x = a.as_vector();

@@ -1,4 +1,5 @@
 // The file-reading solids (internal to lang/): surface(), import() and the DXF functions,
+// (and the DXF drawing of the extrusions' file= argument),
 // registered by add_solid_modules (builtins_solids.cpp).
 #pragma once
 
@@ -11,6 +12,11 @@ namespace r3d::lang {
 // A data file named in a scene: relative names are taken from the folder of the file that
 // names it (as OpenSCAD's import() and surface() do).
 std::string data_file_path(const std::string& name, const SourceLoc& from);
+
+// linear_extrude(file=...) and rotate_extrude(file=...), deprecated in OpenSCAD but accepted
+// with its warning: the DXF drawing (layer, origin, scale as import() takes them) is the shape.
+Polygon2d extrude_file_shape(ModuleCall& c, const Value& file, const Value& layer, const Value& origin,
+                             const Value& scale);
 
 csg::NodePtr m_surface(ModuleCall& c);
 csg::NodePtr m_import(ModuleCall& c);

@@ -126,7 +126,11 @@ bool operator==(const Value& a, const Value& b) {
     case Value::Type::range: {
       const Range& x = a.as_range();
       const Range& y = b.as_range();
-      return x.begin == y.begin && x.step == y.step && x.end == y.end;
+      // As OpenSCAD 2021.01: ranges with no values are equal ([2:1:0] == [5:1:3]); others
+      // when begin, step and the number of values are ([1:1:3] == [1:1:3.5]).
+      const std::uint32_t nx = x.count(), ny = y.count();
+      if (nx == 0 || ny == 0) return nx == ny;
+      return x.begin == y.begin && x.step == y.step && nx == ny;
     }
     case Value::Type::function: return &a.as_function() == &b.as_function();
   }

@@ -30,6 +30,7 @@ LoadResult load_language_file(const std::string& path, const LoadOptions& option
   r.scene.camera = eval.camera;
   r.scene.lights = std::move(eval.lights);
   r.scene.axes = eval.axes;
+  if (!options.geometry) return r;
   if (eval.root && csg::operating_dimension(*eval.root) == 2) {
     r.two_dimensional = true;
     r.top_level = eval.root->loc;
@@ -40,6 +41,7 @@ LoadResult load_language_file(const std::string& path, const LoadOptions& option
     Object& obj = r.scene.add(std::move(part.mesh), part.material, part.name);
     obj.loc = part.loc;
   }
+  if (r.empty()) diagnostics.warn("Current top level object is empty", SourceLoc{path, 0, 0});
   return r;
 }
 

@@ -15,6 +15,8 @@ namespace r3d {
 struct LoadOptions {
   lang::EvalOptions eval;     // -D overrides, library paths, recursion limit, echo callback
   csg::EvaluateOptions csg;   // progress bar, Nef-only
+  // False: evaluate the language only (echo, assert, camera, lights) and make no geometry.
+  bool geometry = true;
 };
 
 struct LoadResult {
@@ -24,12 +26,15 @@ struct LoadResult {
   bool two_dimensional = false;
   SourceLoc top_level;  // where that top level was made
   Polygon2d shape;      // that top level's clean shape (for DXF/SVG export)
+
+  bool empty() const { return scene.objects.empty() && shape.empty(); }
 };
 
 bool is_scene_language_path(const std::string& path);
 
 // Throws IoError (missing or unreadable file), ParseError, EvalError, GeometryError, each with
-// its location. Warnings (dropped faces, rounding problems) go to diagnostics.
+// its location. Warnings (dropped faces, rounding problems) go to diagnostics, and a scene
+// file whose top level makes no geometry warns "Current top level object is empty" (OpenSCAD).
 LoadResult load_scene_file(const std::string& path, const LoadOptions& options, Diagnostics& diagnostics);
 
 }  // namespace r3d

@@ -169,3 +169,38 @@ TEST_CASE("eval: rands is seeded like OpenSCAD's", "[lang][eval]") {
   // Unseeded calls are deterministic too (same input, same output).
   CHECK(echo_of("echo(rands(0, 1, 2));") == echo_of("echo(rands(0, 1, 2));"));
 }
+
+TEST_CASE("eval: ranges warn about their direction only when written as literals (OpenSCAD 2021.01)", "[lang][eval]") {
+  auto warnings = [](const std::string& src) {
+    Diagnostics d;
+    eval_scad(src, {}, &d);
+    return d.warnings();
+  };
+  CHECK(warnings("echo([2:1:0]);") == 1);
+  CHECK(warnings("echo([0:-1:1]);") == 1);  // a signed literal is a literal
+  CHECK(warnings("echo([-2:1:-3]);") == 1);
+  CHECK(warnings("a = 2; echo([a:1:0]);") == 0);
+  CHECK(warnings("s = 1; echo([0:-s:1]);") == 0);
+  CHECK(warnings("echo([2 + 0:1:0]);") == 0);
+  // [begin:end] the wrong way round is swapped with OpenSCAD's deprecation warning, computed or not.
+  CHECK(warnings("a = 2; b = 0; echo([a:b]);") == 1);
+  CHECK(echo_of("a = 2; b = 0; echo([a:b]);") == "ECHO: [0 : 1 : 2]\n");
+}
+
+TEST_CASE("eval: a second definition of a function or module replaces the first without a word", "[lang][eval]") {
+  Diagnostics d;
+  const auto r = eval_scad("function f() = 1;\nfunction f() = 2;\nmodule m() echo(1);\nmodule m() echo(2);\necho(f());\nm();", {}, &d);
+  CHECK(d.count() == 0);
+  REQUIRE(r.echo.size() == 2);
+  CHECK(r.echo[0] == "ECHO: 2");
+  CHECK(r.echo[1] == "ECHO: 2");
+}
+
+TEST_CASE("eval: a C-style for loop's update assigns each name once", "[lang][eval]") {
+  CHECK(error_of("echo([for (i = 0; i < 3; i = i + 1, i = i + 2) i]);")
+            .find("'i' is assigned twice in the same for loop's update") != std::string::npos);
+  CHECK(error_of("echo([for (i = 0, i = 1; i < 3; i = i + 1) i]);")
+            .find("'i' is assigned twice in the same for loop") != std::string::npos);
+  // A name the update adds is unknown in the first pass (OpenSCAD: undef with a warning).
+  CHECK(error_of("echo([for (i = 0; i < 3; k = i, i = i + 1) k]);").find("unknown variable 'k'") != std::string::npos);
+}
