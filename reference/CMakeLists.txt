@@ -25,6 +25,15 @@ add_test(NAME openscad.geometry
     --render3d $<TARGET_FILE:render3d_cli> --openscad ${OPENSCAD_EXECUTABLE} ${_scad_models})
 set_tests_properties(openscad.geometry PROPERTIES LABELS reference)
 
+# Models in BOSL2's style (reference/openscad/bosl2_models) and BOSL2's own examples, with
+# BOSL2 found on OPENSCADPATH as users install it (docs/openscad-compat.md).
+file(GLOB _bosl2_models ${CMAKE_CURRENT_SOURCE_DIR}/openscad/bosl2_models/*.scad)
+add_test(NAME openscad.bosl2_models
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/openscad/compare.py
+    --render3d $<TARGET_FILE:render3d_cli> --openscad ${OPENSCAD_EXECUTABLE} ${_bosl2_models})
+set_tests_properties(openscad.bosl2_models PROPERTIES LABELS reference TIMEOUT 900
+  ENVIRONMENT OPENSCADPATH=${R3D_SHARED_DATA})
+
 # OpenSCAD's own 50 examples, live (reference/openscad/examples.py); the target writes the
 # results table and the pictures into docs/.
 set(R3D_OPENSCAD_EXAMPLES ${R3D_SHARED_DATA}/openscad-examples)

@@ -86,5 +86,13 @@ else()
   message(STATUS "stdlib test: needs openscad and the CLI")
 endif()
 
+# BOSL2's own test suite with openscad-test's rules, one entry of every file (the whole
+# suite by hand: tests/bosl2/bosl2_suite.py --all, docs/openscad-compat.md).
+if(TARGET render3d_cli)
+  add_test(NAME bosl2.suite COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bosl2/bosl2_suite.py
+    --render3d $<TARGET_FILE:render3d_cli> --bosl2 ${R3D_TEST_DATA_DIR}/BOSL2 --jobs 2)
+  set_tests_properties(bosl2.suite PROPERTIES LABELS bosl2 PROCESSORS 2 TIMEOUT 900)
+endif()
+
 # The web editor: API, page source model, the page in headless Chromium.
 add_subdirectory(editor)

@@ -12,6 +12,7 @@ vertices compare equal instead of differing by float32 rounding."""
 import argparse
 import json
 import os
+import resource
 import struct
 import subprocess
 import sys
@@ -83,6 +84,14 @@ def measure(tris):
     return vol, area, lo, hi
 
 
+def timed(cmd):
+    """Runs cmd; returns the completed process and the CPU seconds it took (user + system)."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return p, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--render3d", required=True)
@@ -103,10 +112,11 @@ def main():
                 given = os.path.join(tmp, name + ".equivalent.scad")
                 with open(given, "w") as f:
                     f.write(openscad_equivalent(model) + "\n")
-            p = subprocess.run([a.openscad, "-o", theirs, given], capture_output=True, text=True)
+            p, openscad_cpu = timed([a.openscad, "-o", theirs, given])
             if p.returncode != 0 or not os.path.exists(theirs):
                 sys.exit(f"{name}: openscad failed: {p.stderr}")
-            p = subprocess.run([a.render3d, "export", model, "-o", ours, "--quiet"], capture_output=True, text=True)
+            p, cpu = timed([a.render3d, "export", model, "-o", ours, "--quiet"])
+            warnings = [l for l in p.stderr.splitlines() if ": warning: " in l]
             if p.returncode != 0:
                 print(json.dumps({"model": name, "pass": False, "error": p.stderr.strip()}))
                 failures += 1
@@ -120,7 +130,8 @@ def main():
             ok = dv <= tolerance and da <= tolerance and db <= tolerance and v2 > 0
             failures += not ok
             print(json.dumps({"model": name, "pass": ok, "volume": v1, "openscad_volume": v2, "volume_rel": dv,
-                              "area_rel": da, "bbox_rel": db, "tolerance": tolerance}))
+                              "area_rel": da, "bbox_rel": db, "tolerance": tolerance, "warnings": warnings,
+                              "cpu": round(cpu, 3), "openscad_cpu": round(openscad_cpu, 3)}))
     sys.exit(1 if failures else 0)
 
 

@@ -389,6 +389,38 @@ class DiagnosticsOutput(unittest.TestCase):
         p = run(ok, "-o", os.path.join(self.dir, "ok.png"), "--imgsize", "32,24", "--werror")
         self.assertEqual((p.returncode, p.stderr), (0, ""))
 
+    def test_empty_top_level(self):
+        # As OpenSCAD (SPEC section 6): a warning; export writes nothing and exits 1, render
+        # writes the empty image.
+        path = self.scene("empty.scad", "x = 1;\nif (false) cube(1);\n")
+        warning = f"{path}: warning: Current top level object is empty"
+        for ext in ("stl", "off", "pov", "dxf"):
+            with self.subTest(ext=ext):
+                p = run("export", path, "-o", os.path.join(self.dir, "e." + ext))
+                self.assertEqual(p.returncode, 1, p.stderr)
+                self.assertEqual(p.stderr.splitlines()[0], warning)
+                self.assertIn("nothing to export", p.stderr)
+                self.assertEqual(sorted(os.listdir(self.dir)), ["empty.scad"])
+        out = os.path.join(self.dir, "e.png")
+        p = run(path, "-o", out, "--imgsize", "32,24")
+        self.assertEqual((p.returncode, p.stderr.splitlines()), (0, [warning]))
+        self.assertEqual(png_size_and_alpha(out)[:2], (32, 24))
+
+    def test_echo_export(self):
+        # `-o x.echo` as OpenSCAD's echo export: the ECHO lines in the file, the language only
+        # (no geometry, so no empty-top-level warning and no CSG).
+        path = self.scene("e.scad", "echo(1, \"a\");\nfor (i = [0:1]) echo(i = i);\n")
+        out = os.path.join(self.dir, "e.echo")
+        p = run("export", path, "-o", out)
+        self.assertEqual((p.returncode, p.stderr), (0, ""))
+        with open(out) as f:
+            self.assertEqual(f.read(), 'ECHO: 1, "a"\nECHO: i = 0\nECHO: i = 1\n')
+        # A failed assert fails the export and leaves no file.
+        bad = self.scene("bad.scad", "echo(1);\nassert(false);\n")
+        p = run("export", bad, "-o", os.path.join(self.dir, "bad.echo"))
+        self.assertEqual(p.returncode, 1, p.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.dir, "bad.echo")))
+
     def test_bad_diagnostics_value_exit_2(self):
         p = run(os.path.join(SCENES, "cube.off"), "-o", os.path.join(self.dir, "x.png"), "--diagnostics", "xml")
         self.assertEqual(p.returncode, 2, p.stderr)
