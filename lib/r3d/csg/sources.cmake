@@ -23,6 +23,7 @@ add_library(render3d_nef OBJECT
   ${CMAKE_CURRENT_LIST_DIR}/nef/nef_boolean.cpp
   ${CMAKE_CURRENT_LIST_DIR}/nef/coplanar_faces.cpp
   ${CMAKE_CURRENT_LIST_DIR}/nef/rounded_repair.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/nef/touching_shells.cpp
   ${CMAKE_CURRENT_LIST_DIR}/nef/exact_cut.cpp
   ${CMAKE_CURRENT_LIST_DIR}/nef/triangulate_2d.cpp
   ${CMAKE_CURRENT_LIST_DIR}/nef/convex_hull.cpp

@@ -69,21 +69,37 @@ struct KeyHash {
 };
 
 // Welds a double mesh by exact position: unique points and triangles of indices into them.
-// Triangles that repeat a corner after welding are dropped (they are edges, not faces).
+// Triangles that repeat a corner after welding are dropped (they are edges, not faces), and
+// so are the points no triangle uses (a polyhedron's unused points, as OpenSCAD ignores
+// them): a vertex without a face has no halfedge, and CGAL's volume_connected_components
+// (inside orient_to_bound_a_volume) reads the face of every vertex's halfedge, so one such
+// vertex crashed it (SIGSEGV, OpenSCAD's issue 802).
 void weld(const Mesh& mesh, std::vector<vec3>& points, std::vector<std::array<std::size_t, 3>>& tris) {
   std::unordered_map<Key, std::size_t, KeyHash> index;
+  std::vector<vec3> unique;
   std::vector<std::size_t> remap(mesh.positions.size());
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     const vec3& p = mesh.positions[i];
-    auto [it, added] = index.emplace(Key{p.x, p.y, p.z}, points.size());
-    if (added) points.push_back(p);
+    auto [it, added] = index.emplace(Key{p.x, p.y, p.z}, unique.size());
+    if (added) unique.push_back(p);
     remap[i] = it->second;
   }
+  std::vector<bool> used(unique.size(), false);
   for (const auto& t : mesh.triangles) {
     const std::array<std::size_t, 3> w{remap[t.x], remap[t.y], remap[t.z]};
     if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2]) continue;
+    for (std::size_t v : w) used[v] = true;
     tris.push_back(w);
   }
+  // The used points keep their order (that of their first appearance in the mesh).
+  std::vector<std::size_t> kept(unique.size());
+  for (std::size_t i = 0; i < unique.size(); ++i)
+    if (used[i]) {
+      kept[i] = points.size();
+      points.push_back(unique[i]);
+    }
+  for (auto& t : tris)
+    for (auto& v : t) v = kept[v];
 }
 
 Bounds exact_bounds(const std::vector<Point>& pts) {
@@ -276,6 +292,39 @@ Kernel::FT exact_volume(const std::vector<Point>& pts, const std::vector<SoupTri
   return v;
 }
 
+std::vector<SoupTriangle> soup_of(const std::vector<std::array<std::size_t, 3>>& polys, int material) {
+  std::vector<SoupTriangle> out;
+  out.reserve(polys.size());
+  for (const auto& t : polys)
+    out.push_back({{std::uint32_t(t[0]), std::uint32_t(t[1]), std::uint32_t(t[2])}, material});
+  return out;
+}
+
+// A closed mesh whose shells touch at edges or vertices (two squares extruded to one edge,
+// OpenSCAD's issue 591) still bounds a solid, which the Nef polyhedron of its shells holds,
+// as a boolean's non-manifold result.
+FromMeshResult touching_solid(const std::vector<vec3>& dpoints, const std::vector<Point>& points,
+                              std::vector<std::array<std::size_t, 3>> polys, int material, const Origin& origin) {
+  const Kernel::FT given = exact_volume(points, soup_of(polys, material));
+  const TouchingShells s = touching_shells(points, polys);
+  if (!s.problem.empty()) throw input_error(origin, s.problem);
+  // Shells may touch, not cross: the count allows shared vertices and edges (by position).
+  Mesh welded;
+  welded.positions = dpoints;
+  for (const auto& t : polys) welded.triangles.emplace_back(t[0], t[1], t[2]);
+  if (count_self_intersections(welded) != 0) throw input_error(origin, "the mesh intersects itself");
+  FromMeshResult result;
+  const auto impl = from_nef_result(nef_of_shells(points, soup_of(polys, material), s.shells));
+  std::vector<Point> pts;
+  std::vector<SoupTriangle> tris;
+  collect_soup(*impl, pts, tris);
+  // The solid is the shells' odd nesting, whatever their winding: the input's own volume is
+  // the same when it was wound outward.
+  result.reoriented = exact_volume(pts, tris) != given;
+  result.solid = ExactMesh(impl);
+  return result;
+}
+
 }  // namespace
 
 MaterialMap material_map(SurfaceMesh& sm) {
@@ -330,11 +379,14 @@ FromMeshResult from_mesh(const Mesh& mesh, int material, const Origin& origin) {
 
     FromMeshResult result;
     if (!PMP::is_polygon_soup_a_polygon_mesh(polys)) {
-      // Inconsistent winding can be fixed; an edge shared by more than two triangles or a
-      // pinched vertex cannot (orient_polygon_soup would have to split points).
-      if (!PMP::orient_polygon_soup(points, polys) || !PMP::is_polygon_soup_a_polygon_mesh(polys))
-        throw input_error(origin, "the mesh is not a 2-manifold (an edge with more than two triangles, or "
-                                  "triangles meeting at a single vertex)");
+      // Inconsistent winding can be fixed: orient_polygon_soup then adds no points. Where it
+      // would have to (an edge with more than two triangles, a vertex with several fans of
+      // them), closed shells may be touching.
+      std::vector<Point> oriented_points = points;
+      std::vector<std::array<std::size_t, 3>> oriented = polys;
+      if (!PMP::orient_polygon_soup(oriented_points, oriented) || !PMP::is_polygon_soup_a_polygon_mesh(oriented))
+        return touching_solid(dpoints, points, std::move(polys), material, origin);
+      polys = std::move(oriented);
       result.reoriented = true;
     }
     SurfaceMesh sm;

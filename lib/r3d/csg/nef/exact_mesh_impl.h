@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace r3d::csg::nef {
@@ -74,6 +75,22 @@ struct NefResult {
   std::shared_ptr<NefHolder> nef;
 };
 NefResult nef_boolean(const Impl& a, const Impl& b, BoolOp op);
+
+// The shells of a closed mesh that is not a 2-manifold because shells touch one another at
+// edges or vertices (touching_shells.cpp): triangle indices, each shell a closed 2-manifold
+// on its own, wound consistently (polys is rewound where it was not). Otherwise `problem`
+// says what is wrong with the mesh.
+struct TouchingShells {
+  std::vector<std::vector<std::size_t>> shells;
+  std::string problem;
+};
+TouchingShells touching_shells(const std::vector<Point>& points, std::vector<std::array<std::size_t, 3>>& polys);
+
+// The solid the shells bound (nef_boolean.cpp): inside where an odd number of them enclose,
+// regularized, so shells that touch make one solid. Shells are triangle indices, each a
+// closed 2-manifold; the triangles share one material.
+NefResult nef_of_shells(const std::vector<Point>& points, const std::vector<SoupTriangle>& triangles,
+                        const std::vector<std::vector<std::size_t>>& shells);
 
 // The Nef polyhedron moved by an affine map (nef_boolean.cpp).
 std::shared_ptr<NefHolder> transformed_nef(const NefHolder& n, const Kernel::Aff_transformation_3& t);

@@ -23,29 +23,14 @@ namespace {
 
 // Nef_polyhedron_3's constructor from a polygon mesh fills every closed component, whatever
 // its orientation: a cavity's inner shell would be filled in (measured: cube minus a cube
-// inside it came back as the full cube). So build one Nef per connected component and take
-// their symmetric difference: a point is inside the solid when an odd number of the (disjoint,
-// nested) shells enclose it.
-Nef nef_from_manifold(const Impl& m) {
-  std::vector<Point> pts;
-  std::vector<SoupTriangle> tris;
-  collect_soup(m, pts, tris);
-  std::vector<std::uint32_t> parent(pts.size());
-  for (std::uint32_t i = 0; i < parent.size(); ++i) parent[i] = i;
-  auto find = [&](std::uint32_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for (const auto& t : tris) {
-    parent[find(t.v[1])] = find(t.v[0]);
-    parent[find(t.v[2])] = find(t.v[0]);
-  }
-  std::map<std::uint32_t, std::vector<std::size_t>> components;  // root -> triangles
-  for (std::size_t i = 0; i < tris.size(); ++i) components[find(tris[i].v[0])].push_back(i);
-  if (components.size() <= 1) return Nef(m.sm);
+// inside it came back as the full cube). So build one Nef per shell and take their symmetric
+// difference: a point is inside the solid when an odd number of the (nested, or touching)
+// shells enclose it.
+Nef shells_nef(const std::vector<Point>& pts, const std::vector<SoupTriangle>& tris,
+               const std::vector<std::vector<std::size_t>>& shells) {
   Nef result;
   bool first = true;
-  for (const auto& [root, members] : components) {
+  for (const auto& members : shells) {
     SurfaceMesh part;
     std::map<std::uint32_t, SurfaceMesh::Vertex_index> vmap;
     auto vertex = [&](std::uint32_t i) {
@@ -68,6 +53,29 @@ Nef nef_from_manifold(const Impl& m) {
     }
   }
   return result.regularization();
+}
+
+// The shells of a 2-manifold are its connected components.
+Nef nef_from_manifold(const Impl& m) {
+  std::vector<Point> pts;
+  std::vector<SoupTriangle> tris;
+  collect_soup(m, pts, tris);
+  std::vector<std::uint32_t> parent(pts.size());
+  for (std::uint32_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto find = [&](std::uint32_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (const auto& t : tris) {
+    parent[find(t.v[1])] = find(t.v[0]);
+    parent[find(t.v[2])] = find(t.v[0]);
+  }
+  std::map<std::uint32_t, std::vector<std::size_t>> components;  // root -> triangles
+  for (std::size_t i = 0; i < tris.size(); ++i) components[find(tris[i].v[0])].push_back(i);
+  if (components.size() <= 1) return Nef(m.sm);
+  std::vector<std::vector<std::size_t>> shells;
+  for (auto& [root, members] : components) shells.push_back(std::move(members));
+  return shells_nef(pts, tris, shells);
 }
 
 }  // namespace
@@ -311,6 +319,18 @@ NefResult nef_boolean(const Impl& a, const Impl& b, BoolOp op) {
   boundary_soup(r, result.points, tris);
   attribute_materials(a, b, result.points, tris, result.triangles);
   result.nef = std::make_shared<NefHolder>(NefHolder{std::move(r)});
+  return result;
+}
+
+NefResult nef_of_shells(const std::vector<Point>& points, const std::vector<SoupTriangle>& triangles,
+                        const std::vector<std::vector<std::size_t>>& shells) {
+  Nef n = shells_nef(points, triangles, shells);
+  NefResult result;
+  std::vector<std::array<std::uint32_t, 3>> tris;
+  boundary_soup(n, result.points, tris);
+  const int material = triangles.empty() ? 0 : triangles.front().material;
+  for (const auto& t : tris) result.triangles.push_back({t, material});
+  result.nef = std::make_shared<NefHolder>(NefHolder{std::move(n)});
   return result;
 }
 
