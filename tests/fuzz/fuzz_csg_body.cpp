@@ -6,7 +6,11 @@
 //   0: push the convex hull of 4-11 points, 1: push a box, both on a half-unit grid of
 //   [0, 4]^3, so that coplanar faces, shared edges and touching corners are common;
 //   2: move the top solid (translate on the grid, rotate, scale or mirror), exactly;
-//   3: combine the top two solids (at most three times an input).
+//   3: combine the top two solids (at most three times an input);
+//   4 (a byte that is 4 modulo 8; every other byte b means b % 4, as before 4 was added, so
+//   the inputs found before replay as they were): push a polyhedron, 4-11 grid points and
+//   4-19 triangles of any of them, as a user may write one: unused points, touching shells,
+//   any winding, or no solid at all, which from_mesh must refuse with a GeometryError.
 // Each combination computes the union, intersection and difference both by corefinement and
 // by Nef polyhedra, and the exact volumes must agree with each other and with the set
 // identities; every result must round to a closed, consistently oriented surface (its parts,
@@ -122,6 +126,41 @@ Mesh box(Reader& in) {
   return csg::convex_hull(corners);  // empty for a flat box
 }
 
+Mesh polyhedron(Reader& in) {
+  Mesh m;
+  m.positions.resize(4 + in.next() % 8);
+  for (auto& p : m.positions) p = in.point();
+  m.triangles.resize(4 + in.next() % 16);
+  for (auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k) t[k] = in.next() % m.positions.size();
+  return m;
+}
+
+// Signed volume of a double mesh (outward triangles count positive).
+double mesh_volume(const Mesh& m) {
+  double v = 0;
+  for (const auto& t : m.triangles)
+    v += glm::dot(m.positions[t.x], glm::cross(m.positions[t.y], m.positions[t.z])) / 6;
+  return v;
+}
+
+// A polyhedron that from_mesh accepts is a solid: positive volume, that of the mesh unless it
+// was reoriented, and it rounds to a closed surface.
+void push_polyhedron(const Mesh& mesh, int material, std::vector<Solid>& stack) {
+  csg::nef::FromMeshResult r;
+  try {
+    r = csg::nef::from_mesh(mesh, material, {"fuzz polyhedron", {}});
+  } catch (const GeometryError&) {
+    return;  // no solid, and said so
+  }
+  const double v = csg::nef::volume(r.solid);
+  if (!(v > 0)) bug("an accepted polyhedron has volume " + std::to_string(v));
+  if (!r.reoriented && !near(v, mesh_volume(mesh), v))
+    bug("an accepted polyhedron's volume " + std::to_string(v) + " is not the mesh's " + std::to_string(mesh_volume(mesh)));
+  check_result(r.solid, nullptr, "polyhedron");
+  stack.push_back({r.solid, v, true});
+}
+
 Mesh hull(Reader& in) {
   std::vector<vec3> points(4 + in.next() % 8);
   for (auto& p : points) p = in.point();
@@ -191,8 +230,11 @@ void csg_one(const std::uint8_t* data, std::size_t size) {
   std::vector<Solid> stack;
   int combinations = 0, pushed = 0;
   while (in.more() && stack.size() < 6) {
-    const int op = in.next() % 4;
-    if (op <= 1) {
+    const int byte = in.next();
+    const int op = byte % 8 == 4 ? 4 : byte % 4;
+    if (op == 4) {
+      push_polyhedron(polyhedron(in), pushed++ % 3, stack);
+    } else if (op <= 1) {
       const Mesh mesh = op == 0 ? hull(in) : box(in);
       if (!mesh.triangles.empty()) stack.push_back(push(mesh, pushed++ % 3));
     } else if (op == 2 && !stack.empty()) {

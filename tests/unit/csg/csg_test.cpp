@@ -1,6 +1,7 @@
 // CSG evaluation: exact volumes of booleans of solids whose answers are known by hand,
 // materials carried per face, input checks, the Nef fallback.
 #include "r3d/csg/evaluate.h"
+#include "r3d/csg/extrude.h"
 #include "r3d/csg/nef/exact_mesh.h"
 #include "r3d/modeling/primitives.h"
 
@@ -269,18 +270,6 @@ TEST_CASE("invalid solids in booleans are GeometryErrors with the node's locatio
     CHECK(e.loc().line == 3);
     CHECK(e.message().find("not closed") != std::string::npos);
   }
-  // Two cubes sharing an edge in one mesh: an edge with four triangles.
-  Mesh pinched = make_cube({1, 1, 1}, false);
-  Mesh second = make_cube({1, 1, 1}, false);
-  second.transform(glm::translate(mat4(1.0), vec3(1, 1, 0)));
-  pinched.append(second);
-  try {
-    run(make(Op::union_op, {cube, leaf(pinched, {"nm.scad", 2, 4}, "import")}));
-    FAIL("no error");
-  } catch (const GeometryError& e) {
-    CHECK(e.loc().line == 2);
-    CHECK(e.message().find("2-manifold") != std::string::npos);
-  }
   // A degenerate triangle.
   Mesh flat = make_cube({1, 1, 1}, false);
   flat.positions.push_back(vec3(2, 0, 0));
@@ -446,6 +435,114 @@ TEST_CASE("two ridges crossing at a point: the crossing stays a vertex of both",
     for (const auto& p : rounded.parts[0].mesh.positions) at_crossing += p == vec3(0, 0, 1);
     CHECK(at_crossing >= 1);
   }
+}
+
+// OpenSCAD's issue 802: a polyhedron whose unused points (21 copies of [0, 0, 0]) became
+// vertices without a face. CGAL's volume_connected_components, inside orient_to_bound_a_volume,
+// reads the face of every vertex's halfedge and crashed on them (SIGSEGV in a release build).
+TEST_CASE("a polyhedron's unused points are ignored", "[csg]") {
+  Mesh m = make_cube({1, 1, 1}, false);
+  m.positions.push_back(vec3(5, 5, 5));  // no triangle uses it
+  m.positions.push_back(vec3(0, 0, 0));  // nor this second copy of a corner
+  const auto r = nef::from_mesh(m, 0, {});
+  CHECK(!r.reoriented);
+  CHECK(nef::volume(r.solid) == 1.0);
+  const auto parts = run(make(Op::union_op, {leaf(m, {}, "polyhedron"), box(vec3(0.5), vec3(1.5))}));
+  CHECK(volume(parts) == Approx(2 - 0.125).epsilon(1e-14));
+}
+
+namespace {
+
+Mesh moved(Mesh m, const vec3& by) {
+  m.transform(glm::translate(mat4(1.0), by));
+  return m;
+}
+
+Mesh joined(Mesh a, const Mesh& b) {
+  a.append(b);
+  return a;
+}
+
+std::string from_mesh_error(const Mesh& m) {
+  try {
+    nef::from_mesh(m, 0, {"polyhedron", {}});
+  } catch (const GeometryError& e) {
+    return e.message();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+// OpenSCAD's issue 591: one mesh whose closed shells touch at an edge or a vertex (two squares
+// extruded to one edge, tangent circles, cubes meeting at a corner) is no 2-manifold, but it
+// bounds a solid: the Nef polyhedron of its shells, as a boolean's non-manifold result.
+TEST_CASE("closed shells touching at an edge or a vertex in one mesh bound a solid", "[csg]") {
+  const Mesh cube = make_cube({1, 1, 1}, false);
+  const Mesh cutter = make_cube({1, 1, 1}, false);
+  for (const vec3& offset : {vec3(1, 1, 0), vec3(1, 1, 1)}) {  // sharing an edge, a corner
+    INFO("second cube at " << offset.x << " " << offset.y << " " << offset.z);
+    const Mesh m = joined(cube, moved(cube, offset));
+    auto r = nef::from_mesh(m, 3, {});
+    CHECK(!r.reoriented);
+    CHECK(r.solid.non_manifold());
+    CHECK(nef::volume(r.solid) == 2.0);
+    Mesh inside_out = m;
+    for (auto& t : inside_out.triangles) std::swap(t.y, t.z);
+    const auto flipped = nef::from_mesh(inside_out, 3, {});
+    CHECK(flipped.reoriented);
+    CHECK(nef::volume(flipped.solid) == 2.0);
+    // A boolean with it (the Nef path), rounded to a closed surface of the input's material.
+    const auto cut = nef::boolean(r.solid, nef::from_mesh(moved(cutter, vec3(0.5)), 3, {}).solid,
+                                  nef::BoolOp::difference, false, {});
+    CHECK(nef::volume(cut) == 1.75);
+    const auto rounded = nef::to_meshes(cut);
+    CHECK(rounded.self_intersections == 0);
+    REQUIRE(rounded.parts.size() == 1);
+    CHECK(rounded.parts[0].material == 3);
+    CHECK(closed_surface(rounded.parts[0].mesh, welded_ids(rounded.parts[0].mesh)));
+  }
+  // Nested shells alternate: a hollow cube (its cavity wound inward) with a cube on its edge.
+  Mesh cavity = moved(cube, vec3(0.5));
+  for (auto& t : cavity.triangles) std::swap(t.y, t.z);
+  const Mesh big = make_cube({2, 2, 2}, false);
+  const auto hollow = nef::from_mesh(joined(joined(big, cavity), moved(big, vec3(2, 2, 0))), 0, {});
+  CHECK(!hollow.reoriented);
+  CHECK(nef::volume(hollow.solid) == 8.0 - 1.0 + 8.0);
+
+  // Issue 591's extrusion: two squares scaled to one edge at the top, then cut.
+  Polygon2d squares;
+  squares.outlines = {{{0.5, -0.5}, {1.5, -0.5}, {1.5, 0.5}, {0.5, 0.5}},
+                      {{-1.5, -0.5}, {-0.5, -0.5}, {-0.5, 0.5}, {-1.5, 0.5}}};
+  squares.sanitized = true;
+  LinearExtrude wedge;
+  wedge.height = 3;
+  wedge.scale_x = 0;
+  const auto parts = run(make(Op::difference, {leaf(linear_extrude(squares, wedge), {}, "linear_extrude"),
+                                               box(vec3(-1, -1, 1.5), vec3(1, 1, 3.5))}));
+  CHECK(volume(parts) == Approx(2.25).epsilon(1e-14));
+  // Left alone, it is exported as it is.
+  CHECK(volume(run(leaf(linear_extrude(squares, wedge)))) == Approx(3.0).epsilon(1e-14));
+}
+
+TEST_CASE("touching shells that are no solid are GeometryErrors", "[csg]") {
+  const Mesh cube = make_cube({1, 1, 1}, false);
+  const Mesh pair = joined(cube, moved(cube, vec3(1, 1, 0)));
+  // A third cube crossing the first.
+  CHECK_THAT(from_mesh_error(joined(pair, moved(cube, vec3(0.5)))), Catch::Contains("intersects itself"));
+  // A triangle repeated: three triangles at each of its edges.
+  Mesh repeated = cube;
+  repeated.triangles.push_back(repeated.triangles.front());
+  CHECK_THAT(from_mesh_error(repeated), Catch::Contains("repeated triangle"));
+  // Open.
+  Mesh open = pair;
+  open.triangles.pop_back();
+  CHECK_THAT(from_mesh_error(open), Catch::Contains("not closed (3 edges"));
+  // One shell meeting itself: a square with a triangular hole that shares one of its corners.
+  Polygon2d pinched;
+  pinched.outlines = {{{0, 0}, {3, 0}, {3, 3}, {0, 3}, {0, 1.5}}, {{0, 1.5}, {1, 2}, {1, 1}}};
+  pinched.sanitized = true;
+  CHECK_THAT(from_mesh_error(linear_extrude(pinched, LinearExtrude{})), Catch::Contains("meets itself"));
 }
 
 TEST_CASE("self-intersection count of a double mesh", "[csg]") {

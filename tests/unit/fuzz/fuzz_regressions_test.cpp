@@ -66,7 +66,7 @@ TEST_CASE("fuzz_csg: corefinement and Nef agree on overlapping, touching and mov
     r3d::fuzz::csg_one(program.data(), program.size());
     ++programs;
   }
-  CHECK(programs >= 10);
+  CHECK(programs >= 14);
 }
 
 TEST_CASE("EvalOptions::max_steps stops endless work with a located error", "[fuzz][lang]") {
