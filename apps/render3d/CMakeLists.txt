@@ -1,4 +1,4 @@
-add_executable(render3d_cli main.cpp cli_options.cpp views_options.cpp)
+add_executable(render3d_cli main.cpp cli_options.cpp stop_watcher.cpp views_options.cpp)
 set_target_properties(render3d_cli PROPERTIES OUTPUT_NAME render3d)
 target_compile_options(render3d_cli PRIVATE -Wall -Wextra)
 target_link_libraries(render3d_cli PRIVATE render3d::render3d CLI11::CLI11 fmt::fmt)

@@ -2,6 +2,8 @@
 
 #include "r3d/image/color.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -65,6 +67,17 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, bool image_output) {
                  "text|json: errors and warnings as compiler messages (default) or one JSON object per line")
       ->check(CLI::IsMember({"text", "json"}));
   cmd.add_flag("--werror", a.werror, "treat warnings as errors: exit 1 and write nothing");
+  add_timeout_option(cmd, a);
+}
+
+void add_timeout_option(CLI::App& cmd, RenderArgs& a) {
+  cmd.add_option("--timeout", a.timeout, "S: stop after S seconds (exit 1, nothing written)");
+}
+
+std::optional<double> timeout_seconds(const RenderArgs& a) {
+  if (a.timeout && !(*a.timeout > 0 && *a.timeout <= 1e6))
+    throw UsageError("--timeout: expected a positive number of seconds (at most 1e6), got " + fmt::format("{}", *a.timeout));
+  return a.timeout;
 }
 
 void add_diff_options(CLI::App& cmd, DiffArgs& a) {

@@ -26,6 +26,7 @@ struct RenderArgs {
   std::optional<double> eye_separation;      // --eye-separation D
   std::string diagnostics = "text";  // --diagnostics text|json
   bool werror = false;               // --werror: a warning fails the run (exit 1)
+  std::optional<double> timeout;     // --timeout S
   std::optional<double> fov;
   int aa = 1;
   unsigned threads = 0;
@@ -42,9 +43,13 @@ struct DiffArgs {
 
 void add_render_options(CLI::App& cmd, RenderArgs& args, bool image_output);
 void add_diff_options(CLI::App& cmd, DiffArgs& args);
+// --timeout S (render, export and views).
+void add_timeout_option(CLI::App& cmd, RenderArgs& args);
 
 // Throws r3d::UsageError (exit 2) for malformed values.
 r3d::RenderOptions render_options(const RenderArgs& args);
+// --timeout S: a positive number of seconds (at most 1e6), or nothing.
+std::optional<double> timeout_seconds(const RenderArgs& args);
 // --stereo and --eye-separation; nothing when --stereo is not given.
 std::optional<r3d::StereoOptions> stereo_options(const RenderArgs& args);
 // --aov depth=F.exr,id=F.png,normal=F.exr

@@ -1,5 +1,6 @@
 // The render3d command-line tool: a thin layer over the library (SPEC §3).
 #include "cli_options.h"
+#include "stop_watcher.h"
 #include "views_options.h"
 #include "editor/editor_command.h"
 
@@ -30,10 +31,15 @@ namespace {
 
 using namespace r3d;
 
-// Removes what this run wrote when a later step fails, so no partial result is left behind.
+// Removes what this run wrote when a later step fails, so no partial result is left behind
+// (nor when a signal or --timeout stops the run: the stop watcher removes them).
 struct OutputGuard {
   std::vector<std::string> written;
   bool committed = false;
+  void add(const std::string& path) {
+    r3d::remove_if_abandoned(path);
+    written.push_back(path);
+  }
   ~OutputGuard() {
     if (committed) return;
     std::error_code ec;
@@ -96,7 +102,7 @@ int run_render(const cli::RenderArgs& args) {
     std::vector<std::string> paths{aov.depth, aov.id, aov.normal, args.output};
     for (auto& [writer, member] : writers) writer->finish();
     for (const auto& p : paths)
-      if (!p.empty()) guard.written.push_back(p);
+      if (!p.empty()) guard.add(p);
     guard.committed = true;
     return 0;
   }
@@ -104,7 +110,7 @@ int run_render(const cli::RenderArgs& args) {
   auto write_aov = [&](const std::string& path, const Image& im, bool data) {
     if (path.empty()) return;
     data ? write_data_image(im, path) : write_image(im, path);
-    guard.written.push_back(path);
+    guard.add(path);
   };
   write_aov(aov.depth, result.depth, true);
   write_aov(aov.id, result.id, true);
@@ -178,6 +184,7 @@ int run_diff(const cli::DiffArgs& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  cli::block_stop_signals();  // before any thread starts, so that every thread inherits it
   // `render` may be omitted: `render3d model.stl -o out.png`.
   std::vector<std::string> words(argv + 1, argv + argc);
   const std::vector<std::string> commands{"render", "export", "diff", "views", "edit"};
@@ -222,7 +229,16 @@ int main(int argc, char** argv) {
   const bool json = (render_cmd->parsed() && render_args.diagnostics == "json") ||
                     (export_cmd->parsed() && export_args.diagnostics == "json") ||
                     (views_cmd->parsed() && views_args.common.diagnostics == "json");
+  // Whatever ends the run, a late signal or timeout then removes none of its outputs.
+  struct KeepOutputs {
+    ~KeepOutputs() { r3d::keep_output_files(); }
+  } keep_outputs;
   try {
+    if (!edit_cmd->parsed())  // the editor takes the signals itself
+      cli::start_stop_watcher(cli::timeout_seconds(render_cmd->parsed() ? render_args
+                                                   : export_cmd->parsed() ? export_args
+                                                                          : views_args.common),
+                              json);
     if (render_cmd->parsed()) return run_render(render_args);
     if (export_cmd->parsed()) return run_export(export_args);
     if (diff_cmd->parsed()) return run_diff(diff_args);

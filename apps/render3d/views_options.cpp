@@ -23,6 +23,7 @@ void add_views_options(CLI::App& cmd, ViewsArgs& a) {
                  "text|json: errors and warnings as compiler messages (default) or one JSON object per line")
       ->check(CLI::IsMember({"text", "json"}));
   cmd.add_flag("--werror", c.werror, "treat warnings as errors: exit 1 and write nothing");
+  add_timeout_option(cmd, c);
 }
 
 r3d::DrawingOptions drawing_options(const ViewsArgs& a) {

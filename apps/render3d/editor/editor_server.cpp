@@ -9,13 +9,16 @@
 
 #include <httplib.h>
 
+#include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <pthread.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <thread>
+#include <unistd.h>
 
 namespace editor {
 namespace {
@@ -49,13 +52,29 @@ void api(const httplib::Request& req, httplib::Response& res, F&& handler) {
   }
 }
 
-// A private folder for the session's scratch files, removed when the session ends.
+// A private folder for the session's scratch files, removed when the session ends. Its name
+// holds the editor's process id: an editor that was killed left a folder that the next one
+// removes (only the user's own folders, of processes that are gone).
 struct ScratchDir {
   std::string path;
   ScratchDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "render3d-edit-XXXXXX").string();
+    const std::filesystem::path temp = std::filesystem::temp_directory_path();
+    remove_stale(temp);
+    std::string tmpl = (temp / ("render3d-edit-" + std::to_string(getpid()) + "-XXXXXX")).string();
     if (!mkdtemp(tmpl.data())) throw r3d::IoError("cannot create a temporary folder in " + tmpl);
     path = tmpl;
+  }
+  static void remove_stale(const std::filesystem::path& temp) {
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(temp, ec)) {
+      const std::string name = entry.path().filename().string(), prefix = "render3d-edit-";
+      struct stat st {};
+      if (name.rfind(prefix, 0) != 0 || lstat(entry.path().c_str(), &st) != 0 || !S_ISDIR(st.st_mode) ||
+          st.st_uid != getuid())
+        continue;
+      const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+      if (pid > 0 && kill(pid_t(pid), 0) != 0 && errno == ESRCH) std::filesystem::remove_all(entry.path(), ec);
+    }
   }
   ~ScratchDir() {
     std::error_code ec;

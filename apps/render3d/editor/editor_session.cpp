@@ -202,12 +202,16 @@ json EditorSession::save(const json& request) {
     throw r3d::UsageError("the request needs \"source\" (a string)");
   const std::string text = request["source"].get<std::string>();
   std::lock_guard lock(mutex_);
-  r3d::write_atomically(path_, [&](const std::string& temp) {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) throw r3d::IoError("cannot write '" + path_ + "'", r3d::SourceLoc{path_});
-  });
+  // A scene reached through a symbolic link is saved where the link points; the link stays.
+  r3d::write_atomically(
+      path_,
+      [&](const std::string& temp) {
+        std::ofstream out(temp, std::ios::binary);
+        out << text;
+        out.close();
+        if (!out) throw r3d::IoError("cannot write '" + path_ + "'", r3d::SourceLoc{path_});
+      },
+      r3d::SymlinkAtPath::follow);
   return {{"ok", true}, {"file", path_}, {"bytes", text.size()}};
 }
 

@@ -27,10 +27,10 @@ const char* Diagnostic::severity_name() const {
 }
 
 std::string Diagnostic::formatted() const {
-  std::string s = loc.known() ? loc.str() + ": " : "";
+  std::string s = loc.known() ? printable(loc.str()) + ": " : "";
   s += severity_name();
-  s += ": " + message;
-  for (const auto& n : notes) s += "\nnote: " + n.text();
+  s += ": " + printable(message);
+  for (const auto& n : notes) s += "\nnote: " + printable(n.text());
   return s;
 }
 

@@ -9,6 +9,18 @@ std::string SourceLoc::str() const {
   return s;
 }
 
+std::string printable(const std::string& text) {
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c != 0x7f) out += ch;
+    else out.append("\\x").append(1, hex[c >> 4]).append(1, hex[c & 15]);
+  }
+  return out;
+}
+
 std::string Note::text() const {
   return loc.known() ? message + " at " + loc.str() + suffix : message + suffix;
 }
@@ -20,9 +32,9 @@ Error::Error(const std::string& message, SourceLoc loc, std::vector<Note> notes)
       notes_(std::move(notes)) {}
 
 std::string Error::formatted() const {
-  std::string s = loc_.known() ? loc_.str() + ": error: " : "error: ";
-  s += message_;
-  for (const auto& n : notes_) s += "\nnote: " + n.text();
+  std::string s = loc_.known() ? printable(loc_.str()) + ": error: " : "error: ";
+  s += printable(message_);
+  for (const auto& n : notes_) s += "\nnote: " + printable(n.text());
   return s;
 }
 

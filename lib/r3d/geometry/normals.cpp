@@ -6,7 +6,6 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include <cmath>
-#include <iostream>
 
 namespace r3d {
 namespace {
@@ -16,6 +15,7 @@ using OmMesh = OpenMesh::TriMesh_ArrayKernelT<detail::OpenMeshTraits>;
 // Builds the OpenMesh view of the mesh. faces[i] is the OpenMesh face of triangle i, or
 // invalid when OpenMesh refused it (a non-manifold edge or vertex, or a repeated index).
 OmMesh build(const Mesh& mesh, std::vector<OmMesh::FaceHandle>& faces) {
+  detail::silence_openmesh();
   OmMesh om;
   om.reserve(mesh.positions.size(), mesh.triangles.size() * 3 / 2, mesh.triangles.size());
   for (const auto& p : mesh.positions) om.add_vertex(OmMesh::Point(p.x, p.y, p.z));
@@ -23,11 +23,8 @@ OmMesh build(const Mesh& mesh, std::vector<OmMesh::FaceHandle>& faces) {
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
     const auto& t = mesh.triangles[i];
     if (t.x == t.y || t.y == t.z || t.x == t.z) continue;
-    // OpenMesh prints to std::cerr when it refuses a face; muting it keeps the CLI's stderr clean.
-    std::streambuf* old = std::cerr.rdbuf(nullptr);
     faces[i] = om.add_face(OmMesh::VertexHandle(int(t.x)), OmMesh::VertexHandle(int(t.y)),
                            OmMesh::VertexHandle(int(t.z)));
-    std::cerr.rdbuf(old);
   }
   return om;
 }

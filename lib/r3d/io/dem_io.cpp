@@ -19,6 +19,8 @@ namespace r3d {
 namespace {
 
 constexpr double kNoData = std::numeric_limits<double>::quiet_NaN();
+// Pixels of an elevation image decoded at most (as floats, every channel: 256 MB of RGBA).
+constexpr double kMaxImagePixels = 16e6;
 
 [[noreturn]] void fail(const std::string& path, std::size_t line, std::size_t column, const std::string& msg) {
   throw IoError(msg, SourceLoc{path, int(line), int(column)});
@@ -175,6 +177,11 @@ HeightGrid read_csv(const std::string& path) {
 }
 
 HeightGrid read_picture(const std::string& path) {
+  // A few kilobytes of PNG can announce 4000 x 4000 pixels: the size is checked first.
+  const ImageSize size = read_image_size(path);
+  if (double(size.width) * size.height > kMaxImagePixels)
+    fail(path, 1, 1, "the image is " + std::to_string(size.width) + " x " + std::to_string(size.height) +
+                         " pixels, over the 16 million an elevation image may have");
   const Image img = read_data_image(path);  // integer codes, no colour decoding
   HeightGrid g;
   g.columns = img.width();
@@ -197,6 +204,16 @@ bool is_height_grid_path(const std::string& path) {
   const std::string e = lower_extension(path);
   return e == ".asc" || e == ".csv" || e == ".txt" || e == ".png" || e == ".tif" || e == ".tiff" || e == ".pgm" ||
          e == ".npz" || e == ".npy";
+}
+
+std::optional<std::pair<int, int>> height_image_size(const std::string& path) {
+  const std::string e = lower_extension(path);
+  if (!is_height_grid_path(path) || e == ".asc" || e == ".csv" || e == ".txt" || e == ".npz" || e == ".npy")
+    return std::nullopt;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;  // read_height_grid says why
+  const ImageSize size = read_image_size(path);
+  return std::pair{size.height, size.width};
 }
 
 HeightGrid read_height_grid(const std::string& path) {

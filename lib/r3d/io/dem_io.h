@@ -4,7 +4,9 @@
 
 #include "r3d/geometry/height_grid.h"
 
+#include <optional>
 #include <string>
+#include <utility>
 
 namespace r3d {
 
@@ -20,5 +22,10 @@ namespace r3d {
 HeightGrid read_height_grid(const std::string& path);
 
 bool is_height_grid_path(const std::string& path);
+
+// Rows and columns of an elevation image read from its header alone (nothing decoded): a
+// caller can refuse a grid too large to build before reading it. Nothing for the text formats,
+// whose size is bounded by the file's own. Throws IoError.
+std::optional<std::pair<int, int>> height_image_size(const std::string& path);
 
 }  // namespace r3d

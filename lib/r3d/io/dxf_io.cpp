@@ -6,6 +6,7 @@
 
 #include <dxflib/dl_creationadapter.h>
 #include <dxflib/dl_dxf.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,6 +22,12 @@ constexpr double kPi = 3.14159265358979323846;
 // whose cell is empty to an occupied neighbouring cell (measured: its vertices are multiples
 // of 1/1024).
 constexpr double kGrid = 1.0 / 1024;
+// Segments a drawing makes at most, blocks' inserts expanded (16 bytes a point, and more to
+// chain them).
+constexpr double kMaxSegments = 10e6;
+// Crossings between a drawing's segments at most (drawings of parts have few; 2000 random
+// triangles had 1.3 million).
+constexpr std::size_t kMaxCrossings = 100'000;
 
 // An entity as points in its block's (or the drawing's) coordinates.
 struct Stroke {
@@ -295,6 +302,63 @@ struct Builder {
     }
   }
 
+  // The segments emit() would make, counted first (inserts multiply: blocks that each insert
+  // the one before twice, 32 deep, make 2^32 copies). As emit() counts them, layers aside.
+  double expanded_segments(const Block& b, int depth, std::map<std::pair<const Block*, int>, double>& memo) const {
+    if (auto it = memo.find({&b, depth}); it != memo.end()) return it->second;
+    double n = 0;
+    for (const auto& s : b.strokes) n += double(s.points.size()) + (s.closed ? 0 : -1);
+    if (depth <= 32)
+      for (const auto& in : b.inserts)
+        if (auto it = blocks.find(in.block); it != blocks.end()) n += expanded_segments(it->second, depth + 1, memo);
+    return memo[{&b, depth}] = n;
+  }
+
+  // Under the even-odd rule by which the outlines are filled, a segment drawn twice bounds
+  // nothing: pairs of the same segment cancel (a block inserted 2^10 times at one place gave
+  // 1024 identical outlines, which took the polygon clipping 29 s and 4.6 GB).
+  void cancel_pairs() {
+    for (auto& s : segments)
+      if (s.first > s.second) std::swap(s.first, s.second);
+    std::sort(segments.begin(), segments.end());
+    std::vector<std::pair<int, int>> kept;
+    for (std::size_t i = 0; i < segments.size();) {
+      std::size_t j = i;
+      while (j < segments.size() && segments[j] == segments[i]) ++j;
+      if ((j - i) % 2 == 1) kept.push_back(segments[i]);
+      i = j;
+    }
+    segments = std::move(kept);
+  }
+
+  // The points where segments cross (not at shared ends), counted up to `limit`: each one is
+  // a vertex of the filled shape, and the clipping that fills it slows down with their number
+  // (2000 random triangles: 31 s and 4.6 GB). A sweep along x: only segments whose x ranges
+  // meet are compared.
+  std::size_t crossings(std::size_t limit) const {
+    std::vector<std::size_t> order(segments.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    auto lo = [&](std::size_t s) { return std::min(index.points[segments[s].first].x, index.points[segments[s].second].x); };
+    auto hi = [&](std::size_t s) { return std::max(index.points[segments[s].first].x, index.points[segments[s].second].x); };
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return lo(a) < lo(b); });
+    auto side = [](const vec2& a, const vec2& b, const vec2& p) {
+      const double c = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+      return (c > 0) - (c < 0);
+    };
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const auto [a, b] = segments[order[i]];
+      for (std::size_t j = i + 1; j < order.size() && lo(order[j]) <= hi(order[i]); ++j) {
+        const auto [c, d] = segments[order[j]];
+        if (a == c || a == d || b == c || b == d) continue;
+        const vec2 &pa = index.points[a], &pb = index.points[b], &pc = index.points[c], &pd = index.points[d];
+        if (side(pa, pb, pc) * side(pa, pb, pd) < 0 && side(pc, pd, pa) * side(pc, pd, pb) < 0 && ++count > limit)
+          return count;
+      }
+    }
+    return count;
+  }
+
   // Chains the segments: open chains first (from points with an odd number of segments),
   // then closed loops.
   std::vector<DxfPath> paths() {
@@ -345,7 +409,16 @@ DxfDrawing read_dxf(const std::string& path, const DxfReadOptions& options) {
   reader.finish();
   DxfDrawing out;
   Builder b{reader.blocks_, options, {}, {}, {}};
+  std::map<std::pair<const Block*, int>, double> memo;
+  if (const double n = b.expanded_segments(reader.blocks_[""], 0, memo); n > kMaxSegments)
+    throw IoError(fmt::format("the drawing's blocks make {:.3g} line segments (over {:.3g})", n, kMaxSegments),
+                  SourceLoc{path});
   b.emit(reader.blocks_[""], [](vec2 p) { return p; }, "", 0);
+  b.cancel_pairs();
+  if (b.crossings(kMaxCrossings) > kMaxCrossings)
+    throw IoError("the drawing's lines cross each other more than " + std::to_string(kMaxCrossings) +
+                      " times: too many for its outlines to be filled",
+                  SourceLoc{path});
   out.paths = b.paths();
   for (auto& d : reader.dims_) {
     if (!options.layer.empty() && d.layer != options.layer) continue;

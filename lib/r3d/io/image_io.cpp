@@ -136,7 +136,8 @@ void write_data_image(const Image& image, const std::string& path) {
 }
 
 struct ImageRowWriter::Impl {
-  std::string path, temp;
+  std::string path;
+  std::unique_ptr<TemporaryFile> temp;
   FilePlan plan;
   std::unique_ptr<OIIO::ImageOutput> out;
   int next_row = 0;
@@ -149,23 +150,15 @@ ImageRowWriter::ImageRowWriter(const std::string& path, int width, int height, i
   if (!is_writable_image_path(path))
     throw IoError("cannot write '" + path + "': unsupported image format (use .png .jpg .tif .exr)");
   impl_->path = path;
-  impl_->temp = temporary_path_for(path);
+  impl_->temp = std::make_unique<TemporaryFile>(path);
   impl_->plan = plan_file(path, width, height, channels, data);
   impl_->out = OIIO::ImageOutput::create(path);
-  if (!impl_->out || !impl_->out->open(impl_->temp, impl_->plan.spec)) {
-    const std::string why = impl_->out ? impl_->out->geterror() : OIIO::geterror();
-    std::error_code ec;
-    std::filesystem::remove(impl_->temp, ec);
-    throw IoError("cannot write '" + path + "': " + why);
-  }
+  if (!impl_->out || !impl_->out->open(impl_->temp->path(), impl_->plan.spec))
+    throw IoError("cannot write '" + path + "': " + (impl_->out ? impl_->out->geterror() : OIIO::geterror()));
 }
 
 ImageRowWriter::~ImageRowWriter() {
-  if (impl_ && !impl_->done) {
-    if (impl_->out) impl_->out->close();
-    std::error_code ec;
-    std::filesystem::remove(impl_->temp, ec);
-  }
+  if (impl_ && !impl_->done && impl_->out) impl_->out->close();  // then the temporary is removed
 }
 
 void ImageRowWriter::write_rows(const Image& block, int rows) {
@@ -180,7 +173,7 @@ void ImageRowWriter::finish() {
   Impl& m = *impl_;
   if (m.next_row != m.plan.spec.height) throw IoError("cannot write '" + m.path + "': incomplete image");
   if (!m.out->close()) throw IoError("cannot write '" + m.path + "': " + m.out->geterror());
-  commit_temporary(m.temp, m.path);
+  m.temp->commit();
   m.done = true;
 }
 
@@ -229,6 +222,12 @@ Image read_image(const std::string& path) {
     }
   }
   return image;
+}
+
+ImageSize read_image_size(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw IoError("cannot read image '" + path + "': " + OIIO::geterror());
+  return {in->spec().width, in->spec().height};
 }
 
 }  // namespace r3d

@@ -24,6 +24,11 @@ Image read_image(const std::string& path);
 // Reads raw values: integer formats give their integer codes (ids), float formats as stored.
 Image read_data_image(const std::string& path);
 
+// An image file's width and height from its header, without decoding it (so that a small
+// file announcing a huge image can be refused before the allocation). Throws IoError.
+struct ImageSize { int width = 0, height = 0; };
+ImageSize read_image_size(const std::string& path);
+
 // Writes an image a block of rows at a time, top to bottom (scan-line rendering: the whole
 // image is never in memory). The file appears only after finish(); destroying the writer
 // before that removes what was written. Throws IoError.

@@ -10,11 +10,11 @@
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-#include <OpenMesh/Core/System/omstream.hh>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -22,12 +22,6 @@ namespace r3d {
 namespace {
 
 using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<detail::OpenMeshTraits>;
-
-// OpenMesh reports on its own streams; the CLI reports itself.
-struct QuietOpenMesh {
-  QuietOpenMesh() { omerr().disable(); omlog().disable(); omout().disable(); }
-  ~QuietOpenMesh() { omerr().enable(); }
-};
 
 // Counts the faces declared in an STL file, to tell the user how many OpenMesh dropped.
 // Cheap enough for the files we read; 0 when unknown.
@@ -45,6 +39,37 @@ std::size_t declared_stl_faces(const std::string& path) {
   return n;
 }
 
+// OpenMesh reads a truncated STL file as far as it goes without a word: a file that does not
+// hold what it announces is refused here as unreadable (as the other readers refuse theirs).
+void check_stl_is_whole(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(84, '\0');
+  in.read(head.data(), 84);
+  head.resize(std::size_t(in.gcount()));
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  const std::size_t first = head.find_first_not_of(" \t\r\n");
+  const bool solid = first != std::string::npos && head.compare(first, 5, "solid") == 0;
+  std::uint32_t count = 0;
+  if (head.size() == 84) std::memcpy(&count, head.data() + 80, 4);
+  const std::uintmax_t binary_size = 84 + 50 * std::uintmax_t(count);
+  if (head.size() == 84 && size == binary_size) return;  // a whole binary file
+  if (solid) {  // ASCII: it must end with its "endsolid NAME" line
+    const std::uintmax_t tail = std::min<std::uintmax_t>(size, 4096);
+    std::string text(tail, '\0');
+    in.clear();
+    in.seekg(std::streamoff(size - tail));
+    in.read(text.data(), std::streamsize(tail));
+    if (text.find("endsolid") == std::string::npos)
+      throw IoError("the ASCII STL file ends before its 'endsolid'", SourceLoc{path});
+    return;
+  }
+  if (head.size() < 84 || size < binary_size)
+    throw IoError("the binary STL file ends early: " + std::to_string(size) + " bytes where its header announces " +
+                      std::to_string(count) + " triangles (" + std::to_string(binary_size) + " bytes)",
+                  SourceLoc{path});
+}
+
 // What every reader's mesh goes through: faces naming a vertex twice enclose nothing and are
 // dropped (as OpenMesh drops them), vertices must be finite numbers, and there must be a face.
 Mesh checked(Mesh mesh, const std::string& path, MeshReadInfo* info, std::size_t dropped_before) {
@@ -52,8 +77,8 @@ Mesh checked(Mesh mesh, const std::string& path, MeshReadInfo* info, std::size_t
   std::erase_if(mesh.triangles, [](const auto& t) { return t.x == t.y || t.y == t.z || t.z == t.x; });
   for (const auto& p : mesh.positions)
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw GeometryError("mesh '" + path + "' has a vertex that is not a finite number");
-  if (mesh.triangles.empty()) throw GeometryError("mesh '" + path + "' has no faces");
+      throw GeometryError("the mesh has a vertex that is not a finite number", SourceLoc{path});
+  if (mesh.triangles.empty()) throw GeometryError("the mesh has no faces", SourceLoc{path});
   if (info) info->dropped_faces = dropped_before + (read - mesh.triangles.size());
   return mesh;
 }
@@ -80,19 +105,20 @@ Mesh read_mesh(const std::string& path, MeshReadInfo* info) {
   if (ext == ".off") return checked(read_off(path), path, info, 0);
   if (ext == ".ply") return checked(read_ply(path), path, info, 0);
   if (ext == ".obj") return checked(read_obj(path), path, info, 0);
+  check_stl_is_whole(path);
   PolyMesh pm;
   pm.request_vertex_normals();
   OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexNormal;
   bool ok;
   {
-    QuietOpenMesh quiet;
+    detail::silence_openmesh();
     try {
       ok = OpenMesh::IO::read_mesh(pm, path, opt);
     } catch (const std::exception& e) {
-      throw IoError("cannot read mesh '" + path + "': " + e.what());
+      throw IoError(std::string("cannot read the mesh: ") + e.what(), SourceLoc{path});
     }
   }
-  if (!ok) throw IoError("cannot read mesh '" + path + "': not a valid " + ext.substr(1) + " file");
+  if (!ok) throw IoError("not a valid " + ext.substr(1) + " file", SourceLoc{path});
   Mesh mesh;
   mesh.positions.reserve(pm.n_vertices());
   for (auto v : pm.vertices()) {
@@ -170,7 +196,7 @@ void write_mesh(const Mesh& mesh, const std::string& path) {
   PolyMesh pm;
   for (const auto& p : mesh.positions) pm.add_vertex(PolyMesh::Point(p.x, p.y, p.z));
   {
-    QuietOpenMesh quiet;
+    detail::silence_openmesh();
     for (const auto& t : mesh.triangles)
       pm.add_face(PolyMesh::VertexHandle(int(t.x)), PolyMesh::VertexHandle(int(t.y)),
                   PolyMesh::VertexHandle(int(t.z)));
@@ -178,7 +204,6 @@ void write_mesh(const Mesh& mesh, const std::string& path) {
   OpenMesh::IO::Options opt;
   write_atomically(path, [&](const std::string& temp) {
     // OpenMesh picks the writer from the extension, and the temporary name keeps it.
-    QuietOpenMesh quiet;
     if (!OpenMesh::IO::write_mesh(pm, temp, opt, 17))
       throw IoError("cannot write '" + path + "'");
   });

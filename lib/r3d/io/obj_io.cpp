@@ -46,15 +46,19 @@ struct Corner {
 
 Mesh read_obj(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("cannot open the OBJ file '" + path + "'");
+  if (!in) throw IoError("cannot open the OBJ file '" + path + "'", SourceLoc{path});
   std::vector<vec3> positions, normals;
   long texcoords = 0;
   std::vector<Corner> corners;     // every face's corners, one after the other
   std::vector<std::size_t> sizes;  // the number of corners of each face
   std::string text;
   for (int n = 1; std::getline(in, text); ++n) {
-    auto bad = [&](const std::string& what) { return IoError(path + ":" + std::to_string(n) + ": " + what); };
     std::string_view line(text);
+    // At the word w of the line (an empty w at the line's end).
+    auto bad = [&](std::string_view w, const std::string& what) {
+      const int column = w.empty() ? int(line.size()) + 1 : int(w.data() - text.data()) + 1;
+      return IoError(what, SourceLoc{path, n, column});
+    };
     if (auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
     std::size_t at = 0;
     const std::string_view kw = word(line, at);
@@ -64,7 +68,7 @@ Mesh read_obj(const std::string& path) {
       for (int k = 0; k < needed; ++k) {
         const std::string_view w = word(line, at);
         if (!parse_number(w, x[k]))
-          throw bad("'" + std::string(kw) + "' needs " + std::to_string(needed) + " numbers" +
+          throw bad(w, "'" + std::string(kw) + "' needs " + std::to_string(needed) + " numbers" +
                     (w.empty() ? "" : ", not '" + std::string(w) + "'"));
       }
       if (kw == "v") positions.emplace_back(x[0], x[1], x[2]);
@@ -77,24 +81,24 @@ Mesh read_obj(const std::string& path) {
         const std::size_t s1 = w.find('/');
         const std::size_t s2 = s1 == std::string_view::npos ? s1 : w.find('/', s1 + 1);
         Corner c{resolve(w.substr(0, s1), long(positions.size())), -1};
-        if (c.v < 0) throw bad("face corner '" + std::string(w) + "' names no existing vertex");
+        if (c.v < 0) throw bad(w, "face corner '" + std::string(w) + "' names no existing vertex");
         if (s1 != std::string_view::npos) {
           const std::string_view t = w.substr(s1 + 1, s2 == std::string_view::npos ? s2 : s2 - s1 - 1);
           if (!t.empty() && resolve(t, texcoords) < 0)
-            throw bad("face corner '" + std::string(w) + "' names no existing texture coordinate");
-          if (t.empty() && s2 == std::string_view::npos) throw bad("face corner '" + std::string(w) + "' is incomplete");
+            throw bad(w, "face corner '" + std::string(w) + "' names no existing texture coordinate");
+          if (t.empty() && s2 == std::string_view::npos) throw bad(w, "face corner '" + std::string(w) + "' is incomplete");
         }
         if (s2 != std::string_view::npos) {
           c.vn = resolve(w.substr(s2 + 1), long(normals.size()));
-          if (c.vn < 0) throw bad("face corner '" + std::string(w) + "' names no existing normal");
+          if (c.vn < 0) throw bad(w, "face corner '" + std::string(w) + "' names no existing normal");
         }
         corners.push_back(c);
       }
-      if (k < 3) throw bad("a face needs at least three corners");
+      if (k < 3) throw bad(kw, "a face needs at least three corners");
       sizes.push_back(k);
     }
   }
-  if (in.bad()) throw IoError("cannot read the OBJ file '" + path + "'");
+  if (in.bad()) throw IoError("cannot read the OBJ file '" + path + "'", SourceLoc{path});
 
   // Normals are kept when every corner names a usable one.
   const bool keep_normals = !corners.empty() && std::all_of(corners.begin(), corners.end(), [&](const Corner& c) {

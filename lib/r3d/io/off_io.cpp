@@ -6,10 +6,25 @@
 #include <sstream>
 
 namespace r3d {
+namespace {
+
+// The 1-based column of word k (0-based) of a line; past the end when it has fewer words.
+int word_column(const std::string& line, std::size_t k) {
+  std::size_t at = 0;
+  for (std::size_t i = 0;; ++i) {
+    at = line.find_first_not_of(" \t\r", at);
+    if (at == std::string::npos) return int(line.size()) + 1;
+    if (i == k) return int(at) + 1;
+    at = line.find_first_of(" \t\r", at);
+    if (at == std::string::npos) return int(line.size()) + 1;
+  }
+}
+
+}  // namespace
 
 Mesh read_off(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw IoError("cannot open the OFF file '" + path + "'");
+  if (!in) throw IoError("cannot open the OFF file '" + path + "'", SourceLoc{path});
   // The lines that carry data: comments and blank lines dropped.
   std::vector<std::string> lines;
   std::vector<int> numbers;
@@ -20,8 +35,10 @@ Mesh read_off(const std::string& path) {
     lines.push_back(line);
     numbers.push_back(n);
   }
-  auto bad = [&](std::size_t i, const std::string& what) {
-    return IoError(path + ":" + std::to_string(i < numbers.size() ? numbers[i] : 0) + ": " + what);
+  // At data line i, word k.
+  auto bad = [&](std::size_t i, const std::string& what, std::size_t k = 0) {
+    if (i >= numbers.size()) return IoError(what, SourceLoc{path});
+    return IoError(what, SourceLoc{path, numbers[i], word_column(lines[i], k)});
   };
   if (lines.empty()) throw bad(0, "empty OFF file");
   std::istringstream head(lines[0]);
@@ -41,7 +58,7 @@ Mesh read_off(const std::string& path) {
   // never reach an allocation or an index).
   const std::size_t after_counts = lines.size() - 1 - at;
   if (nv < 0 || nf < 0 || std::size_t(nv) > after_counts || std::size_t(nf) > after_counts - std::size_t(nv))
-    throw bad(at, "bad vertex or face counts");
+    throw bad(at, "bad vertex or face counts", at == 0 ? 1 : 0);
   Mesh m;
   for (long i = 0; i < nv; ++i) {
     std::istringstream s(lines[++at]);
@@ -56,7 +73,7 @@ Mesh read_off(const std::string& path) {
     std::vector<std::uint32_t> ring;
     for (long j = 0; j < k; ++j) {
       long idx;
-      if (!(s >> idx) || idx < 0 || idx >= nv) throw bad(at, "bad vertex index in a face");
+      if (!(s >> idx) || idx < 0 || idx >= nv) throw bad(at, "bad vertex index in a face", std::size_t(j) + 1);
       ring.push_back(std::uint32_t(idx));
     }
     for (std::size_t j = 1; j + 1 < ring.size(); ++j) m.triangles.push_back({ring[0], ring[j], ring[j + 1]});

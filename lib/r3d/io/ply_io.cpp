@@ -69,10 +69,13 @@ class Body {
   std::size_t remaining() const { return data_.size() - at_; }
 
   [[noreturn]] void fail(const std::string& what) const {
-    std::string where = path_;
-    if (format_ == Format::ascii)  // a line number helps in a text file
-      where += ":" + std::to_string(1 + std::count(data_.begin(), data_.begin() + std::ptrdiff_t(at_), '\n'));
-    throw IoError(where + ": " + what);
+    if (format_ != Format::ascii)  // a binary body has no lines: the byte says where
+      throw IoError(what + " (at byte " + std::to_string(at_) + ")", SourceLoc{path_});
+    const std::size_t at = std::min(at_, data_.size());
+    const std::size_t line_start = at == 0 ? std::string::npos : data_.rfind('\n', at - 1);
+    const std::size_t column = line_start == std::string::npos ? at + 1 : at - line_start;
+    throw IoError(what, SourceLoc{path_, int(1 + std::count(data_.begin(), data_.begin() + std::ptrdiff_t(at), '\n')),
+                                  int(column)});
   }
 
  private:
@@ -132,9 +135,7 @@ Header read_header(const std::string& path, const std::string& data) {
   Header h;
   std::size_t at = 0;
   int n = 0;
-  auto bad = [&](const std::string& what) -> IoError {
-    return IoError(path + ":" + std::to_string(n) + ": " + what);
-  };
+  auto bad = [&](const std::string& what) -> IoError { return IoError(what, SourceLoc{path, n, 1}); };
   bool format = false;
   while (true) {
     const std::size_t eol = data.find('\n', at);
@@ -195,7 +196,7 @@ Header read_header(const std::string& path, const std::string& data) {
 
 Mesh read_ply(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("cannot open the PLY file '" + path + "'");
+  if (!in) throw IoError("cannot open the PLY file '" + path + "'", SourceLoc{path});
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const Header h = read_header(path, data);
   Body body(path, data, h.body_start, h.format);
@@ -253,7 +254,7 @@ Mesh read_ply(const std::string& path) {
   for (const auto& f : faces) {
     for (std::uint32_t v : f)
       if (v >= vertex_count)
-        throw IoError(path + ": a face names vertex " + std::to_string(v) + " of " + std::to_string(vertex_count));
+        throw IoError("a face names vertex " + std::to_string(v) + " of " + std::to_string(vertex_count), SourceLoc{path});
     for (std::size_t j = 1; j + 1 < f.size(); ++j) m.triangles.emplace_back(f[0], f[j], f[j + 1]);
   }
   // Normals are kept only when every one is a usable direction.

@@ -5,11 +5,16 @@
 #include "r3d/lang/solid_modules.h"
 #include "r3d/modeling/height_solid.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
 namespace r3d::lang {
 namespace {
+
+// The points a terrain keeps at most (2048 x 2048: about 2 GB on the way to an image).
+constexpr double kMaxTerrainPoints = 2048.0 * 2048.0;
 
 bool pair_arg(const Value& v, double& a, double& b) {
   if (!v.is_vector() || v.as_vector().size() != 2) return false;
@@ -35,19 +40,39 @@ csg::NodePtr m_terrain(ModuleCall& c) {
   const bool closed = bool_arg(c, a[3], "closed", true);
   const bool center = bool_arg(c, a[4], "center", false);
   const std::string path = data_file_path(a[0].as_string(), c.loc());
-  HeightGrid g;
-  try {
-    g = read_height_grid(path);
-  } catch (const Error& e) {
-    if (e.loc().line == 0) c.fail(e.message());
-    c.ev.fail(e.message(), e.loc(), {Note("read by terrain()", c.loc())});
-  }
-  c.ev.step(c.loc(), g.z.size());
-  // step = n: every n-th row and column from the first (a coarser model of a big DEM).
+  int step = 1;
   if (!a[5].is_undef()) {
     if (!a[5].is_number() || !(a[5].as_number() >= 1) || a[5].as_number() != std::floor(a[5].as_number()))
       c.fail("terrain(): step must be a whole number >= 1, not " + a[5].to_echo());
-    const int n = int(std::min(a[5].as_number(), 1e6));
+    step = int(std::min(a[5].as_number(), 1e6));
+  }
+  // Every kept point makes two triangles of the solid, and each takes a few hundred bytes on
+  // the way to the image: a grid is refused before it is built (before it is decoded, for an
+  // image: a few kilobytes of PNG can hold 4000 x 4000 pixels).
+  auto refuse_if_too_large = [&](int rows, int columns) {
+    const double kept_rows = std::ceil(double(rows) / step), kept_columns = std::ceil(double(columns) / step);
+    if (kept_rows * kept_columns > kMaxTerrainPoints)
+      c.fail("terrain(): the grid has " + std::to_string(rows) + " x " + std::to_string(columns) + " points" +
+             (step > 1 ? ", " + fmt::format("{} x {}", kept_rows, kept_columns) + " with step = " + std::to_string(step)
+                       : std::string()) +
+             " (over 2048 x 2048); use step = n to keep every n-th row and column");
+  };
+  // The reader's errors point into the file, with a note at the call.
+  auto reading = [&](auto&& read) {
+    try {
+      return read();
+    } catch (const Error& e) {
+      if (e.loc().line == 0) c.fail(e.message());
+      c.ev.fail(e.message(), e.loc(), {Note("read by terrain()", c.loc())});
+    }
+  };
+  if (const auto size = reading([&] { return height_image_size(path); })) refuse_if_too_large(size->first, size->second);
+  HeightGrid g = reading([&] { return read_height_grid(path); });
+  c.ev.step(c.loc(), g.z.size());
+  refuse_if_too_large(g.rows, g.columns);
+  // step = n: every n-th row and column from the first (a coarser model of a big DEM).
+  if (step > 1) {
+    const int n = step;
     HeightGrid coarse;
     coarse.columns = (g.columns - 1) / n + 1;
     coarse.rows = (g.rows - 1) / n + 1;
@@ -59,9 +84,6 @@ csg::NodePtr m_terrain(ModuleCall& c) {
              std::to_string(g.rows) + " x " + std::to_string(g.columns) + " grid");
     g = std::move(coarse);
   }
-  if (double(g.rows) * g.columns > 16e6)
-    c.fail("terrain(): the grid has " + std::to_string(g.rows) + " x " + std::to_string(g.columns) +
-           " points (over 16 million); use step = n to keep every n-th row and column");
   double lo = INFINITY, hi = -INFINITY;
   std::size_t missing = 0;
   for (double z : g.z) {

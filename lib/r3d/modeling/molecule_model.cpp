@@ -14,6 +14,10 @@
 namespace r3d {
 namespace {
 
+// Atoms within bonding distance of one atom at most: the densest crystals have 14 (body-centred
+// cubic), molecules far fewer.
+constexpr std::uint32_t kMaxNeighbours = 16;
+
 // A right-handed basis (u, v, w) around the unit vector w (any axis not parallel to it helps).
 std::pair<vec3, vec3> across_axis(const vec3& w) {
   const vec3 helper = std::abs(w.z) < 0.9 ? vec3(0, 0, 1) : vec3(1, 0, 0);
@@ -87,6 +91,16 @@ std::vector<Bond> perceive_bonds(const Molecule& m, const std::vector<const Elem
     return std::array<std::int64_t, 3>{grid_cell(p.x / cell), grid_cell(p.y / cell), grid_cell(p.z / cell)};
   };
   for (std::uint32_t i = 0; i < m.atoms.size(); ++i) grid[key(m.atoms[i].position)].push_back(i);
+  // Atoms packed closer than any chemistry (coordinates in the wrong unit, or an attack) would
+  // make a bond between nearly every pair: n^2 sticks. Refused at the first crowded atom, so
+  // the search also stays linear.
+  std::vector<std::uint32_t> near(m.atoms.size(), 0);
+  auto crowded = [&](std::uint32_t i) {
+    if (++near[i] > kMaxNeighbours)
+      throw GeometryError("this atom has more than " + std::to_string(kMaxNeighbours) +
+                              " atoms within bonding distance: atoms this close are no molecule (coordinates in another unit than angstroms?)",
+                          m.atoms[i].loc);
+  };
   std::vector<Bond> out;
   for (std::uint32_t i = 0; i < m.atoms.size(); ++i) {
     const auto k = key(m.atoms[i].position);
@@ -98,7 +112,10 @@ std::vector<Bond> perceive_bonds(const Molecule& m, const std::vector<const Elem
           for (std::uint32_t j : it->second) {
             if (j <= i) continue;
             const double d = glm::distance(m.atoms[i].position, m.atoms[j].position);
-            if (d > 0.1 && d <= tolerance * (el[i]->covalent + el[j]->covalent)) out.push_back({i, j, 1});
+            if (d > tolerance * (el[i]->covalent + el[j]->covalent)) continue;
+            crowded(i);
+            crowded(j);
+            if (d > 0.1) out.push_back({i, j, 1});
           }
         }
   }
