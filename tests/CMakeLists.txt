@@ -86,5 +86,13 @@ else()
   message(STATUS "stdlib test: needs openscad and the CLI")
 endif()
 
+# Issue 14's attacks on output files, readers and diagnostics (docs/security.md).
+if(TARGET render3d_cli)
+  add_test(NAME cli.security COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/security/security_test.py
+    $<TARGET_FILE:render3d_cli>)
+  set_tests_properties(cli.security PROPERTIES LABELS cli TIMEOUT 600
+    ENVIRONMENT "R3D_TEST_DATA_DIR=${R3D_TEST_DATA_DIR}")
+endif()
+
 # The web editor: API, page source model, the page in headless Chromium.
 add_subdirectory(editor)

@@ -1,5 +1,7 @@
 #include "r3d/core/diagnostics.h"
 
+#include "r3d/core/printable.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>

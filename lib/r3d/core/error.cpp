@@ -1,5 +1,7 @@
 #include "r3d/core/error.h"
 
+#include "r3d/core/printable.h"
+
 namespace r3d {
 
 std::string SourceLoc::str() const {

@@ -32,11 +32,6 @@ struct Note {
   std::string text() const;
 };
 
-// Text for a terminal: control bytes (NUL, ESC, newlines, DEL...) as \xNN, so that a name or
-// word taken from a file can neither cut a message short nor drive the terminal. Other bytes
-// (UTF-8) stay.
-std::string printable(const std::string& text);
-
 class Error : public std::runtime_error {
  public:
   explicit Error(const std::string& message, SourceLoc loc = {}, std::vector<Note> notes = {});

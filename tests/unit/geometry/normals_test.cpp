@@ -5,9 +5,13 @@
 
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <set>
+#include <sstream>
+#include <thread>
 #include <tuple>
 
 using namespace r3d;
@@ -145,4 +149,36 @@ TEST_CASE("with_vertex_normals keeps faces OpenMesh refuses, flat", "[geometry][
   const Mesh out = with_vertex_normals(fin, 30.0);
   check_same_geometry(fin, out);
   for (int k = 0; k < 3; ++k) CHECK(glm::length(out.normals[out.triangles[2][k]] - fin.face_normal(2)) < 1e-12);
+}
+
+TEST_CASE("OpenMesh is silenced without touching std::cerr: other threads' messages all arrive", "[geometry][normals]") {
+  // A fan of faces on one edge: OpenMesh refuses all but two, and would print each refusal.
+  Mesh fan = make_quad();
+  for (int i = 0; i < 20000; ++i) {
+    fan.positions.push_back({0, 0, 1 + i});
+    fan.triangles.push_back({0, 2, std::uint32_t(fan.positions.size() - 1)});
+  }
+  std::ostringstream captured;
+  std::streambuf* const original = std::cerr.rdbuf(captured.rdbuf());
+  std::atomic<bool> done{false};
+  std::thread worker([&] {
+    for (int k = 0; k < 5; ++k) (void)analyze_topology(fan);
+    done = true;
+  });
+  // Lines written meanwhile (a warning from another thread) must reach the stream: swapping
+  // std::cerr's buffer around add_face dropped them and raced with this thread.
+  int written = 0;
+  while (!done || written < 100) {
+    std::cerr << "line\n";
+    ++written;
+  }
+  worker.join();
+  const bool good = std::cerr.good();
+  std::cerr.rdbuf(original);
+  CHECK(good);
+  CHECK(captured.str() == [&] {
+    std::string s;
+    for (int i = 0; i < written; ++i) s += "line\n";
+    return s;
+  }());
 }
