@@ -25,8 +25,8 @@ constexpr double kGrid = 1.0 / 1024;
 // Segments a drawing makes at most, blocks' inserts expanded (16 bytes a point, and more to
 // chain them).
 constexpr double kMaxSegments = 10e6;
-// Crossings between a drawing's segments at most (drawings of parts have few; 2000 random
-// triangles had 1.3 million).
+// Crossings between a drawing's segments at most (drawings of parts have few; 500 random
+// triangles in a square already have more, and took 28 s to fill).
 constexpr std::size_t kMaxCrossings = 100'000;
 
 // An entity as points in its block's (or the drawing's) coordinates.

@@ -79,7 +79,9 @@ csg::NodePtr m_import(ModuleCall& c) {
   try {
     mesh = ext == ".off" ? read_off(path) : read_mesh(path, &info);
   } catch (const Error& e) {
-    c.fail(std::string("cannot import '") + path + "': " + e.what());
+    // A place in the file is the error's own, the call a note under it.
+    if (e.loc().line > 0) c.ev.fail(e.message(), e.loc(), {Note("imported", c.loc())});
+    c.fail(std::string("cannot import '") + path + "': " + e.message());
   }
   if (info.dropped_faces)
     c.warn("import(): " + std::to_string(info.dropped_faces) + " face" + (info.dropped_faces == 1 ? "" : "s") + " of '" +

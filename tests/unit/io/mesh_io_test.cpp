@@ -103,9 +103,9 @@ TEST_CASE("read_mesh errors: missing and malformed files are IoError, no faces G
   // Counts that claim one line more than the file has are an error at the counts (the reader once
   // read past its list of lines when the counts had a line of their own: found by fuzz_mesh).
   write_text(dir.file("short.off"), "OFF\n3 0 0\n0 0 0\n1 0 0\n");
-  CHECK_THROWS_WITH(read_mesh(dir.file("short.off")), Catch::Contains("short.off:2: bad vertex or face counts"));
+  CHECK_THROWS_WITH(read_mesh(dir.file("short.off")), Catch::Contains("short.off:2:1: bad vertex or face counts"));
   write_text(dir.file("short2.off"), "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n");
-  CHECK_THROWS_WITH(read_mesh(dir.file("short2.off")), Catch::Contains("short2.off:1: bad vertex or face counts"));
+  CHECK_THROWS_WITH(read_mesh(dir.file("short2.off")), Catch::Contains("short2.off:1:5: bad vertex or face counts"));
 }
 
 TEST_CASE("read_mesh reports faces it had to drop", "[io][mesh]") {

@@ -108,21 +108,21 @@ TEST_CASE("read_obj: a vertex used with two normals becomes two vertices (a hard
 TEST_CASE("read_obj errors name the file and line, and read_mesh checks the rest", "[io][obj]") {
   TempDir dir;
   const std::string p = dir.file("m.obj");
-  CHECK(error_of(dir, "v 0 0\n") == p + ":1: 'v' needs 3 numbers");
-  CHECK(error_of(dir, "v 0 0 0\nv 1 x 0\n") == p + ":2: 'v' needs 3 numbers, not 'x'");
-  CHECK(error_of(dir, "vn 0 0 1e999x\n") == p + ":1: 'vn' needs 3 numbers, not '1e999x'");
-  CHECK(error_of(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n") == p + ":4: face corner '4' names no existing vertex");
-  CHECK(error_of(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n") == p + ":4: face corner '-4' names no existing vertex");
-  CHECK(error_of(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n") == p + ":4: face corner '0' names no existing vertex");
+  CHECK(error_of(dir, "v 0 0\n") == p + ":1:6: 'v' needs 3 numbers");
+  CHECK(error_of(dir, "v 0 0 0\nv 1 x 0\n") == p + ":2:5: 'v' needs 3 numbers, not 'x'");
+  CHECK(error_of(dir, "vn 0 0 1e999x\n") == p + ":1:8: 'vn' needs 3 numbers, not '1e999x'");
+  CHECK(error_of(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n") == p + ":4:7: face corner '4' names no existing vertex");
+  CHECK(error_of(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n") == p + ":4:7: face corner '-4' names no existing vertex");
+  CHECK(error_of(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n") == p + ":4:3: face corner '0' names no existing vertex");
   CHECK(error_of(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2 3\n") ==
-        p + ":4: face corner '1/1' names no existing texture coordinate");
+        p + ":4:3: face corner '1/1' names no existing texture coordinate");
   CHECK(error_of(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//2 2 3\n") ==
-        p + ":5: face corner '1//2' names no existing normal");
-  CHECK(error_of(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/ 2 3\n") == p + ":4: face corner '1/' is incomplete");
-  CHECK(error_of(dir, "v 0 0 0\nv 1 0 0\nf 1 2\n") == p + ":3: a face needs at least three corners");
+        p + ":5:3: face corner '1//2' names no existing normal");
+  CHECK(error_of(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/ 2 3\n") == p + ":4:3: face corner '1/' is incomplete");
+  CHECK(error_of(dir, "v 0 0 0\nv 1 0 0\nf 1 2\n") == p + ":3:1: a face needs at least three corners");
   // A normal named before it is defined does not exist yet (OBJ numbers what came before).
   CHECK(error_of(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//1 2//1 3//1\nvn 0 0 1\n") ==
-        p + ":4: face corner '1//1' names no existing normal");
+        p + ":4:3: face corner '1//1' names no existing normal");
   // Through read_mesh: no faces, or a vertex that is not finite.
   CHECK_THROWS_AS(read_mesh(written(dir, "v 0 0 0\n")), GeometryError);
   CHECK_THROWS_AS(read_mesh(written(dir, "v 0 0 inf\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")), GeometryError);

@@ -135,24 +135,24 @@ TEST_CASE("read_ply: malformed files are IoErrors at their line", "[io][ply]") {
   // Well formed: reads.
   write_bytes(dir.file("ok.ply"), head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   CHECK(read_ply(dir.file("ok.ply")).triangles.size() == 1);
-  CHECK_THAT(error_of("PLY\n"), Catch::Contains("bad.ply:1: not a PLY file"));
+  CHECK_THAT(error_of("PLY\n"), Catch::Contains("bad.ply:1:1: not a PLY file"));
   CHECK_THAT(error_of("ply\nformat ascii 1.0\nelement vertex 99999999999\n"),
-             Catch::Contains("bad.ply:3: element count 99999999999 is more than the file holds"));
+             Catch::Contains("bad.ply:3:1: element count 99999999999 is more than the file holds"));
   CHECK_THAT(error_of("ply\nformat ascii 1.0\nproperty float x\nend_header\n"),
-             Catch::Contains("bad.ply:3: a property before any element"));
+             Catch::Contains("bad.ply:3:1: a property before any element"));
   CHECK_THAT(error_of("ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n"),
              Catch::Contains("bad.ply:4:"));
   CHECK_THAT(error_of("ply\nformat ascii 1.0\nelement vertex 0\n"), Catch::Contains("no end_header"));
-  CHECK_THAT(error_of("ply\nelement vertex 0\nend_header\n"), Catch::Contains("bad.ply:3: no format line"));
+  CHECK_THAT(error_of("ply\nelement vertex 0\nend_header\n"), Catch::Contains("bad.ply:3:1: no format line"));
   // Bytes that are not text in a header line: an error, not a crash (OpenMesh's reader crashed
   // on such a comment: tests/fuzz/regressions/mesh/).
   CHECK_THAT(error_of("ply\nformat ascii 1.0\ncomment \xff\xfe\nelemen\xff vertex 1\nend_header\n"),
-             Catch::Contains("bad.ply:4: unexpected"));
+             Catch::Contains("bad.ply:4:1: unexpected"));
   // The body: a line that is not numbers, a short file, a bad index, a huge list.
-  CHECK_THAT(error_of(head + "0 0 0\n1 zero 0\n"), Catch::Contains("bad.ply:11: expected a number"));
+  CHECK_THAT(error_of(head + "0 0 0\n1 zero 0\n"), Catch::Contains("bad.ply:11:3: expected a number"));
   CHECK_THAT(error_of(head + "0 0 0\n1 0 0\n"), Catch::Contains("ends before its last element"));
   CHECK_THAT(error_of(head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"), Catch::Contains("names vertex 7 of 3"));
-  CHECK_THAT(error_of(head + "0 0 0\n1 0 0\n0 1 0\n3 0 1.5 2\n"), Catch::Contains("bad.ply:13: expected an integer"));
+  CHECK_THAT(error_of(head + "0 0 0\n1 0 0\n0 1 0\n3 0 1.5 2\n"), Catch::Contains("bad.ply:13:5: expected an integer"));
   CHECK_THAT(error_of(head + "0 0 0\n1 0 0\n0 1 0\n255 0 1 2\n"), Catch::Contains("a list longer than the rest"));
   CHECK_THAT(error_of("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n"),
              Catch::Contains("needs properties x, y and z"));

@@ -162,7 +162,7 @@ TEST_CASE("solids: import() of STL, OFF, OBJ and PLY meshes", "[lang][solids]") 
   write(dir.file("t.off"), "OFF 5 5 0\n0 0 0\n2 0 0\n2 2 0\n0 2 0\n1 1 3\n4 0 3 2 1\n3 0 1 4\n3 1 2 4\n3 2 3 4\n3 3 0 4\n");
   CHECK(volume_of("import(\"" + dir.file("t.off") + "\");") == Approx(4.0));  // 2 * 2 * 3 / 3
   write(dir.file("bad.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
-  CHECK(error_of("import(\"" + dir.file("bad.off") + "\");").find("bad.off:6: bad vertex index") != std::string::npos);
+  CHECK(error_of("import(\"" + dir.file("bad.off") + "\");").find("bad.off:6:7: error: bad vertex index in a face\nnote: imported at test.scad:1:1") != std::string::npos);
   write(dir.file("x.3mf"), "not read");
   CHECK(error_of("import(\"" + dir.file("x.3mf") + "\");").find("cannot read '.3mf' files") != std::string::npos);
   CHECK(error_of("import(\"nope.stl\");").find("test.scad:1:1: error: cannot open the imported file") == 0);
