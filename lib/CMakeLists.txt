@@ -9,7 +9,7 @@ set(R3D_SOURCES
   r3d/shading/lighting.cpp r3d/shading/lighting_batch.cpp r3d/shading/shadow_map.cpp
   r3d/render/view.cpp r3d/render/renderer.cpp r3d/render/shade_pass.cpp r3d/render/stereo.cpp r3d/render/axes.cpp
   r3d/render/hidden_lines.cpp r3d/render/multiview.cpp
-  r3d/io/atomic_file.cpp r3d/io/image_io.cpp r3d/io/mesh_io.cpp r3d/io/dxf_io.cpp r3d/io/obj_io.cpp r3d/io/off_io.cpp r3d/io/ply_io.cpp
+  r3d/io/atomic_file.cpp r3d/io/image_io.cpp r3d/io/png_io.cpp r3d/io/image_plugin.cpp r3d/io/mesh_io.cpp r3d/io/dxf_io.cpp r3d/io/obj_io.cpp r3d/io/off_io.cpp r3d/io/ply_io.cpp
   r3d/io/molecule_io.cpp
   r3d/io/dem_io.cpp
   r3d/io/npz_io.cpp
@@ -37,7 +37,10 @@ find_package(nlohmann_json 3 CONFIG REQUIRED)
 target_link_libraries(render3d PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 # glm is in public headers; the rest stays private.
 target_link_libraries(render3d PUBLIC glm::glm Threads::Threads
-  PRIVATE OpenMeshCore OpenImageIO::OpenImageIO fmt::fmt)
+  PRIVATE OpenMeshCore fmt::fmt)
+# PNG through libpng, in the library (io/png_io.cpp).
+find_package(PNG REQUIRED)
+target_link_libraries(render3d PRIVATE PNG::PNG)
 # dxflib reads DXF drawings for import() (io/dxf_io.cpp).
 find_package(PkgConfig REQUIRED)
 # (By full path rather than an imported target: consumers of the static library link it as is.)
@@ -50,6 +53,20 @@ target_include_directories(render3d PRIVATE ${ZLIB_INCLUDE_DIRS})
 target_link_libraries(render3d PRIVATE ${ZLIB_LIBRARIES})
 
 include(GNUInstallDirs)
+# The other image formats (JPEG, TIFF, EXR) through OpenImageIO, in a plugin the library opens
+# with dlopen on first use (io/image_plugin.h): a process that writes PNG never loads
+# OpenImageIO's ~250 libraries. Built with the library, found by io/image_plugin.cpp.
+add_library(render3d_oiio MODULE r3d/io/oiio_plugin.cpp)
+target_include_directories(render3d_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(render3d_oiio PRIVATE -Wall -Wextra)
+target_link_libraries(render3d_oiio PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(render3d_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+add_dependencies(render3d render3d_oiio)
+set(R3D_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/render3d)
+set_source_files_properties(r3d/io/image_plugin.cpp PROPERTIES COMPILE_DEFINITIONS
+  "R3D_PLUGIN_FILE=\"$<TARGET_FILE_NAME:render3d_oiio>\";R3D_INSTALL_PLUGIN_DIR_RELATIVE=\"${R3D_PLUGIN_INSTALL_DIR}\";R3D_INSTALL_PLUGIN_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/render3d\";R3D_BUILD_PLUGIN_DIR=\"$<TARGET_FILE_DIR:render3d_oiio>\"")
+install(TARGETS render3d_oiio LIBRARY DESTINATION ${R3D_PLUGIN_INSTALL_DIR})
+
 include(CMakePackageConfigHelpers)
 install(TARGETS render3d EXPORT render3dTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

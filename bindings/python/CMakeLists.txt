@@ -29,6 +29,8 @@ else()
   set(R3D_PYTHON_INSTALL_DIR render3d)
 endif()
 install(TARGETS _render3d LIBRARY DESTINATION ${R3D_PYTHON_INSTALL_DIR} COMPONENT python)
+# The image plugin (JPEG, TIFF, EXR) beside the module, where io/image_plugin.cpp looks first.
+install(TARGETS render3d_oiio LIBRARY DESTINATION ${R3D_PYTHON_INSTALL_DIR} COMPONENT python)
 # The standard library's .scad files (use <render3d/NAME.scad>) go into the package too, where
 # lang/library_folder.cpp looks next to the module: render3d/libraries/render3d/.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/r3d/lang/stdlib/render3d DESTINATION ${R3D_PYTHON_INSTALL_DIR}/libraries

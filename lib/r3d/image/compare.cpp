@@ -3,9 +3,6 @@
 #include "r3d/core/error.h"
 #include "r3d/image/color.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -90,9 +87,9 @@ CompareResult compare_images(const Image& a, const Image& b, const CompareOption
   CompareResult res;
   res.pixels = n;
   res.diff = Image(w, h, 3);
-  // Pixels not compared get identical values in both buffers, so OpenImageIO's metrics see
-  // only the compared ones.
-  std::vector<float> cb = eb;
+  // Mean, RMS and largest difference over the channel values of the compared pixels, the
+  // largest where it first occurs: the metrics of OpenImageIO's ImageBufAlgo::compare.
+  double sum = 0, sum_squares = 0;
   for (std::size_t i = 0; i < n; ++i) {
     float* d = res.diff.data() + i * 3;
     if (masked[i]) {
@@ -105,25 +102,25 @@ CompareResult compare_images(const Image& a, const Image& b, const CompareOption
       ++res.compared;
       float worst = 0;
       for (int c = 0; c < 3; ++c) {
-        const float e = std::abs(ea[i * 3 + c] - eb[i * 3 + c]);
+        const double error = std::abs(double(ea[i * 3 + c]) - double(eb[i * 3 + c]));
+        const float e = float(error);  // exactly the float difference
         worst = std::max(worst, e);
         d[c] = std::min(1.0f, e * 10.0f);
+        sum += error;
+        sum_squares += error * error;
+        if (error > res.max_error) {
+          res.max_error = error;
+          res.max_x = int(i % std::size_t(w));
+          res.max_y = int(i / std::size_t(w));
+        }
       }
       // Compare to the nearest code: both values are exact multiples of 1/255.
       if (worst * 255.0f > opt.threshold * 255.0f + 0.01f) ++res.failed;
-      continue;
     }
-    for (int c = 0; c < 3; ++c) cb[i * 3 + c] = ea[i * 3 + c];
   }
-  const OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::FLOAT);
-  const OIIO::ImageBuf ba(spec, ea.data()), bb(spec, cb.data());
-  const auto cr = OIIO::ImageBufAlgo::compare(ba, bb, opt.threshold, opt.threshold);
-  const double scale = res.compared ? double(n) / double(res.compared) : 0.0;
-  res.mean_error = cr.meanerror * scale;
-  res.rms_error = std::sqrt(cr.rms_error * cr.rms_error * scale);
-  res.max_error = cr.maxerror;
-  res.max_x = res.max_error > 0 ? cr.maxx : -1;
-  res.max_y = res.max_error > 0 ? cr.maxy : -1;
+  const double values = 3.0 * double(res.compared);
+  res.mean_error = res.compared ? sum / values : 0.0;
+  res.rms_error = res.compared ? std::sqrt(sum_squares / values) : 0.0;
   res.psnr = res.rms_error > 0 ? 20.0 * std::log10(1.0 / res.rms_error) : INFINITY;
   res.pass = double(res.failed) <= opt.allowed_fraction * double(res.compared) &&
              double(res.coverage_mismatch) <= opt.allowed_coverage * double(n);

@@ -1,5 +1,6 @@
-// Image comparison for reference tests: metrics from OpenImageIO's ImageBufAlgo::compare on
-// the 8-bit sRGB values a file would hold, with silhouette and coverage masks.
+// Image comparison for reference tests: the metrics of OpenImageIO's ImageBufAlgo::compare
+// (mean, RMS, largest difference) on the 8-bit sRGB values a file would hold, with silhouette
+// and coverage masks.
 #pragma once
 
 #include "r3d/image/image.h"

@@ -3,11 +3,12 @@
 #include "r3d/core/error.h"
 #include "r3d/image/color.h"
 #include "r3d/io/atomic_file.h"
-
-#include <OpenImageIO/imageio.h>
+#include "r3d/io/image_plugin.h"
+#include "r3d/io/png_io.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -16,21 +17,28 @@
 namespace r3d {
 namespace {
 
+using image_plugin::Layout;
+using image_plugin::PixelType;
+
 bool is_float_format(const std::string& path) {
   const std::string ext = lower_extension(path);
   return ext == ".exr" || ext == ".hdr" || ext == ".pfm";
 }
 
-void write_pixels(const std::string& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
-                  const void* data) {
-  write_atomically(path, [&](const std::string& temp) {
-    auto out = OIIO::ImageOutput::create(path);  // the format follows the final name
-    if (!out) throw IoError("cannot write '" + path + "': " + OIIO::geterror());
-    if (!out->open(temp, spec)) throw IoError("cannot write '" + path + "': " + out->geterror());
-    const bool ok = out->write_image(type, data);
-    const bool closed = out->close();
-    if (!ok || !closed) throw IoError("cannot write '" + path + "': " + out->geterror());
-  });
+// PNG through libpng in the library; every other format through the OpenImageIO plugin,
+// loaded only now. `action` starts the error message ("cannot write 'a.exr'").
+const image_plugin::Api& format_api(const std::string& path, const std::string& action) {
+  return lower_extension(path) == ".png" ? png_api() : image_plugin::load(action);
+}
+
+// Opens `file` for writing in the format of `path` (its final name).
+std::unique_ptr<image_plugin::Writer> open_writer(const std::string& path, const std::string& file,
+                                                  const Layout& layout) {
+  const std::string action = "cannot write '" + path + "'";
+  std::string error;
+  auto writer = format_api(path, action).open_writer(path, file, layout, error);
+  if (!writer) throw IoError(action + ": " + error);
+  return writer;
 }
 
 }  // namespace
@@ -45,47 +53,39 @@ namespace {
 
 // How an image of `channels` floats per pixel is stored in a file.
 struct FilePlan {
-  OIIO::ImageSpec spec;
-  OIIO::TypeDesc type;  // of the buffer handed to OpenImageIO
+  Layout layout;
   enum class Encoding { float_values, srgb8, data16 } encoding;
-  bool alpha = false;   // straight alpha written (srgb8)
   int in_channels = 0;
 };
 
 FilePlan plan_file(const std::string& path, int w, int h, int nc, bool data) {
   FilePlan p;
   p.in_channels = nc;
+  p.layout.width = w;
+  p.layout.height = h;
+  p.layout.channels = nc;
   if (is_float_format(path)) {
     p.encoding = FilePlan::Encoding::float_values;
-    p.type = OIIO::TypeDesc::FLOAT;
-    p.spec = OIIO::ImageSpec(w, h, nc, OIIO::TypeDesc::FLOAT);
-    if (nc == 4 && !data) p.spec.alpha_channel = 3;
-    return p;
-  }
-  if (data) {
+    p.layout.type = PixelType::float32;
+  } else if (data) {
     p.encoding = FilePlan::Encoding::data16;
-    p.type = OIIO::TypeDesc::UINT16;
-    p.spec = OIIO::ImageSpec(w, h, nc, OIIO::TypeDesc::UINT16);
-    return p;
+    p.layout.type = PixelType::uint16;
+  } else {
+    const std::string ext = lower_extension(path);
+    const bool alpha = nc == 4 && ext != ".jpg" && ext != ".jpeg";
+    p.encoding = FilePlan::Encoding::srgb8;
+    p.layout.type = PixelType::uint8;
+    p.layout.channels = nc == 4 ? (alpha ? 4 : 3) : nc;
+    p.layout.srgb = true;
+    p.layout.straight_alpha = alpha;
   }
-  const std::string ext = lower_extension(path);
-  p.encoding = FilePlan::Encoding::srgb8;
-  p.alpha = nc == 4 && ext != ".jpg" && ext != ".jpeg";
-  const int out_nc = nc == 4 ? (p.alpha ? 4 : 3) : nc;
-  p.type = OIIO::TypeDesc::UINT8;
-  p.spec = OIIO::ImageSpec(w, h, out_nc, OIIO::TypeDesc::UINT8);
-  p.spec.attribute("oiio:ColorSpace", "sRGB");
-  if (p.alpha) {
-    p.spec.alpha_channel = 3;
-    p.spec.attribute("oiio:UnassociatedAlpha", 1);
-  }
-  // No timestamp or software tag: the same image gives the same bytes.
+  if (p.layout.channels == 4) p.layout.alpha_channel = 3;
   return p;
 }
 
 // Encodes `pixels` pixels of linear premultiplied floats into the file's values.
 void encode(const FilePlan& p, const float* src, std::size_t pixels, std::vector<unsigned char>& out) {
-  const int nc = p.in_channels, out_nc = p.spec.nchannels;
+  const int nc = p.in_channels, out_nc = p.layout.channels;
   switch (p.encoding) {
     case FilePlan::Encoding::float_values:
       out.resize(pixels * nc * sizeof(float));
@@ -105,10 +105,11 @@ void encode(const FilePlan& p, const float* src, std::size_t pixels, std::vector
         const float a = nc == 4 ? px[3] : 1.0f;
         for (int c = 0; c < std::min(nc, 3); ++c) {
           // Straight alpha in the file; JPEG has no alpha and gets the colour as composited.
-          const float v = (p.alpha && a > 0.0f) ? px[c] / a : px[c];
+          const float v = (p.layout.straight_alpha && a > 0.0f) ? px[c] / a : px[c];
           out[i * out_nc + c] = linear_to_srgb8(v);
         }
-        if (p.alpha) out[i * out_nc + 3] = std::uint8_t(std::lround(std::clamp(a, 0.0f, 1.0f) * 255.0f));
+        if (p.layout.straight_alpha)
+          out[i * out_nc + 3] = std::uint8_t(std::lround(std::clamp(a, 0.0f, 1.0f) * 255.0f));
       }
       return;
   }
@@ -118,7 +119,12 @@ void write_whole(const Image& image, const std::string& path, bool data) {
   const FilePlan plan = plan_file(path, image.width(), image.height(), image.channels(), data);
   std::vector<unsigned char> bytes;
   encode(plan, image.data(), std::size_t(image.width()) * image.height(), bytes);
-  write_pixels(path, plan.spec, plan.type, bytes.data());
+  write_atomically(path, [&](const std::string& temp) {
+    auto out = open_writer(path, temp, plan.layout);
+    const bool ok = out->write_rows(0, image.height(), bytes.data());
+    const bool closed = out->close();
+    if (!ok || !closed) throw IoError("cannot write '" + path + "': " + out->error());
+  });
 }
 
 }  // namespace
@@ -139,7 +145,7 @@ struct ImageRowWriter::Impl {
   std::string path;
   std::unique_ptr<TemporaryFile> temp;
   FilePlan plan;
-  std::unique_ptr<OIIO::ImageOutput> out;
+  std::unique_ptr<image_plugin::Writer> out;
   int next_row = 0;
   bool done = false;
   std::vector<unsigned char> bytes;
@@ -152,9 +158,7 @@ ImageRowWriter::ImageRowWriter(const std::string& path, int width, int height, i
   impl_->path = path;
   impl_->temp = std::make_unique<TemporaryFile>(path);
   impl_->plan = plan_file(path, width, height, channels, data);
-  impl_->out = OIIO::ImageOutput::create(path);
-  if (!impl_->out || !impl_->out->open(impl_->temp->path(), impl_->plan.spec))
-    throw IoError("cannot write '" + path + "': " + (impl_->out ? impl_->out->geterror() : OIIO::geterror()));
+  impl_->out = open_writer(path, impl_->temp->path(), impl_->plan.layout);
 }
 
 ImageRowWriter::~ImageRowWriter() {
@@ -164,15 +168,15 @@ ImageRowWriter::~ImageRowWriter() {
 void ImageRowWriter::write_rows(const Image& block, int rows) {
   Impl& m = *impl_;
   encode(m.plan, block.data(), std::size_t(block.width()) * rows, m.bytes);
-  if (!m.out->write_scanlines(m.next_row, m.next_row + rows, 0, m.plan.type, m.bytes.data()))
-    throw IoError("cannot write '" + m.path + "': " + m.out->geterror());
+  if (!m.out->write_rows(m.next_row, m.next_row + rows, m.bytes.data()))
+    throw IoError("cannot write '" + m.path + "': " + m.out->error());
   m.next_row += rows;
 }
 
 void ImageRowWriter::finish() {
   Impl& m = *impl_;
-  if (m.next_row != m.plan.spec.height) throw IoError("cannot write '" + m.path + "': incomplete image");
-  if (!m.out->close()) throw IoError("cannot write '" + m.path + "': " + m.out->geterror());
+  if (m.next_row != m.plan.layout.height) throw IoError("cannot write '" + m.path + "': incomplete image");
+  if (!m.out->close()) throw IoError("cannot write '" + m.path + "': " + m.out->error());
   m.temp->commit();
   m.done = true;
 }
@@ -180,27 +184,29 @@ void ImageRowWriter::finish() {
 namespace {
 
 // Reads every channel as float (integers normalised to 0..1), alpha unassociated as stored.
-Image read_raw(const std::string& path, OIIO::ImageSpec& spec) {
+image_plugin::ReadResult read_raw(const std::string& path) {
   if (!std::filesystem::exists(path)) throw IoError("cannot open '" + path + "': no such file");
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  auto in = OIIO::ImageInput::open(path, &config);
-  if (!in) throw IoError("cannot read image '" + path + "': " + OIIO::geterror());
-  spec = in->spec();
-  Image image(spec.width, spec.height, spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.data()))
-    throw IoError("cannot read image '" + path + "': " + in->geterror());
+  const std::string action = "cannot read image '" + path + "'";
+  image_plugin::ReadResult r;
+  std::string error;
+  if (!format_api(path, action).read(path, r, error)) throw IoError(action + ": " + error);
+  return r;
+}
+
+Image to_image(const image_plugin::ReadResult& r) {
+  Image image = Image::uninitialized(r.layout.width, r.layout.height, r.layout.channels);
+  std::copy(r.pixels.begin(), r.pixels.end(), image.data());
   return image;
 }
 
 }  // namespace
 
 Image read_data_image(const std::string& path) {
-  OIIO::ImageSpec spec;
-  Image image = read_raw(path, spec);
-  if (!spec.format.is_floating_point()) {
-    const double scale = spec.format.basetype == OIIO::TypeDesc::UINT16 ? 65535.0
-                         : spec.format.basetype == OIIO::TypeDesc::UINT8 ? 255.0 : 1.0;
+  const image_plugin::ReadResult r = read_raw(path);
+  Image image = to_image(r);
+  if (r.layout.type != PixelType::float32) {
+    const double scale = r.layout.type == PixelType::uint16 ? 65535.0
+                         : r.layout.type == PixelType::uint8 ? 255.0 : 1.0;
     for (std::size_t i = 0, n = std::size_t(image.width()) * image.height() * image.channels(); i < n; ++i)
       image.data()[i] = float(std::round(image.data()[i] * scale));
   }
@@ -208,12 +214,11 @@ Image read_data_image(const std::string& path) {
 }
 
 Image read_image(const std::string& path) {
-  OIIO::ImageSpec spec;
-  Image image = read_raw(path, spec);
-  const int w = spec.width, h = spec.height, nc = spec.nchannels;
-  const bool linear = spec.format.is_floating_point();
-  const int alpha = spec.alpha_channel;
-  if (!linear) {
+  const image_plugin::ReadResult r = read_raw(path);
+  Image image = to_image(r);
+  const int w = r.layout.width, h = r.layout.height, nc = r.layout.channels;
+  const int alpha = r.layout.alpha_channel;
+  if (r.layout.type != PixelType::float32) {
     for (std::size_t i = 0, n = std::size_t(w) * h; i < n; ++i) {
       float* p = image.data() + i * nc;
       const float a = alpha >= 0 ? p[alpha] : 1.0f;
@@ -225,9 +230,11 @@ Image read_image(const std::string& path) {
 }
 
 ImageSize read_image_size(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw IoError("cannot read image '" + path + "': " + OIIO::geterror());
-  return {in->spec().width, in->spec().height};
+  const std::string action = "cannot read image '" + path + "'";
+  ImageSize size;
+  std::string error;
+  if (!format_api(path, action).read_size(path, size.width, size.height, error)) throw IoError(action + ": " + error);
+  return size;
 }
 
 }  // namespace r3d

@@ -1,0 +1,112 @@
+// librender3d_oiio.so: the image formats beyond PNG through OpenImageIO (image_plugin.h).
+// Built as a module of its own; it links OpenImageIO and nothing of the render3d library.
+#include "r3d/io/image_plugin.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <exception>
+
+namespace {
+
+using namespace r3d::image_plugin;
+
+OIIO::TypeDesc oiio_type(PixelType t) {
+  switch (t) {
+    case PixelType::uint8: return OIIO::TypeDesc::UINT8;
+    case PixelType::uint16: return OIIO::TypeDesc::UINT16;
+    default: return OIIO::TypeDesc::FLOAT;
+  }
+}
+
+OIIO::ImageSpec oiio_spec(const Layout& l) {
+  OIIO::ImageSpec spec(l.width, l.height, l.channels, oiio_type(l.type));
+  spec.alpha_channel = l.alpha_channel;
+  if (l.srgb) spec.attribute("oiio:ColorSpace", "sRGB");
+  if (l.straight_alpha) spec.attribute("oiio:UnassociatedAlpha", 1);
+  // No timestamp or software tag: the same image gives the same bytes.
+  return spec;
+}
+
+class OiioWriter final : public Writer {
+ public:
+  OiioWriter(std::unique_ptr<OIIO::ImageOutput> out, OIIO::TypeDesc type) : out_(std::move(out)), type_(type) {}
+  ~OiioWriter() override { close(); }
+  bool write_rows(int begin, int end, const void* pixels) override {
+    return out_->write_scanlines(begin, end, 0, type_, pixels);
+  }
+  bool close() override {
+    if (closed_) return true;
+    closed_ = true;
+    return out_->close();
+  }
+  std::string error() const override { return out_->geterror(); }
+
+ private:
+  std::unique_ptr<OIIO::ImageOutput> out_;
+  OIIO::TypeDesc type_;
+  bool closed_ = false;
+};
+
+std::unique_ptr<Writer> open_writer(const std::string& format_path, const std::string& file,
+                                    const Layout& layout, std::string& error) try {
+  auto out = OIIO::ImageOutput::create(format_path);
+  if (!out) {
+    error = OIIO::geterror();
+    return nullptr;
+  }
+  if (!out->open(file, oiio_spec(layout))) {
+    error = out->geterror();
+    return nullptr;
+  }
+  return std::make_unique<OiioWriter>(std::move(out), oiio_type(layout.type));
+} catch (const std::exception& e) {
+  error = e.what();
+  return nullptr;
+}
+
+PixelType pixel_type(OIIO::TypeDesc t) {
+  if (t.basetype == OIIO::TypeDesc::UINT8) return PixelType::uint8;
+  if (t.basetype == OIIO::TypeDesc::UINT16) return PixelType::uint16;
+  return t.is_floating_point() ? PixelType::float32 : PixelType::other;
+}
+
+bool read(const std::string& path, ReadResult& result, std::string& error) try {
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(path, &config);
+  if (!in) {
+    error = OIIO::geterror();
+    return false;
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  result.layout = Layout{spec.width, spec.height, spec.nchannels, pixel_type(spec.format), spec.alpha_channel};
+  result.pixels.resize(std::size_t(spec.width) * spec.height * spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, result.pixels.data())) {
+    error = in->geterror();
+    return false;
+  }
+  return true;
+} catch (const std::exception& e) {
+  error = e.what();
+  return false;
+}
+
+bool read_size(const std::string& path, int& width, int& height, std::string& error) try {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) {
+    error = OIIO::geterror();
+    return false;
+  }
+  width = in->spec().width;
+  height = in->spec().height;
+  return true;
+} catch (const std::exception& e) {
+  error = e.what();
+  return false;
+}
+
+const Api api{abi_version, &open_writer, &read, &read_size};
+
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) const Api* r3d_image_plugin_api() { return &api; }
