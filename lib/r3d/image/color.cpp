@@ -21,11 +21,20 @@ float linear_to_srgb(float v) {
 namespace {
 
 // Encoding by table lookup: exact for every code boundary and much faster than pow per pixel.
+// A value's bucket of 1/8192 gives the code at the bucket's start; the code rises by at most
+// one within a bucket (the curve's steepest slope, 12.92 * 255 codes per unit, is under 8192).
 struct Srgb8Table {
-  std::array<float, 256> thresholds;  // linear value where code i-1 turns into code i
+  static constexpr int buckets = 8192;
+  std::array<float, 257> thresholds;  // linear value where code i-1 turns into code i; [256] above 1
+  std::array<std::uint8_t, buckets + 1> start;
   Srgb8Table() {
     thresholds[0] = -1.0f;
     for (int i = 1; i < 256; ++i) thresholds[i] = srgb_to_linear((i - 0.5f) / 255.0f);
+    thresholds[256] = INFINITY;
+    for (int b = 0, code = 0; b <= buckets; ++b) {
+      while (thresholds[code + 1] <= float(b) / buckets) ++code;
+      start[b] = std::uint8_t(code);
+    }
   }
 };
 
@@ -84,8 +93,10 @@ glm::vec4 from_srgb_hex(std::uint32_t rgb, float alpha) {
 std::uint8_t linear_to_srgb8(float v) {
   static const Srgb8Table table;
   if (!(v > 0.0f)) return 0;  // also catches NaN
-  auto it = std::upper_bound(table.thresholds.begin(), table.thresholds.end(), v);
-  return std::uint8_t(it - table.thresholds.begin() - 1);
+  v = std::min(v, 1.0f);
+  int code = table.start[int(v * Srgb8Table::buckets)];  // exact: a power of two
+  while (v >= table.thresholds[code + 1]) ++code;
+  return std::uint8_t(code);
 }
 
 std::optional<glm::vec4> parse_color(const std::string& text) {

@@ -97,3 +97,16 @@ TEST_CASE("parse_color: r,g,b[,a] are linear 0..1", "[color]") {
     CHECK_FALSE(parse_color(bad));
   }
 }
+
+TEST_CASE("linear_to_srgb8 steps exactly where a code's half-way value decodes", "[color]") {
+  // The table lookup's buckets must not move a step: on either side of every threshold.
+  for (int i = 1; i < 256; ++i) {
+    INFO("code " << i);
+    const float threshold = srgb_to_linear((i - 0.5f) / 255.0f);
+    CHECK(linear_to_srgb8(threshold) == i);
+    CHECK(linear_to_srgb8(std::nextafter(threshold, 0.0f)) == i - 1);
+  }
+  CHECK(linear_to_srgb8(1.0f) == 255);
+  CHECK(linear_to_srgb8(std::nextafter(1.0f, 2.0f)) == 255);
+  CHECK(linear_to_srgb8(1e-30f) == 0);
+}
