@@ -95,6 +95,9 @@ if(R3D_BUILD_TESTS)
   add_test(NAME cli.modeling COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/cli/modeling_test.py
     $<TARGET_FILE:render3d_cli>)
   set_tests_properties(cli.modeling PROPERTIES LABELS cli)
+  add_test(NAME cli.startup COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/cli/startup_test.py
+    $<TARGET_FILE:render3d_cli>)
+  set_tests_properties(cli.startup PROPERTIES LABELS cli)
   add_test(NAME lint.include_order COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/lint/include_order.py
     ${PROJECT_SOURCE_DIR})
   add_test(NAME lint.test_names COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/lint/test_names.py

@@ -1,4 +1,5 @@
-// Image files through OpenImageIO: round trips, colour encoding, atomic writes.
+// Image files (PNG through libpng, the rest through the OpenImageIO plugin): round trips,
+// colour encoding, the exact bytes of a PNG, atomic writes.
 #include "r3d/io/image_io.h"
 
 #include "r3d/core/error.h"
@@ -6,11 +7,15 @@
 #include "test_util.h"
 
 #include <catch2/catch.hpp>
+#include <zlib.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string_view>
 
 using namespace r3d;
 using namespace r3d::test;
@@ -32,6 +37,42 @@ Image test_image(int w, int h, int channels, bool hdr = false) {
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) im.at(x, y, 3) = 1.0f;
   return im;
+}
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::string from_hex(std::string_view hex) {
+  std::string out;
+  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) out += char(std::stoi(std::string(hex.substr(i, 2)), nullptr, 16));
+  return out;
+}
+
+std::string be32(std::uint32_t v) { return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; }
+
+std::string png_chunk(const std::string& type, const std::string& body) {
+  const std::string typed = type + body;
+  return be32(std::uint32_t(body.size())) + typed +
+         be32(std::uint32_t(crc32(0, reinterpret_cast<const Bytef*>(typed.data()), uInt(typed.size()))));
+}
+
+// A PNG file of the given header and filtered rows (`raw`), with chunks before the data.
+std::string png_file(int w, int h, int depth, int colour_type, const std::string& raw, const std::string& chunks = "",
+                     int interlace = 0) {
+  std::string packed(compressBound(uLong(raw.size())), '\0');
+  uLongf size = uLongf(packed.size());
+  compress(reinterpret_cast<Bytef*>(packed.data()), &size, reinterpret_cast<const Bytef*>(raw.data()), uLong(raw.size()));
+  packed.resize(size);
+  const std::string ihdr = be32(std::uint32_t(w)) + be32(std::uint32_t(h)) +
+                           std::string{char(depth), char(colour_type), 0, 0, char(interlace)};
+  return std::string("\x89PNG\r\n\x1a\n", 8) + png_chunk("IHDR", ihdr) + chunks + png_chunk("IDAT", packed) +
+         png_chunk("IEND", "");
+}
+
+void write_file(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
 }
 
 bool same_bytes(const Image& a, const Image& b) {
@@ -82,6 +123,86 @@ TEST_CASE("PNG alpha: straight in the file, premultiplied in memory", "[io][imag
     const float a = std::round(alphas[x] * 255) / 255;
     CHECK(back.at(x, 0, 3) == Approx(a));
     CHECK(back.at(x, 0, 0) == Approx(colour * a).margin(1e-6));
+  }
+}
+
+TEST_CASE("PNG bytes are those OpenImageIO wrote: same chunks, same compression", "[io][image]") {
+  // Golden files from OpenImageIO 2.4 (uint8 sRGB RGBA with straight alpha; a uint16 data
+  // image), which wrote every PNG before libpng was called directly: the gallery's bytes.
+  TempDir dir;
+  Image im(4, 3, 4);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 4; ++x) {
+      const float a = x == 3 && y == 2 ? 128 / 255.0f : 1.0f;
+      const int codes[] = {x * 60 + y * 20, 255 - x * 50, y * 100};
+      for (int c = 0; c < 3; ++c) im.at(x, y, c) = srgb_to_linear(codes[c] / 255.0f) * a;
+      im.at(x, y, 3) = a;
+    }
+  write_image(im, dir.file("rgba.png"));
+  CHECK(file_bytes(dir.file("rgba.png")) ==
+        from_hex("89504e470d0a1a0a0000000d4948445200000004000000030806000000b4f4aec60000000467414d"
+                 "410000b18f0bfc610500000001735247420337c74d53000000206348524d00007a26000080840000"
+                 "fa00000080e8000075300000ea6000003a98000017709cba513c000000096f464673000000000000"
+                 "000000da2ab6ce00000014744558746f69696f3a436f6c6f72537061636500735247425e2d4bbb00"
+                 "00001f4944415408996364f8cff0dfe61c03030cb38830a430883030c031ba402300fef9070f9444"
+                 "955e0000000049454e44ae426082"));
+  Image ids(3, 2, 1);
+  for (int i = 0; i < 6; ++i) ids.data()[i] = float(i * 12345);
+  write_data_image(ids, dir.file("ids.png"));
+  CHECK(file_bytes(dir.file("ids.png")) ==
+        from_hex("89504e470d0a1a0a0000000d4948445200000003000000021000000000e88fe585000000096f4646"
+                 "73000000000000000000da2ab6ce0000001649444154089963646030b034b06498b0fac0938fb200"
+                 "164004c11e5783a80000000049454e44ae426082"));
+}
+
+TEST_CASE("PNG reading expands palettes, low bit depths, transparency and interlacing", "[io][image]") {
+  // The values OpenImageIO read from these files, which the libpng reader must keep.
+  TempDir dir;
+  const std::string palette = png_chunk("PLTE", std::string("\xff\0\0\0\xff\0\0\0\xff\x0a\x14\x1e", 12)) +
+                              png_chunk("tRNS", std::string("\0\x80", 2));
+  write_file(dir.file("palette.png"), png_file(4, 1, 2, 3, std::string("\0\x1b", 2), palette));  // indices 0 1 2 3
+  const Image p = read_data_image(dir.file("palette.png"));
+  REQUIRE(p.channels() == 4);
+  const float want[4][4] = {{255, 0, 0, 0}, {0, 255, 0, 128}, {0, 0, 255, 255}, {10, 20, 30, 255}};
+  for (int x = 0; x < 4; ++x)
+    for (int c = 0; c < 4; ++c) CHECK(p.at(x, 0, c) == want[x][c]);
+
+  write_file(dir.file("bits.png"), png_file(8, 1, 1, 0, std::string("\0\xb0", 2)));  // grey, 1 bit: 10110000
+  const Image b = read_data_image(dir.file("bits.png"));
+  REQUIRE(b.channels() == 1);
+  const float bits[8] = {255, 0, 255, 255, 0, 0, 0, 0};
+  for (int x = 0; x < 8; ++x) CHECK(b.at(x, 0, 0) == bits[x]);
+
+  // Grey and alpha, 16 bits: alpha is the second channel.
+  write_file(dir.file("ga16.png"), png_file(1, 1, 16, 4, std::string("\0\x12\x34\x80\0", 5)));
+  const Image raw = read_data_image(dir.file("ga16.png"));
+  REQUIRE(raw.channels() == 2);
+  CHECK(raw.at(0, 0, 0) == 0x1234);
+  CHECK(raw.at(0, 0, 1) == 0x8000);
+  const Image ga = read_image(dir.file("ga16.png"));
+  CHECK(ga.at(0, 0, 1) == 0x8000 * (1.0f / 65535.0f));
+  CHECK(ga.at(0, 0, 0) == srgb_to_linear(0x1234 * (1.0f / 65535.0f)) * ga.at(0, 0, 1));
+
+  // Adam7 interlaced 2x2 grey: passes 1, 6 and 7 hold (0,0), (1,0) and row 1.
+  write_file(dir.file("interlaced.png"), png_file(2, 2, 8, 0, std::string("\0\x0a\0\x14\0\x1e\x28", 7), "", 1));
+  const Image i = read_data_image(dir.file("interlaced.png"));
+  CHECK(i.at(0, 0, 0) == 10);
+  CHECK(i.at(1, 0, 0) == 20);
+  CHECK(i.at(0, 1, 0) == 30);
+  CHECK(i.at(1, 1, 0) == 40);
+}
+
+TEST_CASE("a damaged PNG gives libpng's reason in the IoError", "[io][image]") {
+  TempDir dir;
+  std::string cut = png_file(8, 8, 8, 6, std::string(8 * 33, '\0'));
+  cut.erase(cut.size() - 30, 18);  // into the image data; the IDAT's CRC no longer matches
+  write_file(dir.file("cut.png"), cut);
+  try {
+    read_image(dir.file("cut.png"));
+    FAIL("no error");
+  } catch (const IoError& e) {
+    CHECK_THAT(e.message(), Catch::StartsWith("cannot read image '" + dir.file("cut.png") + "': "));
+    CHECK(e.message().size() > dir.file("cut.png").size() + 24);  // a reason follows
   }
 }
 

@@ -1,0 +1,114 @@
+#!/usr/bin/env python3
+"""What a render3d process loads: `--version` and a render to PNG never load OpenImageIO (its
+~250 libraries cost 0.4 s of start-up); JPEG, TIFF and EXR still work through the plugin
+librender3d_oiio.so, and a missing plugin is a clear error. Not timed: the loader's own log
+(LD_DEBUG=files) says which libraries a run opened. Run by ctest with the built binary:
+    python3 tests/cli/startup_test.py build/apps/render3d/render3d
+"""
+import os
+import struct
+import subprocess
+import sys
+import tempfile
+import unittest
+import zlib
+
+R3D = None
+
+
+def run(*args, env=None):
+    return subprocess.run([R3D, *args], capture_output=True, text=True, env={**os.environ, **(env or {})})
+
+
+def loaded_libraries(*args):
+    """The exit status and the file names of every shared library the run loaded."""
+    p = run(*args, env={"LD_DEBUG": "files"})
+    names = set()
+    for line in p.stderr.splitlines():
+        # "  1234:	file=libfoo.so.1 [0];  needed by ..." or "...;  dynamically loaded by ..."
+        if "file=" in line and ("needed by" in line or "dynamically loaded by" in line):
+            names.add(os.path.basename(line.split("file=", 1)[1].split(" ", 1)[0]))
+    return p.returncode, names
+
+
+def png_chunk(kind, body):
+    return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+
+
+class Startup(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+        self.cube = os.path.join(self.dir, "c.scad")
+        with open(self.cube, "w") as f:
+            f.write("cube(1);\n")
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def out(self, name):
+        return os.path.join(self.dir, name)
+
+    def assert_without_openimageio(self, libs):
+        self.assertTrue(any(n.startswith("libc.so") for n in libs), "LD_DEBUG=files gave no list")
+        self.assertFalse({n for n in libs if "OpenImageIO" in n or "render3d_oiio" in n},
+                         "OpenImageIO was loaded")
+
+    def test_version_loads_no_openimageio(self):
+        status, libs = loaded_libraries("--version")
+        self.assertEqual(status, 0)
+        self.assert_without_openimageio(libs)
+
+    def test_png_render_and_diff_load_no_openimageio(self):
+        png = self.out("c.png")
+        status, libs = loaded_libraries(self.cube, "-o", png, "--imgsize", "480,360")
+        self.assertEqual(status, 0)
+        self.assert_without_openimageio(libs)
+        status, libs = loaded_libraries("diff", png, png, "--diff-image", self.out("d.png"))
+        self.assertEqual(status, 0)
+        self.assert_without_openimageio(libs)
+
+    def test_exr_jpg_tif_through_the_plugin(self):
+        png = self.out("c.png")
+        self.assertEqual(run(self.cube, "-o", png, "--imgsize", "64,48").returncode, 0)
+        for ext in ("exr", "jpg", "tif"):
+            path = self.out("c." + ext)
+            status, libs = loaded_libraries(self.cube, "-o", path, "--imgsize", "64,48")
+            self.assertEqual(status, 0)
+            self.assertIn("librender3d_oiio.so", libs)
+            self.assertTrue(os.path.getsize(path) > 0)
+            # Read back through the plugin too: EXR and TIFF hold the PNG's pixels; JPEG is
+            # lossy (ringing at the edges) and has no alpha.
+            lossy = ["--threshold", "40", "--allowed", "0.05", "--allowed-coverage", "1"]
+            p = run("diff", png, path, *(lossy if ext == "jpg" else ["--threshold", "0"]))
+            self.assertEqual(p.returncode, 0, ext + ": " + p.stdout + p.stderr)
+
+    def test_missing_plugin_is_a_clear_error(self):
+        missing = {"RENDER3D_IMAGE_PLUGIN": self.out("nowhere/librender3d_oiio.so")}
+        p = run(self.cube, "-o", self.out("c.exr"), "--imgsize", "64,48", env=missing)
+        self.assertEqual(p.returncode, 3, p.stderr)
+        self.assertIn("cannot write '" + self.out("c.exr") + "'", p.stderr)
+        self.assertIn("image plugin librender3d_oiio.so", p.stderr)
+        self.assertIn("nowhere", p.stderr)
+        self.assertEqual(sorted(os.listdir(self.dir)), ["c.scad"])  # nothing half written
+        # PNG needs no plugin.
+        p = run(self.cube, "-o", self.out("c.png"), "--imgsize", "64,48", env=missing)
+        self.assertEqual(p.returncode, 0, p.stderr)
+
+    def test_libpng_errors_are_located_messages_not_raw_output(self):
+        # A PNG whose header is fine and whose image data is cut short.
+        header = png_chunk(b"IHDR", struct.pack(">IIBBBBB", 8, 8, 8, 6, 0, 0, 0))
+        data = zlib.compress(bytes(8 * 33))[:10]
+        bad = self.out("bad.png")
+        with open(bad, "wb") as f:
+            f.write(b"\x89PNG\r\n\x1a\n" + header + png_chunk(b"IDAT", data) + png_chunk(b"IEND", b""))
+        p = run("diff", bad, bad)
+        self.assertEqual(p.returncode, 3)
+        lines = p.stderr.splitlines()
+        self.assertEqual(len(lines), 1, p.stderr)  # libpng printed nothing of its own
+        self.assertTrue(lines[0].startswith("render3d: error: cannot read image '" + bad + "': "), lines[0])
+
+
+if __name__ == "__main__":
+    R3D = os.path.abspath(sys.argv.pop(1))
+    unittest.main(verbosity=2)
