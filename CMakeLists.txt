@@ -51,6 +51,12 @@ find_package(OpenImageIO CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
+# Plugins (lib/r3d/core/plugin.h): modules opened with dlopen on first use, so that a run
+# loads their libraries only when it needs them; in the build tree all in one folder.
+include(GNUInstallDirs)
+set(R3D_PLUGIN_BUILD_DIR ${PROJECT_BINARY_DIR}/plugins)
+set(R3D_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/render3d)
+
 add_subdirectory(lib)
 if(R3D_BUILD_PYTHON)
   add_subdirectory(bindings/python)

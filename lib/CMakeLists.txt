@@ -1,6 +1,6 @@
 # The render3d library. Sources are listed per module, in dependency order (docs/pipeline.md).
 set(R3D_SOURCES
-  r3d/core/error.cpp r3d/core/diagnostics.cpp r3d/core/progress.cpp r3d/core/thread_pool.cpp
+  r3d/core/error.cpp r3d/core/diagnostics.cpp r3d/core/progress.cpp r3d/core/thread_pool.cpp r3d/core/plugin.cpp
   r3d/math/degree_trig.cpp
   r3d/image/image.cpp r3d/image/color.cpp r3d/image/compare.cpp
   r3d/geometry/mesh.cpp r3d/geometry/normals.cpp r3d/geometry/edges.cpp
@@ -53,18 +53,19 @@ target_include_directories(render3d PRIVATE ${ZLIB_INCLUDE_DIRS})
 target_link_libraries(render3d PRIVATE ${ZLIB_LIBRARIES})
 
 include(GNUInstallDirs)
-# The other image formats (JPEG, TIFF, EXR) through OpenImageIO, in a plugin the library opens
-# with dlopen on first use (io/image_plugin.h): a process that writes PNG never loads
-# OpenImageIO's ~250 libraries. Built with the library, found by io/image_plugin.cpp.
+# Plugins (core/plugin.h, R3D_PLUGIN_*_DIR set at the top level): where plugin.cpp looks.
+set_source_files_properties(r3d/core/plugin.cpp PROPERTIES COMPILE_DEFINITIONS
+  "R3D_INSTALL_PLUGIN_DIR_RELATIVE=\"${R3D_PLUGIN_INSTALL_DIR}\";R3D_INSTALL_PLUGIN_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/render3d\";R3D_BUILD_PLUGIN_DIR=\"${R3D_PLUGIN_BUILD_DIR}\"")
+target_link_libraries(render3d PRIVATE ${CMAKE_DL_LIBS})
+# The image formats beyond PNG (JPEG, TIFF, EXR) through OpenImageIO (io/image_plugin.h): a
+# run that writes PNG never loads OpenImageIO's ~250 libraries.
 add_library(render3d_oiio MODULE r3d/io/oiio_plugin.cpp)
 target_include_directories(render3d_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(render3d_oiio PRIVATE -Wall -Wextra)
 target_link_libraries(render3d_oiio PRIVATE OpenImageIO::OpenImageIO)
-set_target_properties(render3d_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+set_target_properties(render3d_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${R3D_PLUGIN_BUILD_DIR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 add_dependencies(render3d render3d_oiio)
-set(R3D_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/render3d)
-set_source_files_properties(r3d/io/image_plugin.cpp PROPERTIES COMPILE_DEFINITIONS
-  "R3D_PLUGIN_FILE=\"$<TARGET_FILE_NAME:render3d_oiio>\";R3D_INSTALL_PLUGIN_DIR_RELATIVE=\"${R3D_PLUGIN_INSTALL_DIR}\";R3D_INSTALL_PLUGIN_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/render3d\";R3D_BUILD_PLUGIN_DIR=\"$<TARGET_FILE_DIR:render3d_oiio>\"")
 install(TARGETS render3d_oiio LIBRARY DESTINATION ${R3D_PLUGIN_INSTALL_DIR})
 
 include(CMakePackageConfigHelpers)

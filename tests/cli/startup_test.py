@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """What a render3d process loads: `--version` and a render to PNG never load OpenImageIO (its
-~250 libraries cost 0.4 s of start-up); JPEG, TIFF and EXR still work through the plugin
-librender3d_oiio.so, and a missing plugin is a clear error. Not timed: the loader's own log
+~250 libraries cost 0.4 s of start-up) nor the editor's HTTP server (httplib and OpenSSL,
+~5 ms); JPEG, TIFF and EXR still work through the plugin librender3d_oiio.so, and a missing
+plugin is a clear error. Not timed: the loader's own log
 (LD_DEBUG=files) says which libraries a run opened. Run by ctest with the built binary:
     python3 tests/cli/startup_test.py build/apps/render3d/render3d
 """
@@ -51,8 +52,8 @@ class Startup(unittest.TestCase):
 
     def assert_without_openimageio(self, libs):
         self.assertTrue(any(n.startswith("libc.so") for n in libs), "LD_DEBUG=files gave no list")
-        self.assertFalse({n for n in libs if "OpenImageIO" in n or "render3d_oiio" in n},
-                         "OpenImageIO was loaded")
+        heavy = ("OpenImageIO", "render3d_oiio", "render3d_http", "httplib", "libssl", "libcrypto")
+        self.assertFalse({n for n in libs if any(h in n for h in heavy)}, "heavy libraries were loaded")
 
     def test_version_loads_no_openimageio(self):
         status, libs = loaded_libraries("--version")
@@ -84,16 +85,22 @@ class Startup(unittest.TestCase):
             self.assertEqual(p.returncode, 0, ext + ": " + p.stdout + p.stderr)
 
     def test_missing_plugin_is_a_clear_error(self):
-        missing = {"RENDER3D_IMAGE_PLUGIN": self.out("nowhere/librender3d_oiio.so")}
+        missing = {"RENDER3D_PLUGIN_DIR": self.out("nowhere")}
         p = run(self.cube, "-o", self.out("c.exr"), "--imgsize", "64,48", env=missing)
         self.assertEqual(p.returncode, 3, p.stderr)
         self.assertIn("cannot write '" + self.out("c.exr") + "'", p.stderr)
-        self.assertIn("image plugin librender3d_oiio.so", p.stderr)
-        self.assertIn("nowhere", p.stderr)
+        self.assertIn("OpenImageIO plugin: render3d's plugin librender3d_oiio.so is not installed", p.stderr)
+        self.assertIn(self.out("nowhere/librender3d_oiio.so"), p.stderr)  # where it looked
         self.assertEqual(sorted(os.listdir(self.dir)), ["c.scad"])  # nothing half written
         # PNG needs no plugin.
         p = run(self.cube, "-o", self.out("c.png"), "--imgsize", "64,48", env=missing)
         self.assertEqual(p.returncode, 0, p.stderr)
+
+    def test_editor_without_its_http_plugin_is_a_clear_error(self):
+        p = run("edit", self.cube, "--port", "0", env={"RENDER3D_PLUGIN_DIR": self.out("nowhere")})
+        self.assertEqual(p.returncode, 1, p.stderr)
+        self.assertIn("the editor needs its HTTP server: render3d's plugin librender3d_http.so is not installed",
+                      p.stderr)
 
     def test_libpng_errors_are_located_messages_not_raw_output(self):
         # A PNG whose header is fine and whose image data is cut short.

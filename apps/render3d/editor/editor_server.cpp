@@ -4,10 +4,10 @@
 #include "editor_assets.h"
 #include "editor_command.h"
 #include "editor_session.h"
+#include "http_server.h"
 
 #include "r3d/core/error.h"
-
-#include <httplib.h>
+#include "r3d/core/plugin.h"
 
 #include <cerrno>
 #include <csignal>
@@ -15,7 +15,6 @@
 #include <filesystem>
 #include <iostream>
 #include <pthread.h>
-#include <sys/socket.h>
 #include <sys/stat.h>
 #include <thread>
 #include <unistd.h>
@@ -25,19 +24,19 @@ namespace {
 
 using nlohmann::json;
 
-void send_json(httplib::Response& res, const json& j, int status = 200) {
+void send_json(http::Response& res, const json& j, int status = 200) {
   res.status = status;
   res.set_content(j.dump(), "application/json");
 }
 
-void send_error(httplib::Response& res, const r3d::Error& e) {
+void send_error(http::Response& res, const r3d::Error& e) {
   send_json(res, {{"ok", false}, {"error", e.message()}, {"diagnostics", json::array({json::parse(r3d::Diagnostic::from(e).json())})}},
             dynamic_cast<const r3d::UsageError*>(&e) ? 400 : 500);
 }
 
 // Runs an API handler: JSON in, JSON out, library errors as JSON with a status.
 template <class F>
-void api(const httplib::Request& req, httplib::Response& res, F&& handler) {
+void api(const http::Request& req, http::Response& res, F&& handler) {
   try {
     json body;
     if (req.method == "POST") {
@@ -82,6 +81,18 @@ struct ScratchDir {
   }
 };
 
+std::unique_ptr<http::Server> create_server() {
+  std::string why_not;
+  auto entry = reinterpret_cast<http::EntryPoint>(r3d::open_plugin(http::file_name, http::entry_point, why_not));
+  const http::Api* api = entry ? entry() : nullptr;
+  if (api && api->abi_version != http::abi_version) {
+    api = nullptr;
+    why_not = std::string(http::file_name) + " is from another version of render3d";
+  }
+  if (!api) throw r3d::Error("the editor needs its HTTP server: " + why_not);
+  return api->create();
+}
+
 bool host_allowed(const std::string& host, int port) {
   const std::string p = ":" + std::to_string(port);
   return host == "127.0.0.1" + p || host == "localhost" + p;
@@ -108,77 +119,72 @@ int run_edit(const EditArgs& args) {
 
   ScratchDir scratch;
   EditorSession session(args.scene, scratch.path, args.max_steps);
-  httplib::Server server;
+  const std::unique_ptr<http::Server> server_ptr = create_server();
+  http::Server& server = *server_ptr;
   server.set_payload_max_length(16u << 20);
-  // httplib's default also sets SO_REUSEPORT, which lets a second editor share a port taken by
-  // the first (and get half of its requests): SO_REUSEADDR only, so a taken port is an error.
-  server.set_socket_options([](int sock) {
-    int yes = 1;
-    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
-  });
   int port = args.port;
 
-  server.set_pre_routing_handler([&](const httplib::Request& req, httplib::Response& res) {
-    if (!host_allowed(req.get_header_value("Host"), port)) {
+  server.pre_routing([&](const http::Request& req, http::Response& res) {
+    if (!host_allowed(req.header("host"), port)) {
       res.status = 403;
       res.set_content("render3d edit answers only to 127.0.0.1 and localhost\n", "text/plain");
-      return httplib::Server::HandlerResponse::Handled;
+      return true;
     }
     if (req.method == "POST") {
-      const std::string origin = req.get_header_value("Origin");
+      const std::string origin = req.header("origin");
       // JSON posts need a CORS preflight from other origins (which is never answered).
       if ((!origin.empty() && !host_allowed(origin.substr(origin.find("//") == std::string::npos ? 0 : origin.find("//") + 2), port)) ||
-          req.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
+          req.header("content-type").rfind("application/json", 0) != 0) {
         res.status = 403;
         res.set_content("cross-site or non-JSON post refused\n", "text/plain");
-        return httplib::Server::HandlerResponse::Handled;
+        return true;
       }
     }
-    return httplib::Server::HandlerResponse::Unhandled;
+    return false;
   });
 
-  server.Get(R"(/([a-z_]+\.(html|js|css|svg))?)", [](const httplib::Request& req, httplib::Response& res) {
-    const std::string name = req.matches[1].length() ? req.matches[1].str() : "index.html";
+  server.get(R"(/([a-z_]+\.(html|js|css|svg))?)", [](const http::Request& req, http::Response& res) {
+    const std::string name = req.matches.size() > 1 && !req.matches[1].empty() ? req.matches[1] : "index.html";
     const Asset* a = find_asset(name);
     if (!a) {
       res.status = 404;
       return;
     }
-    res.set_header("Cache-Control", "no-store");
-    res.set_content(std::string(a->bytes), std::string(a->content_type).c_str());
+    res.headers.emplace_back("Cache-Control", "no-store");
+    res.set_content(std::string(a->bytes), std::string(a->content_type));
   });
-  server.Get("/api/source", [&](const httplib::Request& req, httplib::Response& res) {
+  server.get("/api/source", [&](const http::Request& req, http::Response& res) {
     api(req, res, [&](const json&) { return session.source(); });
   });
-  server.Get("/api/objects", [&](const httplib::Request& req, httplib::Response& res) {
+  server.get("/api/objects", [&](const http::Request& req, http::Response& res) {
     api(req, res, [&](const json&) { return session.objects(); });
   });
-  server.Post("/api/render", [&](const httplib::Request& req, httplib::Response& res) {
+  server.post("/api/render", [&](const http::Request& req, http::Response& res) {
     api(req, res, [&](const json& body) { return session.render(body); });
   });
-  server.Post("/api/save", [&](const httplib::Request& req, httplib::Response& res) {
+  server.post("/api/save", [&](const http::Request& req, http::Response& res) {
     api(req, res, [&](const json& body) { return session.save(body); });
   });
-  server.Get("/api/pick", [&](const httplib::Request& req, httplib::Response& res) {
+  server.get("/api/pick", [&](const http::Request& req, http::Response& res) {
     api(req, res, [&](const json&) {
       if (!req.has_param("x") || !req.has_param("y")) throw r3d::UsageError("pick needs x and y");
-      return session.pick(std::atoi(req.get_param_value("x").c_str()), std::atoi(req.get_param_value("y").c_str()),
-                          req.has_param("deep") && req.get_param_value("deep") == "1");
+      return session.pick(std::atoi(req.param("x").c_str()), std::atoi(req.param("y").c_str()),
+                          req.param("deep") == "1");
     });
   });
   auto png = [&](bool ids) {
-    return [&, ids](const httplib::Request&, httplib::Response& res) {
+    return [&, ids](const http::Request&, http::Response& res) {
       const std::string bytes = ids ? session.ids_png() : session.image_png();
       if (bytes.empty()) {
         res.status = 404;
         return;
       }
-      res.set_header("Cache-Control", "no-store");
+      res.headers.emplace_back("Cache-Control", "no-store");
       res.set_content(bytes, "image/png");
     };
   };
-  server.Get("/api/image.png", png(false));
-  server.Get("/api/ids.png", png(true));
+  server.get("/api/image.png", png(false));
+  server.get("/api/ids.png", png(true));
 
   if (port == 0) {
     port = server.bind_to_any_port("127.0.0.1");

@@ -52,7 +52,8 @@ struct Api {
   bool (*read_size)(const std::string& path, int& width, int& height, std::string& error);
 };
 
-// The plugin's one exported symbol.
+// The plugin's file (core/plugin.h says where it is looked for) and its one exported symbol.
+inline constexpr const char* file_name = "librender3d_oiio.so";
 inline constexpr const char* entry_point = "r3d_image_plugin_api";
 using EntryPoint = const Api* (*)();
 
