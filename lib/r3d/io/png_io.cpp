@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <string>
+#include <vector>
 
 // libpng reports errors by longjmp to the setjmp of the function that called it. Every
 // function here that calls libpng therefore does its setjmp first and holds only plain
