@@ -141,13 +141,14 @@ bool is_literal(const Expr& e) {
 }  // namespace
 
 Value Evaluator::eval_range(const Expr& e, const ScopePtr& scope) {
+  // As OpenSCAD 2021.01: begin, then end, then step, each only while the ones before are
+  // numbers; anything else makes undef without a word (BOSL2's is_range() tests rely on it).
   Value b = eval(*e.items[0], scope);
+  if (!b.is_number()) return {};
   Value en = eval(*e.items[1], scope);
+  if (!en.is_number()) return {};
   Value st = e.item(2) ? eval(*e.items[2], scope) : Value::number(1);
-  if (!b.is_number() || !en.is_number() || !st.is_number()) {
-    warn("range values must be numbers", e.loc);
-    return {};
-  }
+  if (!st.is_number()) return {};
   Range r{b.as_number(), st.as_number(), en.as_number()};
   if (!e.item(2)) {
     if (r.begin > r.end) {

@@ -48,3 +48,5 @@ module twice_m() echo("first");
 module twice_m() echo("second");
 echo(twice());
 twice_m();
+// A range of something other than numbers is undef, silently.
+echo([1:true:5], [0:"a"], ["a":1:2], is_undef([1:undef:3]));
