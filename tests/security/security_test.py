@@ -182,6 +182,11 @@ class Security(unittest.TestCase):
         self.assertLess(os.path.getsize(self.path("dem.png")), 20000)
         self.refused_quickly('terrain(file="dem.png");\n', "use step = n", seconds=5)
 
+    # 6. The same for surface(), which read the whole image first.
+    def test_huge_png_surface_is_refused_before_decoding(self):
+        blank_png(self.path("s.png"), 4000, 4000)
+        self.refused_quickly('surface(file="s.png");\n', "over the 2048 x 2048 a surface may have", seconds=5)
+
     # 6. A CSV DEM of 2 x 3 million points.
     def test_huge_csv_dem_is_refused(self):
         with open(self.path("dem.csv"), "w") as f:

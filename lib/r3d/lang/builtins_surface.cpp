@@ -55,7 +55,20 @@ Grid read_dat(ModuleCall& c, const std::string& path) {
   return g;
 }
 
+// As terrain(): a few kilobytes of PNG can announce 4000 x 4000 pixels (a gigabyte of mesh),
+// so the size is checked on the header, before decoding.
+constexpr double kMaxSurfacePixels = 2048.0 * 2048.0;
+
 Grid read_picture(ModuleCall& c, const std::string& path, bool invert) {
+  ImageSize size;
+  try {
+    size = read_image_size(path);
+  } catch (const Error& e) {
+    c.fail("cannot read the surface image '" + path + "': " + e.what());
+  }
+  if (double(size.width) * size.height > kMaxSurfacePixels)
+    c.fail("surface(): the image '" + path + "' is " + std::to_string(size.width) + " x " +
+           std::to_string(size.height) + " pixels, over the 2048 x 2048 a surface may have (scale it down)");
   Image img;
   try {
     img = read_data_image(path);  // 8-bit codes 0..255, no colour decoding
