@@ -130,13 +130,9 @@ int run_export(const cli::RenderArgs& args) {
   if (ext == ".echo") {
     // As OpenSCAD's echo export: the ECHO lines, one a line; no geometry is made.
     const LoadResult loaded = load(args.scene, args, false);
-    write_atomically(args.output, [&](const std::string& temp) {
-      std::FILE* f = std::fopen(temp.c_str(), "wb");
-      if (!f) throw IoError("cannot write '" + args.output + "'");
-      bool ok = true;
-      for (const std::string& line : loaded.echo) ok = ok && std::fprintf(f, "%s\n", line.c_str()) >= 0;
-      if (std::fclose(f) != 0 || !ok) throw IoError("cannot write '" + args.output + "'");
-    });
+    std::string text;
+    for (const std::string& line : loaded.echo) text += line + "\n";
+    write_text_atomically(args.output, text);
     return 0;
   }
   const LoadResult loaded = load(args.scene, args);

@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 
 namespace r3d {
 namespace {
@@ -237,12 +236,7 @@ bool is_drawing_path(const std::string& path) {
 
 void write_drawing(const Drawing& d, const std::string& path, double dpi) {
   if (lower_extension(path) == ".svg") {
-    const std::string text = svg_drawing(d);
-    write_atomically(path, [&](const std::string& tmp) {
-      std::ofstream f(tmp, std::ios::binary);
-      f << text;
-      if (!f.flush()) throw IoError("cannot write '" + path + "'");
-    });
+    write_text_atomically(path, svg_drawing(d));
     return;
   }
   if (!is_writable_image_path(path))

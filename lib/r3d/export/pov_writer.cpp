@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 
 namespace r3d {
 namespace {
@@ -119,13 +118,7 @@ std::string pov_scene(const Scene& scene, const RenderOptions& opt) {
 }
 
 void write_pov(const Scene& scene, const RenderOptions& options, const std::string& path) {
-  const std::string text = pov_scene(scene, options);
-  write_atomically(path, [&](const std::string& temp) {
-    std::ofstream f(temp, std::ios::binary);
-    f << text;
-    f.close();
-    if (!f) throw IoError("cannot write '" + path + "'");
-  });
+  write_text_atomically(path, pov_scene(scene, options));
 }
 
 }  // namespace r3d

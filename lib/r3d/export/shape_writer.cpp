@@ -5,7 +5,6 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
 
 namespace r3d {
 
@@ -45,12 +44,7 @@ bool is_shape_path(const std::string& path) {
 }
 
 void write_shape(const Polygon2d& shape, const std::string& path) {
-  const std::string text = lower_extension(path) == ".svg" ? svg_text(shape) : dxf_text(shape);
-  write_atomically(path, [&](const std::string& tmp) {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f.flush()) throw IoError("cannot write '" + path + "'");
-  });
+  write_text_atomically(path, lower_extension(path) == ".svg" ? svg_text(shape) : dxf_text(shape));
 }
 
 }  // namespace r3d

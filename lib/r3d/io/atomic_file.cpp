@@ -137,6 +137,15 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
+void write_text_atomically(const std::string& path, const std::string& text) {
+  write_atomically(path, [&](const std::string& temp) {
+    std::ofstream f(temp, std::ios::binary);
+    f << text;
+    f.close();
+    if (!f) throw IoError("cannot write '" + path + "'");
+  });
+}
+
 std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError("cannot open '" + path + "': " + std::strerror(errno));

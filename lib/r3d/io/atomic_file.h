@@ -20,6 +20,9 @@ enum class SymlinkAtPath {
 void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write,
                       SymlinkAtPath symlink = SymlinkAtPath::replace);
 
+// Writes text to path through write_atomically; IoError when it cannot be written.
+void write_text_atomically(const std::string& path, const std::string& text);
+
 // A new, empty temporary file for an output `path`: in the same folder (so the rename is
 // atomic), with the same extension (writers that choose the format by the name still can), an
 // unpredictable name, created O_CREAT|O_EXCL|O_NOFOLLOW so that nothing planted there (a
