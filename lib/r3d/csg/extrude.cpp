@@ -94,17 +94,22 @@ class Builder {
   std::map<Key, std::uint32_t> index_;
 };
 
-// Splits the quad a-b-c-d (counter-clockwise from outside) along its shorter diagonal; ties
-// go to a-c.
-void quad(Builder& b, const vec3& pa, const vec3& pb, const vec3& pc, const vec3& pd) {
+// Splits the quad a-b-c-d (counter-clockwise from outside) into two triangles, along a-c or
+// along b-d.
+void split_quad(Builder& b, const vec3& pa, const vec3& pb, const vec3& pc, const vec3& pd, bool along_ac) {
   const std::uint32_t a = b.vertex(pa), bb = b.vertex(pb), c = b.vertex(pc), d = b.vertex(pd);
-  if (glm::length(pc - pa) <= glm::length(pd - pb)) {
+  if (along_ac) {
     b.triangle(a, bb, c);
     b.triangle(a, c, d);
   } else {
     b.triangle(a, bb, d);
     b.triangle(bb, c, d);
   }
+}
+
+// Splits the quad along its shorter diagonal; ties go to a-c.
+void quad(Builder& b, const vec3& pa, const vec3& pb, const vec3& pc, const vec3& pd) {
+  split_quad(b, pa, pb, pc, pd, glm::length(pc - pa) <= glm::length(pd - pb));
 }
 
 // OpenSCAD's sgn_vdiff: -1 when a is the shorter, 1 when b is, 0 when their lengths agree
@@ -184,14 +189,7 @@ Mesh linear_extrude(const Polygon2d& shape, const LinearExtrude& p) {
         const vec3 prev2 = place(o[i], j + 1), curr2 = place(o[(i + 1) % n], j + 1);
         const int shorter = compare_lengths(vec2(prev1 - curr2), vec2(curr1 - prev2));
         const bool along_prev1_curr2 = (shorter == -1 || (shorter == 0 && !flip)) != any_zero;
-        const std::uint32_t a = b.vertex(prev1), bb = b.vertex(curr1), c = b.vertex(curr2), d = b.vertex(prev2);
-        if (along_prev1_curr2) {
-          b.triangle(a, bb, c);
-          b.triangle(a, c, d);
-        } else {
-          b.triangle(a, bb, d);
-          b.triangle(bb, c, d);
-        }
+        split_quad(b, prev1, curr1, curr2, prev2, along_prev1_curr2);
       }
     }
   }
