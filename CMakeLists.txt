@@ -56,6 +56,17 @@ find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 set(R3D_PLUGIN_BUILD_DIR ${PROJECT_BINARY_DIR}/plugins)
 set(R3D_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/render3d)
+# r3d_add_plugin(NAME USER SOURCE...): the plugin NAME, built into that folder with only its
+# entry points visible and installed beside the library; USER (the target that opens it)
+# depends on it, so that building USER builds it.
+function(r3d_add_plugin name user)
+  add_library(${name} MODULE ${ARGN})
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${R3D_PLUGIN_BUILD_DIR}
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  add_dependencies(${user} ${name})
+  install(TARGETS ${name} LIBRARY DESTINATION ${R3D_PLUGIN_INSTALL_DIR})
+endfunction()
 
 add_subdirectory(lib)
 if(R3D_BUILD_PYTHON)

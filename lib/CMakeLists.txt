@@ -59,14 +59,9 @@ set_source_files_properties(r3d/core/plugin.cpp PROPERTIES COMPILE_DEFINITIONS
 target_link_libraries(render3d PRIVATE ${CMAKE_DL_LIBS})
 # The image formats beyond PNG (JPEG, TIFF, EXR) through OpenImageIO (io/image_plugin.h): a
 # run that writes PNG never loads OpenImageIO's ~250 libraries.
-add_library(render3d_oiio MODULE r3d/io/oiio_plugin.cpp)
+r3d_add_plugin(render3d_oiio render3d r3d/io/oiio_plugin.cpp)
 target_include_directories(render3d_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(render3d_oiio PRIVATE -Wall -Wextra)
 target_link_libraries(render3d_oiio PRIVATE OpenImageIO::OpenImageIO)
-set_target_properties(render3d_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${R3D_PLUGIN_BUILD_DIR}
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-add_dependencies(render3d render3d_oiio)
-install(TARGETS render3d_oiio LIBRARY DESTINATION ${R3D_PLUGIN_INSTALL_DIR})
 
 include(CMakePackageConfigHelpers)
 install(TARGETS render3d EXPORT render3dTargets

@@ -27,10 +27,5 @@ target_sources(render3d_cli PRIVATE
 target_include_directories(render3d_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/editor)
 target_link_libraries(render3d_cli PRIVATE nlohmann_json::nlohmann_json)
 # The HTTP server in a plugin (editor/http_server.h): httplib and OpenSSL load only for `edit`.
-add_library(render3d_http MODULE editor/http_plugin.cpp)
-target_compile_options(render3d_http PRIVATE -Wall -Wextra)
+r3d_add_plugin(render3d_http render3d_cli editor/http_plugin.cpp)
 target_link_libraries(render3d_http PRIVATE PkgConfig::HTTPLIB)
-set_target_properties(render3d_http PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${R3D_PLUGIN_BUILD_DIR}
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-add_dependencies(render3d_cli render3d_http)
-install(TARGETS render3d_http LIBRARY DESTINATION ${R3D_PLUGIN_INSTALL_DIR})
