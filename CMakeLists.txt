@@ -14,8 +14,19 @@ option(R3D_BUILD_TESTS "Build the tests" ${R3D_TOP_LEVEL})
 option(R3D_BUILD_APPS "Build the render3d command-line tool" ON)
 option(R3D_BUILD_BENCHMARKS "Build the benchmarks in reference/perf" ${R3D_TOP_LEVEL})
 option(R3D_SANITIZE "Build with -fsanitize=address,undefined" OFF)
-option(R3D_BUILD_PYTHON "Build the Python module (pip install ./bindings/python sets it)" OFF)
 option(R3D_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; everything instrumented)" OFF)
+# The Python module: built by a top-level build when pybind11 and Python's headers are there
+# (the python test imports it from the build folder), so that the library is compiled once
+# for the CLI, the tests and the module; pip install ./bindings/python sets it too.
+set(_r3d_python_default OFF)
+if(R3D_TOP_LEVEL AND NOT R3D_SANITIZE AND NOT R3D_FUZZ)
+  find_package(Python 3.9 QUIET COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python_FOUND AND pybind11_FOUND)
+    set(_r3d_python_default ON)
+  endif()
+endif()
+option(R3D_BUILD_PYTHON "Build the Python module" ${_r3d_python_default})
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -94,34 +105,6 @@ endif()
 if(R3D_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-  include(bindings/python/tests.cmake)
-  # Every gallery example renders (into the build folder, so the check leaves docs/ alone).
-  add_test(NAME gallery COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/docs/gallery.py
-    --render3d $<TARGET_FILE:render3d_cli> --out ${PROJECT_BINARY_DIR}/gallery --markdown "")
-  add_test(NAME drawings COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/docs/drawings.py
-    --render3d $<TARGET_FILE:render3d_cli> --out ${PROJECT_BINARY_DIR}/drawings --markdown "")
-  add_test(NAME cli COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/cli/cli_test.py
-    $<TARGET_FILE:render3d_cli>)
-  set_tests_properties(cli PROPERTIES LABELS cli)
-  add_test(NAME cli.views COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/cli/views_test.py
-    $<TARGET_FILE:render3d_cli>)
-  set_tests_properties(cli.views PROPERTIES LABELS cli)
-  add_test(NAME cli.molecule_terrain COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/cli/molecule_terrain_test.py
-    $<TARGET_FILE:render3d_cli>)
-  set_tests_properties(cli.molecule_terrain PROPERTIES LABELS cli)
-  add_test(NAME cli.modeling COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/cli/modeling_test.py
-    $<TARGET_FILE:render3d_cli>)
-  set_tests_properties(cli.modeling PROPERTIES LABELS cli)
-  add_test(NAME cli.startup COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/cli/startup_test.py
-    $<TARGET_FILE:render3d_cli>)
-  set_tests_properties(cli.startup PROPERTIES LABELS cli)
-  add_test(NAME lint.include_order COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/lint/include_order.py
-    ${PROJECT_SOURCE_DIR})
-  add_test(NAME lint.test_names COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/lint/test_names.py
-    ${PROJECT_SOURCE_DIR})
-  add_test(NAME install.consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
-    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/tests/consumer -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer
-    -P ${PROJECT_SOURCE_DIR}/tests/consumer/consumer_test.cmake)
   add_subdirectory(reference)
 endif()
 if(R3D_FUZZ)

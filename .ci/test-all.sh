@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Builds render3d and runs every test: the Python module (pytest), the Release build (unit,
-# CLI, install, gallery, live POV-Ray and OpenSCAD references), then the unit and CLI tests
-# again under AddressSanitizer + UBSan.
+# Builds render3d and runs every test: the Release build (unit, CLI, the Python module under
+# pytest, install, gallery, live POV-Ray and OpenSCAD references), then the unit, CLI and
+# editor tests again under AddressSanitizer + UBSan.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=$(nproc)
@@ -13,15 +13,17 @@ export R3D_REQUIRE_EDITOR_TESTS=1
 # Each stage's start time, so that a CI log shows where the minutes go.
 stage() { echo "== $1 (at ${SECONDS} s)"; }
 
-# The Python module, built by pip through the same CMake project (bindings/python), into a
-# venv that the `python` ctest entry uses; it must exist before build/ is configured.
-stage "Python module"
+# The venv the `python` ctest entry runs (numpy, pytest); it must exist before build/ is
+# configured. The module itself is built by the Release build (R3D_BUILD_PYTHON), so the
+# library is compiled once for the CLI, the tests and the module; the tests import it from
+# build/python/ (bindings/python/tests.cmake).
+stage "Python venv"
 python3 -m venv .venv
-.venv/bin/pip install -q scikit-build-core pybind11 numpy pytest
-CMAKE_BUILD_PARALLEL_LEVEL="$JOBS" .venv/bin/pip install -q ./bindings/python
+.venv/bin/pip install -q numpy pytest
 
 stage "Release build"
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DR3D_REQUIRE_REFERENCE=ON -DR3D_BUILD_PYTHON=ON \
+  -DPython_EXECUTABLE="$PWD/.venv/bin/python"
 cmake --build build -j "$JOBS"
 stage "Release tests"
 ctest --test-dir build --output-on-failure -j "$JOBS"
@@ -33,8 +35,10 @@ ctest --test-dir build --output-on-failure -j "$JOBS"
 # four fuzz targets 20 s each from the seed corpus; a crash, hang, leak or out-of-memory fails
 # the run. lsan.supp: fontconfig keeps 288 bytes for the process's lifetime (its bug, not ours).
 stage "sanitizer build"
+# Line tables are all the sanitizers' reports need (file:line in every frame); full debug
+# information for CGAL's templates made the CGAL files the slowest part of the whole run.
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-san -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DR3D_FUZZ=ON \
-  -DR3D_BUILD_BENCHMARKS=OFF
+  -DR3D_BUILD_BENCHMARKS=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG"
 cmake --build build-san -j "$JOBS" --target fuzz_all r3d_unit_tests render3d_cli
 stage "sanitizer tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

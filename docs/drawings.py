@@ -37,8 +37,8 @@ x, front and right views share z, exactly. `--iso` adds an isometric view (visib
 as drawings show it) in the free corner. Each view is labelled; the title line gives the
 projection method, its ISO 5456-2 symbol and the scale.
 
-The same drawing from C++ is `r3d::draw_views(scene, options)` (`r3d/render/multiview.h`), a
-`Drawing` of sheet lines in millimetres, written by `r3d::write_drawing` (`r3d/export/drawing_writer.h`);
+The same drawing from C++ is `r3d::draw_views(scene, options, diagnostics)` (`r3d/drawing/multiview.h`), a
+`Drawing` of sheet lines in millimetres, written by `r3d::write_drawing` (`r3d/drawing/drawing_writer.h`);
 from Python `render3d.views(scene_or_path, ...)` returns a `Drawing` (lines as numpy arrays,
 `svg()`, `to_image()`, shown inline in Jupyter) and `render3d.write_views(...)` writes it.
 

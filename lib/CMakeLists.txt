@@ -1,24 +1,31 @@
-# The render3d library. Sources are listed per module, in dependency order (docs/pipeline.md).
-set(R3D_SOURCES
-  r3d/core/error.cpp r3d/core/diagnostics.cpp r3d/core/progress.cpp r3d/core/thread_pool.cpp r3d/core/plugin.cpp
-  r3d/math/degree_trig.cpp
-  r3d/image/image.cpp r3d/image/color.cpp r3d/image/compare.cpp
-  r3d/geometry/mesh.cpp r3d/geometry/normals.cpp r3d/geometry/edges.cpp
-  r3d/scene/camera.cpp r3d/scene/material.cpp r3d/scene/scene.cpp
-  r3d/raster/clip.cpp r3d/raster/rasterizer.cpp r3d/raster/lines.cpp
-  r3d/shading/lighting.cpp r3d/shading/lighting_batch.cpp r3d/shading/shadow_map.cpp
-  r3d/render/view.cpp r3d/render/renderer.cpp r3d/render/shade_pass.cpp r3d/render/stereo.cpp r3d/render/axes.cpp
-  r3d/render/hidden_lines.cpp r3d/render/multiview.cpp
-  r3d/io/atomic_file.cpp r3d/io/image_io.cpp r3d/io/png_io.cpp r3d/io/image_plugin.cpp r3d/io/mesh_io.cpp r3d/io/dxf_io.cpp r3d/io/obj_io.cpp r3d/io/off_io.cpp r3d/io/ply_io.cpp
-  r3d/io/molecule_io.cpp
-  r3d/io/dem_io.cpp
-  r3d/io/npz_io.cpp
-  r3d/export/pov_writer.cpp
-  r3d/export/shape_writer.cpp
-  r3d/export/drawing_writer.cpp
-  r3d/load/scene_file.cpp r3d/load/editable_scene.cpp
-)
-add_library(render3d ${R3D_SOURCES})
+# The render3d library, module by module in the stages' order (docs/pipeline.md: each module
+# after the modules it includes; tests/lint/include_order.py checks the order). Modules with
+# many files list their own sources (and private dependencies) in their sources.cmake.
+set(R3D_MODULES core math image geometry raster scene modeling io shading csg text render drawing export lang load)
+set(R3D_core_SOURCES r3d/core/error.cpp r3d/core/diagnostics.cpp r3d/core/progress.cpp r3d/core/thread_pool.cpp
+  r3d/core/plugin.cpp)
+set(R3D_math_SOURCES r3d/math/degree_trig.cpp)
+set(R3D_image_SOURCES r3d/image/image.cpp r3d/image/color.cpp r3d/image/compare.cpp)
+set(R3D_geometry_SOURCES r3d/geometry/mesh.cpp r3d/geometry/normals.cpp r3d/geometry/edges.cpp)
+set(R3D_raster_SOURCES r3d/raster/clip.cpp r3d/raster/rasterizer.cpp r3d/raster/lines.cpp)
+set(R3D_scene_SOURCES r3d/scene/camera.cpp r3d/scene/material.cpp r3d/scene/scene.cpp)
+set(R3D_io_SOURCES r3d/io/atomic_file.cpp r3d/io/image_io.cpp r3d/io/png_io.cpp r3d/io/image_plugin.cpp
+  r3d/io/mesh_io.cpp r3d/io/dxf_io.cpp r3d/io/obj_io.cpp r3d/io/off_io.cpp r3d/io/ply_io.cpp r3d/io/molecule_io.cpp
+  r3d/io/dem_io.cpp r3d/io/npz_io.cpp)
+set(R3D_shading_SOURCES r3d/shading/lighting.cpp r3d/shading/lighting_batch.cpp r3d/shading/shadow_map.cpp)
+set(R3D_render_SOURCES r3d/render/view.cpp r3d/render/renderer.cpp r3d/render/shade_pass.cpp r3d/render/stereo.cpp
+  r3d/render/axes.cpp)
+set(R3D_drawing_SOURCES r3d/drawing/hidden_lines.cpp r3d/drawing/multiview.cpp r3d/drawing/drawing_writer.cpp)
+set(R3D_export_SOURCES r3d/export/pov_writer.cpp r3d/export/shape_writer.cpp)
+set(R3D_load_SOURCES r3d/load/scene_file.cpp r3d/load/editable_scene.cpp)
+add_library(render3d)
+foreach(module IN LISTS R3D_MODULES)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/r3d/${module}/sources.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/r3d/${module}/sources.cmake)
+  else()
+    target_sources(render3d PRIVATE ${R3D_${module}_SOURCES})
+  endif()
+endforeach()
 add_library(render3d::render3d ALIAS render3d)
 target_include_directories(render3d PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
@@ -28,10 +35,6 @@ target_compile_features(render3d PUBLIC cxx_std_20)
 # -Wno-restrict: GCC 12 false positives on std::string concatenation at -O3.
 # -fno-math-errno lets sqrt vectorize (results are unchanged: errno is never read).
 target_compile_options(render3d PRIVATE -Wall -Wextra -Wno-restrict -ffp-contract=off -fno-math-errno)
-# Modules with many files list their own sources (and private dependencies).
-foreach(module modeling text csg lang)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/r3d/${module}/sources.cmake OPTIONAL)
-endforeach()
 # nlohmann-json (header-only) writes JSON diagnostics; consumers of the package never need it.
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 target_link_libraries(render3d PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
@@ -63,18 +66,5 @@ r3d_add_plugin(render3d_oiio render3d r3d/io/oiio_plugin.cpp)
 target_include_directories(render3d_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(render3d_oiio PRIVATE OpenImageIO::OpenImageIO)
 
-include(CMakePackageConfigHelpers)
-install(TARGETS render3d EXPORT render3dTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# Internal headers (CGAL types under csg/nef) stay out of the installed package.
-install(DIRECTORY r3d DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h" PATTERN "nef" EXCLUDE)
-install(EXPORT render3dTargets NAMESPACE render3d:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/render3d)
-configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/cmake/render3dConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/render3dConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/render3d)
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/render3dConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/render3dConfig.cmake
-  ${CMAKE_CURRENT_BINARY_DIR}/render3dConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/render3d)
+# The installed package: the public headers and a shared library (cmake/package.cmake).
+include(cmake/package.cmake)

@@ -9,10 +9,13 @@ set(R3D_TEST_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 add_executable(r3d_unit_tests
   unit/main.cpp
   unit/core/saturate_test.cpp
+  unit/core/diagnostics_test.cpp
   unit/core/thread_pool_test.cpp
   unit/csg/csg_test.cpp
   unit/csg/clean_mesh_test.cpp
   unit/csg/solids_test.cpp
+  unit/csg/twod_test.cpp
+  unit/drawing/multiview_test.cpp
   unit/fuzz/fuzz_regressions_test.cpp
   fuzz/fuzz_bodies.cpp
   fuzz/fuzz_csg_body.cpp
@@ -55,12 +58,10 @@ add_executable(r3d_unit_tests
   unit/render/stereo_test.cpp
   unit/render/vanishing_test.cpp
   unit/render/axes_test.cpp
-  unit/render/multiview_test.cpp
   unit/scene/scene_test.cpp
   unit/shading/lighting_batch_test.cpp
   unit/shading/lighting_test.cpp
   unit/shading/shadow_map_test.cpp
-  unit/twod/twod_test.cpp
   unit/text/text_shape_test.cpp
 )
 target_include_directories(r3d_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
@@ -76,14 +77,52 @@ catch_discover_tests(r3d_unit_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES LABELS unit)
 
-# The standard library (lib/r3d/lang/stdlib): every module against live OpenSCAD.
-find_program(R3D_OPENSCAD openscad)
-if(R3D_OPENSCAD AND TARGET render3d_cli)
-  add_test(NAME stdlib COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/stdlib/stdlib_test.py
-    $<TARGET_FILE:render3d_cli> --openscad ${R3D_OPENSCAD})
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# The command-line tool (tests/cli), and every example of docs/gallery.md and docs/drawings.md
+# rendered (into the build folder, so the check leaves docs/ alone).
+if(TARGET render3d_cli)
+  add_test(NAME gallery COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/docs/gallery.py
+    --render3d $<TARGET_FILE:render3d_cli> --out ${PROJECT_BINARY_DIR}/gallery --markdown "")
+  add_test(NAME drawings COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/docs/drawings.py
+    --render3d $<TARGET_FILE:render3d_cli> --out ${PROJECT_BINARY_DIR}/drawings --markdown "")
+  function(r3d_add_cli_test name script)
+    add_test(NAME ${name} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}
+      $<TARGET_FILE:render3d_cli>)
+    set_tests_properties(${name} PROPERTIES LABELS cli)
+  endfunction()
+  r3d_add_cli_test(cli cli_test.py)
+  r3d_add_cli_test(cli.views views_test.py)
+  r3d_add_cli_test(cli.molecule_terrain molecule_terrain_test.py)
+  r3d_add_cli_test(cli.modeling modeling_test.py)
+  r3d_add_cli_test(cli.startup startup_test.py)
+endif()
+
+# The library's house rules (tests/lint).
+add_test(NAME lint.include_order COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/lint/include_order.py
+  ${PROJECT_SOURCE_DIR})
+add_test(NAME lint.test_names COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/lint/test_names.py
+  ${PROJECT_SOURCE_DIR})
+# Labelled, so that `ctest -L lint` runs them (without a label it ran none).
+set_tests_properties(lint.include_order lint.test_names PROPERTIES LABELS lint)
+
+# The installed package used by a project of its own (tests/consumer).
+add_test(NAME install.consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.cmake)
+
+# The Python module's tests (tests/python), when a venv has it installed.
+include(${PROJECT_SOURCE_DIR}/bindings/python/tests.cmake)
+
+# The standard library (lib/r3d/lang/stdlib): every module against live OpenSCAD (skipped
+# without it unless R3D_REQUIRE_REFERENCE is ON: reference_tools.cmake).
+include(reference_tools.cmake)
+if(TARGET render3d_cli)
+  r3d_find_reference_tool(OPENSCAD_EXECUTABLE openscad)
+  r3d_add_tool_test(NAME stdlib TOOL OPENSCAD_EXECUTABLE PROGRAM openscad
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/stdlib/stdlib_test.py
+      $<TARGET_FILE:render3d_cli> --openscad ${OPENSCAD_EXECUTABLE})
   set_tests_properties(stdlib PROPERTIES LABELS "stdlib;openscad" TIMEOUT 600)
-else()
-  message(STATUS "stdlib test: needs openscad and the CLI")
 endif()
 
 # BOSL2's own test suite with openscad-test's rules, one entry of every file (the whole

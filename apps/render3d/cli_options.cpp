@@ -1,12 +1,14 @@
 #include "cli_options.h"
 
 #include "r3d/image/color.h"
+#include "r3d/text/text_mesh.h"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <tuple>
 
 namespace cli {
 namespace {
@@ -34,12 +36,21 @@ std::vector<double> numbers(const std::string& text, const std::string& option) 
 
 }  // namespace
 
-void add_render_options(CLI::App& cmd, RenderArgs& a, bool image_output) {
+void add_scene_options(CLI::App& cmd, RenderArgs& a, const std::string& output_help) {
   cmd.add_option("scene", a.scene, "scene (.scad .r3d) or mesh file (.stl .obj .off .ply)")->required();
   cmd.add_option("-D", a.defines, "name=value: set a variable of the scene, as OpenSCAD's -D")->allow_extra_args(false);
-  cmd.add_option("-o,--output", a.output,
-                 image_output ? "output image (.png .jpg .tif .exr)" : "output (.pov .stl .off .obj .ply)")
-      ->required();
+  cmd.add_option("-o,--output", a.output, output_help)->required();
+  cmd.add_option("--threads", a.threads, "worker threads (0 = all); the output is the same");
+  cmd.add_flag("-q,--quiet", a.quiet, "print no warnings");
+  cmd.add_option("--diagnostics", a.diagnostics,
+                 "text|json: errors and warnings as compiler messages (default) or one JSON object per line")
+      ->check(CLI::IsMember({"text", "json"}));
+  cmd.add_flag("--werror", a.werror, "treat warnings as errors: exit 1 and write nothing");
+  cmd.add_option("--timeout", a.timeout, "S: stop after S seconds (exit 1, nothing written)");
+}
+
+void add_render_options(CLI::App& cmd, RenderArgs& a, bool image_output) {
+  add_scene_options(cmd, a, image_output ? "output image (.png .jpg .tif .exr)" : "output (.pov .stl .off .obj .ply)");
   cmd.add_option("--imgsize", a.imgsize, "W,H in pixels (default 800,600)");
   cmd.add_option("--camera", a.camera, "ex,ey,ez,cx,cy,cz[,ux,uy,uz] or OpenSCAD's tx,ty,tz,rx,ry,rz,dist");
   cmd.add_option("--view", a.view, "iso|front|back|left|right|top|bottom");
@@ -55,23 +66,12 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, bool image_output) {
   cmd.add_flag("--shadows", a.shadows, "shadows from every light (a shadow map per light)");
   cmd.add_flag("--no-shadows", a.no_shadows, "no shadows, whatever the scene's lights say");
   cmd.add_flag("--axes", a.axes, "draw the coordinate axes (red x, green y, blue z), fitted to the scene");
-  cmd.add_option("--threads", a.threads, "worker threads (0 = all); the output is the same");
   cmd.add_flag("--scanline", a.scanline, "scan-line mode: rows are written as they are made, so memory stays bounded whatever the image size (same pixels)");
   if (image_output) {
     cmd.add_option("--aov", a.aov_spec, "depth=F.exr,id=F.png,normal=F.exr");
     cmd.add_option("--stereo", a.stereo, "anaglyph|side-by-side: a stereo pair (parallel eyes, off-axis frustums)");
     cmd.add_option("--eye-separation", a.eye_separation, "D: distance between the eyes, world units (default: the camera's distance / 30)");
   }
-  cmd.add_flag("-q,--quiet", a.quiet, "print no warnings");
-  cmd.add_option("--diagnostics", a.diagnostics,
-                 "text|json: errors and warnings as compiler messages (default) or one JSON object per line")
-      ->check(CLI::IsMember({"text", "json"}));
-  cmd.add_flag("--werror", a.werror, "treat warnings as errors: exit 1 and write nothing");
-  add_timeout_option(cmd, a);
-}
-
-void add_timeout_option(CLI::App& cmd, RenderArgs& a) {
-  cmd.add_option("--timeout", a.timeout, "S: stop after S seconds (exit 1, nothing written)");
 }
 
 std::optional<double> timeout_seconds(const RenderArgs& a) {
@@ -92,49 +92,53 @@ void add_diff_options(CLI::App& cmd, DiffArgs& a) {
   cmd.add_flag("--json", a.json, "print the metrics as JSON");
 }
 
-r3d::RenderOptions render_options(const RenderArgs& a) {
-  r3d::RenderOptions o;
-  const auto size = numbers(a.imgsize, "--imgsize");
+std::pair<int, int> parse_imgsize(const std::string& text, const std::string& what) {
+  const auto size = numbers(text, what);
   if (size.size() != 2 || size[0] < 1 || size[1] < 1 || size[0] != std::floor(size[0]) ||
       size[1] != std::floor(size[1]) || size[0] > 65536 || size[1] > 65536)
-    throw UsageError("--imgsize: expected W,H as two positive integers, got '" + a.imgsize + "'");
-  o.width = int(size[0]);
-  o.height = int(size[1]);
-  if (a.aa < 1 || a.aa > 16) throw UsageError("--aa: expected 1..16, got " + std::to_string(a.aa));
-  o.aa = a.aa;
+    throw UsageError(what + ": expected W,H as two positive integers, got '" + text + "'");
+  return {int(size[0]), int(size[1])};
+}
+
+r3d::Camera parse_camera(const std::string& text, const std::string& what) {
+  const auto camera = r3d::camera_from_values(numbers(text, what));
+  if (!camera)
+    throw UsageError(what + ": expected ex,ey,ez,cx,cy,cz[,ux,uy,uz] or tx,ty,tz,rx,ry,rz,dist, got '" + text + "'");
+  return *camera;
+}
+
+r3d::Projection parse_projection(const std::string& text, const std::string& what) {
+  if (text == "perspective" || text == "p") return r3d::Projection::perspective;
+  if (text == "parallel" || text == "o" || text == "ortho") return r3d::Projection::parallel;
+  throw UsageError(what + ": expected perspective or parallel, got '" + text + "'");
+}
+
+int checked_aa(int aa, const std::string& what) {
+  if (aa < 1 || aa > 16) throw UsageError(what + ": expected 1..16, got " + std::to_string(aa));
+  return aa;
+}
+
+r3d::RenderOptions render_options(const RenderArgs& a) {
+  r3d::RenderOptions o;
+  std::tie(o.width, o.height) = parse_imgsize(a.imgsize, "--imgsize");
+  o.aa = checked_aa(a.aa, "--aa");
   o.threads = a.threads;
   if (a.shadows && a.no_shadows) throw UsageError("--shadows and --no-shadows contradict each other");
   if (a.shadows) o.shadows = true;
   if (a.no_shadows) o.shadows = false;
   o.axes = a.axes;
+  o.axis_label = r3d::text::label_mesh;
   o.progress = !a.quiet;
-  if (!a.camera.empty()) {
-    o.view.camera = r3d::camera_from_values(numbers(a.camera, "--camera"));
-    if (!o.view.camera)
-      throw UsageError("--camera: expected ex,ey,ez,cx,cy,cz[,ux,uy,uz] or tx,ty,tz,rx,ry,rz,dist, got '" + a.camera + "'");
-  }
-  if (!a.view.empty()) {
-    if (!r3d::named_view_direction(a.view))
-      throw UsageError("--view: unknown view '" + a.view + "' (iso front back left right top bottom)");
-    o.view.named_view = a.view;
-  }
+  if (!a.camera.empty()) o.view.camera = parse_camera(a.camera, "--camera");
+  if (!a.view.empty()) o.view.named_view = r3d::parse_named_view(a.view, "--view");
   o.view.viewall = a.viewall;
   o.view.autocenter = a.autocenter;
-  if (!a.projection.empty()) {
-    if (a.projection == "perspective" || a.projection == "p") o.view.projection = r3d::Projection::perspective;
-    else if (a.projection == "parallel" || a.projection == "o" || a.projection == "ortho")
-      o.view.projection = r3d::Projection::parallel;
-    else throw UsageError("--projection: expected perspective or parallel, got '" + a.projection + "'");
-  }
+  if (!a.projection.empty()) o.view.projection = parse_projection(a.projection, "--projection");
   if (a.fov) {
     if (!(*a.fov > 0 && *a.fov < 180)) throw UsageError("--fov: expected degrees in (0, 180)");
     o.view.fov = *a.fov;
   }
-  if (!a.shading.empty()) {
-    o.shading = r3d::parse_shading(a.shading);
-    if (!o.shading)
-      throw UsageError("--shading: expected flat, gouraud, phong, wireframe or hidden-line, got '" + a.shading + "'");
-  }
+  if (!a.shading.empty()) r3d::set_shading(o, r3d::parse_shading(a.shading, "--shading"));
   if (!a.background.empty()) {
     if (a.background == "transparent") {
       o.transparent = true;

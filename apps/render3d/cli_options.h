@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cli {
@@ -41,13 +42,21 @@ struct DiffArgs {
   bool json = false;
 };
 
+// The options every subcommand that loads a scene has (render, export, views): the scene, -D,
+// -o (described by output_help), --threads, --quiet, --diagnostics, --werror, --timeout.
+void add_scene_options(CLI::App& cmd, RenderArgs& args, const std::string& output_help);
+// add_scene_options and the render options (the image options too when image_output).
 void add_render_options(CLI::App& cmd, RenderArgs& args, bool image_output);
 void add_diff_options(CLI::App& cmd, DiffArgs& args);
-// --timeout S (render, export and views).
-void add_timeout_option(CLI::App& cmd, RenderArgs& args);
 
 // Throws r3d::UsageError (exit 2) for malformed values.
 r3d::RenderOptions render_options(const RenderArgs& args);
+// The values of --imgsize "W,H", --camera "ex,ey,ez,..." , --projection and --aa, as the
+// editor's JSON carries them too; UsageError naming `what` when malformed.
+std::pair<int, int> parse_imgsize(const std::string& text, const std::string& what);
+r3d::Camera parse_camera(const std::string& text, const std::string& what);
+r3d::Projection parse_projection(const std::string& text, const std::string& what);
+int checked_aa(int aa, const std::string& what);
 // --timeout S: a positive number of seconds (at most 1e6), or nothing.
 std::optional<double> timeout_seconds(const RenderArgs& args);
 // --stereo and --eye-separation; nothing when --stereo is not given.

@@ -5,7 +5,7 @@
 #include "editor/editor_command.h"
 
 #include "r3d/core/error.h"
-#include "r3d/export/drawing_writer.h"
+#include "r3d/drawing/drawing_writer.h"
 #include "r3d/export/pov_writer.h"
 #include "r3d/export/shape_writer.h"
 #include "r3d/image/compare.h"
@@ -167,10 +167,15 @@ int run_views(const cli::ViewsArgs& args) {
   if (!is_drawing_path(args.common.output))
     throw UsageError("cannot write a drawing to '" + args.common.output + "': use .svg or .png (.jpg .tif)");
   const LoadResult loaded = load(args.common.scene, args.common);
-  const Drawing drawing = draw_views(loaded.scene, options);
   Diagnostics warnings;
-  for (const std::string& w : drawing.warnings) warnings.warn(w, SourceLoc{args.common.scene, 0, 0});
-  if (const std::size_t n = cli::print_diagnostics(warnings, args.common))
+  const Drawing drawing = draw_views(loaded.scene, options, warnings);
+  // The drawing's warnings are about the whole scene: told at its file.
+  Diagnostics at_scene;
+  for (Diagnostic d : warnings.all()) {
+    d.loc = SourceLoc{args.common.scene, 0, 0};
+    at_scene.add(std::move(d));
+  }
+  if (const std::size_t n = cli::print_diagnostics(at_scene, args.common))
     throw Error(std::to_string(n) + (n == 1 ? " warning treated as an error" : " warnings treated as errors") + " (--werror)");
   write_drawing(drawing, args.common.output, args.dpi);
   return 0;

@@ -3,10 +3,7 @@
 namespace cli {
 
 void add_views_options(CLI::App& cmd, ViewsArgs& a) {
-  RenderArgs& c = a.common;
-  cmd.add_option("scene", c.scene, "scene (.scad .r3d) or mesh file (.stl .obj .off .ply)")->required();
-  cmd.add_option("-o,--output", c.output, "output drawing (.svg, or .png .jpg .tif rasterized)")->required();
-  cmd.add_option("-D", c.defines, "name=value: set a variable of the scene, as OpenSCAD's -D")->allow_extra_args(false);
+  add_scene_options(cmd, a.common, "output drawing (.svg, or .png .jpg .tif rasterized)");
   cmd.add_option("--angle", a.angle, "third (ANSI, default) or first (ISO method E) angle projection")
       ->check(CLI::IsMember({"third", "first"}));
   cmd.add_flag("--iso", a.iso, "add an isometric view");
@@ -17,13 +14,6 @@ void add_views_options(CLI::App& cmd, ViewsArgs& a) {
   cmd.add_option("--scale", a.scale, "sheet scale: 1:2, 2:1 or a factor (default: the largest standard scale fitting A4)");
   cmd.add_option("--dpi", a.dpi, "pixels per inch of sheet for raster output (default 150)");
   cmd.add_option("--crease-angle", a.crease_angle, "degrees: edges between faces meeting at more are drawn (default 40)");
-  cmd.add_option("--threads", c.threads, "worker threads (0 = all); the output is the same");
-  cmd.add_flag("-q,--quiet", c.quiet, "print no warnings");
-  cmd.add_option("--diagnostics", c.diagnostics,
-                 "text|json: errors and warnings as compiler messages (default) or one JSON object per line")
-      ->check(CLI::IsMember({"text", "json"}));
-  cmd.add_flag("--werror", c.werror, "treat warnings as errors: exit 1 and write nothing");
-  add_timeout_option(cmd, c);
 }
 
 r3d::DrawingOptions drawing_options(const ViewsArgs& a) {

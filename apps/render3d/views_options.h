@@ -3,7 +3,7 @@
 
 #include "cli_options.h"
 
-#include "r3d/render/multiview.h"
+#include "r3d/drawing/multiview.h"
 
 #include <CLI/CLI.hpp>
 
@@ -12,7 +12,7 @@
 namespace cli {
 
 struct ViewsArgs {
-  RenderArgs common;  // scene, output, -D, --quiet, --diagnostics, --werror
+  RenderArgs common;  // add_scene_options': scene, output, -D, --threads, --quiet, ...
   std::string angle = "third";
   std::string scale;  // "1:2", "2:1" or a factor; empty: the largest standard scale that fits A4
   bool iso = false, dimensions = false, no_hidden = false, no_merge = false, no_center_lines = false;

@@ -21,6 +21,22 @@ target_compile_options(_render3d PRIVATE -Wall -Wextra -Wno-stringop-overflow -f
 target_link_options(_render3d PRIVATE -Wno-stringop-overflow)
 target_link_libraries(_render3d PRIVATE render3d::render3d)
 
+# In a build of the whole project (not pip's), the package is assembled in the build folder,
+# python/render3d/, so that the Python tests import the module this build made (PYTHONPATH)
+# without a second build of the library by pip. The image plugin is found in the build tree
+# (image_plugin.cpp).
+if(NOT DEFINED SKBUILD_PROJECT_NAME)
+  set(R3D_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/render3d)
+  set(R3D_PYTHON_PACKAGE_DIR ${R3D_PYTHON_PACKAGE_DIR} PARENT_SCOPE)  # for tests.cmake
+  set_target_properties(_render3d PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${R3D_PYTHON_PACKAGE_DIR})
+  foreach(f __init__.py _render3d.pyi py.typed)
+    configure_file(${CMAKE_CURRENT_SOURCE_DIR}/render3d/${f} ${R3D_PYTHON_PACKAGE_DIR}/${f} COPYONLY)
+  endforeach()
+  # The standard library where the wheel has it (a link: edits show without a rebuild).
+  file(MAKE_DIRECTORY ${R3D_PYTHON_PACKAGE_DIR}/libraries)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/lib/r3d/lang/stdlib/render3d ${R3D_PYTHON_PACKAGE_DIR}/libraries/render3d SYMBOLIC)
+endif()
+
 # Into the wheel's render3d/ package, next to the pure-Python files (pyproject.toml's
 # wheel.packages). Only this component is installed, not the C++ library and headers.
 if(DEFINED SKBUILD_PROJECT_NAME)

@@ -67,7 +67,7 @@ Scene make_scene(const std::string& name) {
   Material m;
   m.color = {0.8f, 0.5f, 0.2f, 1.0f};
   m.ambient = 0.1f; m.diffuse = 0.7f; m.specular = 0.3f; m.shininess = 32.0f;
-  m.shading = Shading::phong;
+  m.lighting = Lighting::phong;
   // One-sided like the GL scene (back faces culled), without a topology pass.
   s.objects.push_back({std::make_shared<const Mesh>(std::move(mesh)), m, name, {}, false});
   Camera cam;

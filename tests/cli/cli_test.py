@@ -11,10 +11,11 @@ import subprocess
 import sys
 import tempfile
 import unittest
-import zlib
 
 R3D = None
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+import pngfile  # noqa: E402
 SCENES = os.path.join(HERE, "..", "..", "reference", "scenes")
 DATA = os.path.join(HERE, "..", "..", "..", "shared", "data")
 
@@ -24,37 +25,11 @@ def run(*args):
 
 
 def png_size_and_alpha(path):
-    """Width, height and the decoded RGBA rows of an 8-bit RGBA PNG (stdlib only)."""
+    """Width, height and the decoded RGBA rows of an 8-bit RGBA PNG."""
     data = open(path, "rb").read()
-    assert data[:8] == b"\x89PNG\r\n\x1a\n"
-    pos, idat, w = 8, b"", None
-    while pos < len(data):
-        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + n]
-        if kind == b"IHDR":
-            w, h, depth, ctype = struct.unpack(">IIBB", body[:10])
-            assert depth == 8 and ctype == 6, "expected 8-bit RGBA"
-        elif kind == b"IDAT":
-            idat += body
-        pos += 12 + n
-    raw = zlib.decompress(idat)
-    rows, prev, stride = [], bytearray(w * 4), w * 4
-    for y in range(h):
-        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - 4] if i >= 4 else 0
-            b = prev[i]
-            c = prev[i - 4] if i >= 4 else 0
-            if f == 1: line[i] = (line[i] + a) & 255
-            elif f == 2: line[i] = (line[i] + b) & 255
-            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c
-                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(bytes(line))
-        prev = line
-    return w, h, rows
+    w, h, depth, ctype = pngfile.header(data)
+    assert depth == 8 and ctype == 6, "expected 8-bit RGBA"
+    return w, h, [bytes(line) for line in pngfile.rows(data)[0]]
 
 
 class Cli(unittest.TestCase):
@@ -96,7 +71,7 @@ class Cli(unittest.TestCase):
     def test_same_bytes_whatever_the_heap_layout(self):
         # CGAL's booleans order their output partly by memory address: this wheel (spokes
         # unioned into a rim) once exported in five different byte streams under these malloc
-        # settings; results are now put in a geometric order (csg/nef/exact_mesh.cpp).
+        # settings; results are now put in a geometric order (csg/cgal/exact_mesh.cpp).
         scene = self.out("wheel.scad")
         with open(scene, "w") as f:
             f.write("use <render3d/wheel.scad>\nwheel(radius = 8, spokes = 12, spoke = 0.25, $fn = 48);\n")

@@ -4,15 +4,15 @@ POST sources to render (PNG, ids, objects with their source places, diagnostics)
 Usage: api_test.py RENDER3D"""
 import os
 import shutil
-import struct
 import subprocess
 import sys
 import tempfile
 import threading
 import time
-import zlib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+import pngfile  # noqa: E402
 from editor_server import EditorServer  # noqa: E402
 
 SCENE = """// three objects, one per statement
@@ -30,59 +30,17 @@ def check(ok, what):
         failures.append(what)
 
 
-def png_info(data):
-    """(width, height, bit depth, colour type) from a PNG's IHDR; None if not a PNG."""
-    if data[:8] != b"\x89PNG\r\n\x1a\n" or data[12:16] != b"IHDR":
-        return None
-    w, h, depth, ctype = struct.unpack(">IIBB", data[16:26])
-    return w, h, depth, ctype
-
-
-def png_rows(data):
-    """The unfiltered rows (bytes) of a non-interlaced PNG, and its bytes per pixel."""
-    w, h, depth, ctype = png_info(data)
-    bpp = {0: 1, 2: 3, 4: 2, 6: 4}[ctype] * depth // 8
-    pos, idat = 8, b""
-    while pos < len(data):
-        n = struct.unpack(">I", data[pos:pos + 4])[0]
-        if data[pos + 4:pos + 8] == b"IDAT":
-            idat += data[pos + 8:pos + 8 + n]
-        pos += 12 + n
-    raw = zlib.decompress(idat)
-    stride = w * bpp
-    rows, prev = [], bytearray(stride)
-    for y in range(h):
-        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - bpp] if i >= bpp else 0
-            b = prev[i]
-            c = prev[i - bpp] if i >= bpp else 0
-            if f == 1:
-                line[i] = (line[i] + a) & 255
-            elif f == 2:
-                line[i] = (line[i] + b) & 255
-            elif f == 3:
-                line[i] = (line[i] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c
-                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(line)
-        prev = line
-    return rows, bpp
-
-
 def png_gray16(data):
     """The samples of a 16-bit grey PNG (the ids image), row by row."""
-    w, h, depth, ctype = png_info(data)
+    w, h, depth, ctype = pngfile.header(data)
     assert depth == 16 and ctype == 0, (depth, ctype)
-    rows, _ = png_rows(data)
+    rows, _ = pngfile.rows(data)
     return [[line[2 * x] << 8 | line[2 * x + 1] for x in range(w)] for line in rows]
 
 
 def png_rgb(data, x, y):
     """The 8-bit RGB of pixel (x, y) of an RGB(A) PNG."""
-    rows, bpp = png_rows(data)
+    rows, bpp = pngfile.rows(data)
     return tuple(rows[y][x * bpp:x * bpp + 3])
 
 
@@ -172,7 +130,7 @@ def run(server, scene, work):
           abs(cam["eye"][0] - cam["center"][0]) < 1e-9, f"the top view looks down ({cam})")
 
     status, png, ctype = server.request(frame["image"])
-    info = png_info(png)
+    info = pngfile.header(png)
     check(status == 200 and ctype == "image/png" and info and info[:2] == (320, 240), f"the image is a 320x240 PNG ({info})")
     status, ids_png, _ = server.request("/api/ids.png")
     ids = png_gray16(ids_png)
@@ -263,6 +221,13 @@ def run(server, scene, work):
     # Bad requests are 400 with a message.
     status, r = server.post("/api/render", {"source": SCENE, "imgsize": "0,10"})
     check(status == 400 and not r["ok"] and "imgsize" in r["error"], f"a bad imgsize is a 400 ({r.get('error')})")
+    # Each field is read into the render options as itself, not as a CLI option's text.
+    status, r = server.post("/api/render", {"source": SCENE, "imgsize": "40,30", "view": "sideways"})
+    check(status == 400 and r["error"].startswith("view: unknown view 'sideways'") and "'bottom'" in r["error"],
+          f"a bad view is a 400 naming the field and the views ({r.get('error')})")
+    status, r = server.post("/api/render", {"source": SCENE, "imgsize": "40,30", "shading": "toon"})
+    check(status == 400 and r["error"].startswith("shading: expected 'flat'"),
+          f"a bad shading is a 400 naming the field and the shadings ({r.get('error')})")
     status, r = server.post("/api/render", {"nosource": 1})
     check(status == 400, "a render without source is a 400")
 
@@ -276,7 +241,7 @@ def run(server, scene, work):
             st, r = server.post("/api/render", {"source": src, "imgsize": "160,120"})
             hit = server.get(f"/api/pick?x={40 + i}&y=60&deep={i % 2}")
             ids = server.request("/api/ids.png")[1]
-            results.append(st == 200 and r["ok"] and "statement" in hit and png_info(ids) is not None)
+            results.append(st == 200 and r["ok"] and "statement" in hit and pngfile.header(ids) is not None)
 
     threads = [threading.Thread(target=worker, args=(k,)) for k in range(3)]
     for t in threads:

@@ -25,7 +25,7 @@ void eval_one(const std::uint8_t* data, std::size_t size);
 // the rest is the file.
 void mesh_one(const std::uint8_t* data, std::size_t size);
 
-// The exact booleans (csg/nef) on small solids the bytes describe, by corefinement and by Nef
+// The exact booleans (csg/cgal) on small solids the bytes describe, by corefinement and by Nef
 // polyhedra: their volumes must agree and obey the set identities (fuzz_csg_body.cpp).
 void csg_one(const std::uint8_t* data, std::size_t size);
 

@@ -1,4 +1,4 @@
-// fuzz_csg's body (fuzz_bodies.h): the exact booleans of csg/nef on small solids the input
+// fuzz_csg's body (fuzz_bodies.h): the exact booleans of csg/cgal on small solids the input
 // describes. A file of its own, so that the other targets do not link CGAL's booleans through
 // it and keep their binaries when it changes.
 //
@@ -18,7 +18,7 @@
 #include "fuzz_bodies.h"
 
 #include "r3d/core/error.h"
-#include "r3d/csg/nef/exact_mesh.h"
+#include "r3d/csg/cgal/exact_mesh.h"
 #include "r3d/csg/solids.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -33,8 +33,8 @@
 namespace r3d::fuzz {
 namespace {
 
-using csg::nef::BoolOp;
-using csg::nef::ExactMesh;
+using csg::cgal::BoolOp;
+using csg::cgal::ExactMesh;
 
 struct Reader {
   const std::uint8_t* data;
@@ -78,7 +78,7 @@ VertexSet vertex_set(const Mesh& mesh) {
 Mesh rounded(const ExactMesh& solid, const std::string& what) {
   Mesh all;
   if (solid.empty()) return all;
-  for (const auto& part : csg::nef::to_meshes(solid, false).parts) {
+  for (const auto& part : csg::cgal::to_meshes(solid, false).parts) {
     for (const auto& t : part.mesh.triangles)
       for (int k = 0; k < 3; ++k)
         if (t[k] >= part.mesh.positions.size()) bug(what + ": a triangle's vertex index is out of range");
@@ -100,7 +100,7 @@ bool check_result(const ExactMesh& solid, const VertexSet* inputs, const std::st
   if (!inputs) return false;
   for (const auto& v : vertex_set(mesh))
     if (!inputs->count(v)) return false;
-  const std::size_t n = csg::nef::count_self_intersections(mesh);
+  const std::size_t n = csg::cgal::count_self_intersections(mesh);
   if (n != 0) bug(what + ": " + std::to_string(n) + " intersecting triangles, with no vertex moved by rounding");
   return true;
 }
@@ -108,9 +108,9 @@ bool check_result(const ExactMesh& solid, const VertexSet* inputs, const std::st
 // Solids take materials 0, 1, 2 in turn, so results mix them (the Nef path finds each
 // triangle's material geometrically, corefinement carries it).
 Solid push(const Mesh& mesh, int material) {
-  const csg::nef::FromMeshResult r = csg::nef::from_mesh(mesh, material, {"fuzz solid", {}});
+  const csg::cgal::FromMeshResult r = csg::cgal::from_mesh(mesh, material, {"fuzz solid", {}});
   if (r.reoriented) bug("a convex hull or box came out inside out");
-  return {r.solid, csg::nef::volume(r.solid), true};
+  return {r.solid, csg::cgal::volume(r.solid), true};
 }
 
 Mesh box(Reader& in) {
@@ -147,13 +147,13 @@ double mesh_volume(const Mesh& m) {
 // A polyhedron that from_mesh accepts is a solid: positive volume, that of the mesh unless it
 // was reoriented, and it rounds to a closed surface.
 void push_polyhedron(const Mesh& mesh, int material, std::vector<Solid>& stack) {
-  csg::nef::FromMeshResult r;
+  csg::cgal::FromMeshResult r;
   try {
-    r = csg::nef::from_mesh(mesh, material, {"fuzz polyhedron", {}});
+    r = csg::cgal::from_mesh(mesh, material, {"fuzz polyhedron", {}});
   } catch (const GeometryError&) {
     return;  // no solid, and said so
   }
-  const double v = csg::nef::volume(r.solid);
+  const double v = csg::cgal::volume(r.solid);
   if (!(v > 0)) bug("an accepted polyhedron has volume " + std::to_string(v));
   if (!r.reoriented && !near(v, mesh_volume(mesh), v))
     bug("an accepted polyhedron's volume " + std::to_string(v) + " is not the mesh's " + std::to_string(mesh_volume(mesh)));
@@ -200,12 +200,12 @@ Solid combine(const Solid& a, const Solid& b, BoolOp keep) {
     const std::string what = std::string(name_of(op));
     ExactMesh fast, nef;
     try {
-      fast = csg::nef::boolean(a.exact, b.exact, op, false, {what, {}});
-      nef = csg::nef::boolean(a.exact, b.exact, op, true, {what, {}});
+      fast = csg::cgal::boolean(a.exact, b.exact, op, false, {what, {}});
+      nef = csg::cgal::boolean(a.exact, b.exact, op, true, {what, {}});
     } catch (const Error& e) {
       bug(what + " of two valid solids failed: " + e.formatted());
     }
-    const double vf = csg::nef::volume(fast), vn = csg::nef::volume(nef);
+    const double vf = csg::cgal::volume(fast), vn = csg::cgal::volume(nef);
     if (!near(vf, vn, scale))
       bug(what + ": corefinement's volume " + std::to_string(vf) + ", Nef's " + std::to_string(vn));
     if (vf < -1e-9 * (1 + scale)) bug(what + ": negative volume " + std::to_string(vf));
@@ -240,9 +240,9 @@ void csg_one(const std::uint8_t* data, std::size_t size) {
     } else if (op == 2 && !stack.empty()) {
       const mat4 m = motion(in);
       Solid& top = stack.back();
-      top.exact = csg::nef::transformed(top.exact, m);
+      top.exact = csg::cgal::transformed(top.exact, m);
       const double expected = std::abs(glm::determinant(mat3(m))) * top.volume;
-      const double moved = csg::nef::volume(top.exact);
+      const double moved = csg::cgal::volume(top.exact);
       if (!near(moved, expected, expected)) bug("moving a solid changed its volume by more than the map's determinant");
       top.volume = moved;
       top.on_grid = top.on_grid && glm::determinant(mat3(m)) != 0 && m[0][1] == 0 && m[0][2] == 0 &&

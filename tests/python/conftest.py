@@ -1,12 +1,14 @@
 """Shared fixtures of the Python tests: the module, the shared test meshes and the CLI."""
 import os
 import pathlib
+import sys
 
 import pytest
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 DATA = pathlib.Path(os.environ.get("R3D_TEST_DATA_DIR", REPO.parent / "shared" / "data"))
 SPOT = DATA / "meshes" / "spot" / "spot_triangulated.obj"
+sys.path.insert(0, str(REPO / "tests"))  # pngfile, shared with the CLI and editor tests
 
 
 def pytest_sessionstart(session):
@@ -23,6 +25,16 @@ def spot():
     if not SPOT.exists():
         pytest.skip(f"test mesh {SPOT} not found (set R3D_TEST_DATA_DIR)")
     return SPOT
+
+
+@pytest.fixture
+def scad(tmp_path):
+    """write(text, name="scene.scad") -> the path of a scene file holding text."""
+    def write(text, name="scene.scad"):
+        path = tmp_path / name
+        path.write_text(text)
+        return path
+    return write
 
 
 def _find_cli():

@@ -14,15 +14,6 @@ def linear(rgb):
     return tuple(r3d.srgb_to_linear(((rgb >> s) & 255) / 255) for s in (16, 8, 0))
 
 
-@pytest.fixture
-def scad(tmp_path):
-    def write(text, name="scene.scad"):
-        path = tmp_path / name
-        path.write_text(text)
-        return path
-    return write
-
-
 def test_molecule_objects_carry_element_colours(scad):
     if not CAFFEINE.exists():
         pytest.skip(f"{CAFFEINE} not found (set R3D_TEST_DATA_DIR)")

@@ -1,19 +1,14 @@
 """Image, Scene and Solid show themselves in Jupyter: _repr_png_ returns PNG file bytes."""
-import struct
-import zlib
-
+import pngfile
 import render3d as r3d
 
 
 def png_size(data):
+    """(width, height, bit depth, colour type) of a whole PNG file's bytes."""
     assert isinstance(data, bytes)
-    assert data[:8] == b"\x89PNG\r\n\x1a\n"
-    length, kind = struct.unpack(">I4s", data[8:16])
-    assert (length, kind) == (13, b"IHDR")
-    width, height, depth, colour = struct.unpack(">IIBB", data[16:26])
-    assert struct.unpack(">I", data[29:33])[0] == zlib.crc32(data[12:29])  # the IHDR CRC
-    assert data[-8:-4] == b"IEND"
-    return width, height, depth, colour
+    kinds = [kind for kind, _ in pngfile.chunks(data)]
+    assert kinds[0] == b"IHDR" and kinds[-1] == b"IEND"
+    return pngfile.header(data)
 
 
 def test_image_repr_png(spot):

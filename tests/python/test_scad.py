@@ -16,15 +16,6 @@ light(direction=[1, -1, 2], intensity=0.8);
 """
 
 
-@pytest.fixture
-def scad(tmp_path):
-    def write(text, name="scene.scad"):
-        path = tmp_path / name
-        path.write_text(text)
-        return path
-    return write
-
-
 def test_scene_file_becomes_a_scene(scad, capsys):
     scene = r3d.load_scene(scad(SCENE))
     assert capsys.readouterr().out == 'ECHO: "box", 10\n'  # echo=None prints

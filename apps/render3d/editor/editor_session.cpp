@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 namespace editor {
 namespace {
@@ -42,17 +43,20 @@ json EditorSession::render(const json& request) {
   if (!request.is_object() || !request.contains("source") || !request["source"].is_string())
     throw r3d::UsageError("the request needs \"source\" (a string)");
   const std::string text = request["source"].get<std::string>();
-  cli::RenderArgs args;
-  args.imgsize = text_field(request, "imgsize");
-  if (args.imgsize.empty()) args.imgsize = "800,600";
-  args.camera = text_field(request, "camera");
-  args.view = text_field(request, "view");
-  args.projection = text_field(request, "projection");
-  args.shading = text_field(request, "shading");
-  if (request.contains("aa") && request["aa"].is_number_integer()) args.aa = request["aa"].get<int>();
-  args.axes = request.value("axes", false) == true;
-  args.quiet = true;
-  r3d::RenderOptions opt = cli::render_options(args);
+  // The request's fields straight into RenderOptions, each read as its CLI option reads it.
+  r3d::RenderOptions opt;
+  const std::string imgsize = text_field(request, "imgsize");
+  std::tie(opt.width, opt.height) = cli::parse_imgsize(imgsize.empty() ? "800,600" : imgsize, "imgsize");
+  if (const std::string camera = text_field(request, "camera"); !camera.empty())
+    opt.view.camera = cli::parse_camera(camera, "camera");
+  if (const std::string view = text_field(request, "view"); !view.empty())
+    opt.view.named_view = r3d::parse_named_view(view, "view");
+  if (const std::string projection = text_field(request, "projection"); !projection.empty())
+    opt.view.projection = cli::parse_projection(projection, "projection");
+  if (const std::string shading = text_field(request, "shading"); !shading.empty())
+    r3d::set_shading(opt, r3d::parse_shading(shading, "shading"));
+  if (request.contains("aa") && request["aa"].is_number_integer()) opt.aa = cli::checked_aa(request["aa"].get<int>(), "aa");
+  opt.axes = request.value("axes", false) == true;
   if (opt.width * std::int64_t(opt.height) > 4096 * 4096) throw r3d::UsageError("imgsize: at most 4096 x 4096 pixels");
   opt.want_id = opt.want_depth = true;
 
@@ -91,11 +95,12 @@ json EditorSession::render(const json& request) {
     const auto t1 = std::chrono::steady_clock::now();
     const r3d::Scene shown = highlighted(request);
     last_ = r3d::render(shown, opt);
-    if (opt.shading == r3d::Shading::wireframe) {
+    if (opt.draw == r3d::DrawMode::wireframe) {
       // Wireframe draws no ids: take them (and depth) from a flat pass with the same camera,
       // so that clicking inside an object's outline still finds it.
       r3d::RenderOptions fill = opt;
-      fill.shading = r3d::Shading::flat;
+      fill.lighting = r3d::Lighting::flat;
+      fill.draw = r3d::DrawMode::surface;
       fill.shadows = false;
       fill.view.camera = last_.camera;
       r3d::RenderResult ids = r3d::render(shown, fill);

@@ -6,6 +6,7 @@ from typing import Any, Callable, Literal, Mapping, Optional, Sequence, Tuple, U
 
 import numpy as np
 import numpy.typing as npt
+from typing_extensions import TypedDict, Unpack
 
 __version__: str
 
@@ -317,60 +318,54 @@ def intersection(*solids: Solid) -> Solid: ...
 _CameraArg = Optional[Union[Camera, Sequence[float]]]
 _Background = Optional[Union[Literal["transparent"], _Color]]
 
+_NamedView = Literal["iso", "front", "back", "left", "right", "top", "bottom"]
+
+class _RenderKeywords(TypedDict, total=False):
+    """render()'s and render_file()'s keyword-only options (one list, as in py_render.cpp)."""
+    view: Optional[_NamedView]
+    viewall: bool
+    autocenter: bool
+    projection: Optional[str]
+    fov: Optional[float]
+    scanline: bool
+    shadows: Optional[bool]
+    stereo: Optional[Literal["anaglyph", "side-by-side"]]
+    eye_separation: Optional[float]
+    axes: bool
+
+class _RenderFileKeywords(_RenderKeywords, total=False):
+    defines: _Defines
+    library_paths: Optional[Sequence[_PathLike]]
+    t: float
+    echo: _Echo
+
+# aov=None -> Image; one name -> its array; a list of names -> a dict.
 @overload
-def render(
-    scene: Scene, imgsize: Tuple[int, int] = (800, 600), camera: _CameraArg = None,
-    shading: Optional[_ShadingName] = None, aa: int = 1, background: _Background = None, threads: int = 0,
-    aov: None = None, *, view: Optional[str] = None, viewall: bool = False, autocenter: bool = False,
-    projection: Optional[str] = None, fov: Optional[float] = None, scanline: bool = False,
-    shadows: Optional[bool] = None, stereo: Optional[str] = None, eye_separation: Optional[float] = None, axes: bool = False,
-) -> Image: ...
+def render(scene: Scene, imgsize: Tuple[int, int] = (800, 600), camera: _CameraArg = None,
+           shading: Optional[_ShadingName] = None, aa: int = 1, background: _Background = None, threads: int = 0,
+           aov: None = None, **keywords: Unpack[_RenderKeywords]) -> Image: ...
 @overload
-def render(
-    scene: Scene, imgsize: Tuple[int, int] = (800, 600), camera: _CameraArg = None,
-    shading: Optional[_ShadingName] = None, aa: int = 1, background: _Background = None, threads: int = 0,
-    *, aov: _AovName, view: Optional[str] = None, viewall: bool = False, autocenter: bool = False,
-    projection: Optional[str] = None, fov: Optional[float] = None, scanline: bool = False,
-    shadows: Optional[bool] = None, stereo: Optional[str] = None, eye_separation: Optional[float] = None, axes: bool = False,
-) -> npt.NDArray[np.float32]: ...
+def render(scene: Scene, imgsize: Tuple[int, int] = (800, 600), camera: _CameraArg = None,
+           shading: Optional[_ShadingName] = None, aa: int = 1, background: _Background = None, threads: int = 0,
+           *, aov: _AovName, **keywords: Unpack[_RenderKeywords]) -> npt.NDArray[np.float32]: ...
 @overload
-def render(
-    scene: Scene, imgsize: Tuple[int, int] = (800, 600), camera: _CameraArg = None,
-    shading: Optional[_ShadingName] = None, aa: int = 1, background: _Background = None, threads: int = 0,
-    *, aov: Union[list[_AovName], tuple[_AovName, ...]], view: Optional[str] = None, viewall: bool = False, autocenter: bool = False,
-    projection: Optional[str] = None, fov: Optional[float] = None, scanline: bool = False,
-    shadows: Optional[bool] = None, stereo: Optional[str] = None, eye_separation: Optional[float] = None, axes: bool = False,
-) -> Mapping[str, Union[Image, npt.NDArray[np.float32]]]: ...
+def render(scene: Scene, imgsize: Tuple[int, int] = (800, 600), camera: _CameraArg = None,
+           shading: Optional[_ShadingName] = None, aa: int = 1, background: _Background = None, threads: int = 0,
+           *, aov: Union[list[_AovName], tuple[_AovName, ...]],
+           **keywords: Unpack[_RenderKeywords]) -> Mapping[str, Union[Image, npt.NDArray[np.float32]]]: ...
 @overload
-def render_file(
-    path: _PathLike, imgsize: Tuple[int, int] = (800, 600), camera: _CameraArg = None,
-    shading: Optional[_ShadingName] = None, aa: int = 1, background: _Background = None, threads: int = 0,
-    aov: None = None, *, view: Optional[str] = None, viewall: bool = False, autocenter: bool = False,
-    projection: Optional[str] = None, fov: Optional[float] = None, scanline: bool = False,
-    shadows: Optional[bool] = None, stereo: Optional[str] = None, eye_separation: Optional[float] = None, axes: bool = False,
-    defines: _Defines = None, library_paths: Optional[Sequence[_PathLike]] = None,
-    t: float = 0.0, echo: _Echo = None,
-) -> Image: ...
+def render_file(path: _PathLike, imgsize: Tuple[int, int] = (800, 600), camera: _CameraArg = None,
+                shading: Optional[_ShadingName] = None, aa: int = 1, background: _Background = None, threads: int = 0,
+                aov: None = None, **keywords: Unpack[_RenderFileKeywords]) -> Image: ...
 @overload
-def render_file(
-    path: _PathLike, imgsize: Tuple[int, int] = (800, 600), camera: _CameraArg = None,
-    shading: Optional[_ShadingName] = None, aa: int = 1, background: _Background = None, threads: int = 0,
-    *, aov: _AovName, view: Optional[str] = None, viewall: bool = False, autocenter: bool = False,
-    projection: Optional[str] = None, fov: Optional[float] = None, scanline: bool = False,
-    shadows: Optional[bool] = None, stereo: Optional[str] = None, eye_separation: Optional[float] = None, axes: bool = False,
-    defines: _Defines = None, library_paths: Optional[Sequence[_PathLike]] = None,
-    t: float = 0.0, echo: _Echo = None,
-) -> npt.NDArray[np.float32]: ...
+def render_file(path: _PathLike, imgsize: Tuple[int, int] = (800, 600), camera: _CameraArg = None,
+                shading: Optional[_ShadingName] = None, aa: int = 1, background: _Background = None, threads: int = 0,
+                *, aov: _AovName, **keywords: Unpack[_RenderFileKeywords]) -> npt.NDArray[np.float32]: ...
 @overload
-def render_file(
-    path: _PathLike, imgsize: Tuple[int, int] = (800, 600), camera: _CameraArg = None,
-    shading: Optional[_ShadingName] = None, aa: int = 1, background: _Background = None, threads: int = 0,
-    *, aov: Union[list[_AovName], tuple[_AovName, ...]], view: Optional[str] = None, viewall: bool = False, autocenter: bool = False,
-    projection: Optional[str] = None, fov: Optional[float] = None, scanline: bool = False,
-    shadows: Optional[bool] = None, stereo: Optional[str] = None, eye_separation: Optional[float] = None, axes: bool = False,
-    defines: _Defines = None, library_paths: Optional[Sequence[_PathLike]] = None,
-    t: float = 0.0, echo: _Echo = None,
-) -> Mapping[str, Union[Image, npt.NDArray[np.float32]]]: ...
+def render_file(path: _PathLike, imgsize: Tuple[int, int] = (800, 600), camera: _CameraArg = None,
+                shading: Optional[_ShadingName] = None, aa: int = 1, background: _Background = None, threads: int = 0,
+                *, aov: Union[list[_AovName], tuple[_AovName, ...]],
+                **keywords: Unpack[_RenderFileKeywords]) -> Mapping[str, Union[Image, npt.NDArray[np.float32]]]: ...
 
 # ---- three-view drawings ----------------------------------------------------------------------
 

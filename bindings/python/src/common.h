@@ -62,9 +62,6 @@ void warn(const std::string& message);
 // The same for a diagnostic: the SceneWarning has .message, .file, .line, .column, .notes.
 void warn(const Diagnostic& d);
 
-// Parses a shading name ("flat", "gouraud", "phong", "wireframe", "hidden-line"); ValueError otherwise.
-Shading to_shading(const std::string& name);
-
 // Sets the Python exception matching `e` (render3d.ParseError, IoError, ...) with .file, .line,
 // .column, .notes and .message, then throws py::error_already_set. `file` fills .file when
 // the library's error names no location (an IoError about the path the caller passed).

@@ -2,7 +2,6 @@
 #include "common.h"
 
 #include "r3d/image/color.h"
-#include "r3d/scene/material.h"
 
 #include <cmath>
 
@@ -76,12 +75,6 @@ void warn(const Diagnostic& d) {
   // warnings.warn with an instance takes its class as the category; stacklevel 1 is the
   // Python line that called into the module (C++ has no frames).
   py::module_::import("warnings").attr("warn")(w, py::arg("stacklevel") = 1);
-}
-
-Shading to_shading(const std::string& name) {
-  const auto s = parse_shading(name);
-  if (!s) throw UsageError("shading: expected 'flat', 'gouraud', 'phong', 'wireframe' or 'hidden-line', got '" + name + "'");
-  return *s;
 }
 
 void raise_error(const Error& e, const std::string& file) {

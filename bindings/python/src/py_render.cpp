@@ -5,10 +5,12 @@
 #include "r3d/render/renderer.h"
 #include "r3d/render/stereo.h"
 #include "r3d/render/view.h"
+#include "r3d/text/text_mesh.h"
 
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <tuple>
 
 namespace r3d::py_bind {
 namespace {
@@ -35,10 +37,45 @@ int to_int(py::handle v, const char* what, int lo, int hi) {
   return int(i);
 }
 
-Request make_request(py::handle imgsize, py::handle camera, py::handle shading, py::handle aa, py::handle background,
-                     py::handle threads, py::handle aov, py::handle view, bool viewall, bool autocenter,
-                     py::handle projection, py::handle fov, bool scanline, py::handle shadows,
-                     py::handle stereo, py::handle eye_separation, bool axes) {
+// The keywords as given; make_request checks them.
+struct RenderKeywords {
+  py::handle imgsize, camera, shading, aa, background, threads, aov, view;
+  bool viewall, autocenter;
+  py::handle projection, fov;
+  bool scanline;
+  py::handle shadows, stereo, eye_separation;
+  bool axes;
+};
+
+// The keywords' names and defaults, in RenderKeywords' order (with_keywords' parameters).
+auto render_keywords() {
+  const auto n = py::none();
+  return std::make_tuple(
+      py::arg("imgsize") = py::make_tuple(800, 600), py::arg("camera") = n, py::arg("shading") = n,
+      py::arg("aa") = 1, py::arg("background") = n, py::arg("threads") = 0, py::arg("aov") = n, py::kw_only(),
+      py::arg("view") = n, py::arg("viewall") = false, py::arg("autocenter") = false, py::arg("projection") = n,
+      py::arg("fov") = n, py::arg("scanline") = false, py::arg("shadows") = n, py::arg("stereo") = n,
+      py::arg("eye_separation") = n, py::arg("axes") = false);
+}
+
+// f(first, keywords, rest...) as the function of (first, each keyword..., rest...) that
+// m.def() binds with render_keywords().
+template <class First, class... Rest, class F>
+auto with_keywords(F f) {
+  return [f](First first, py::handle imgsize, py::handle camera, py::handle shading, py::handle aa,
+             py::handle background, py::handle threads, py::handle aov, py::handle view, bool viewall,
+             bool autocenter, py::handle projection, py::handle fov, bool scanline, py::handle shadows,
+             py::handle stereo, py::handle eye_separation, bool axes, Rest... rest) {
+    return f(first,
+             RenderKeywords{imgsize, camera, shading, aa, background, threads, aov, view, viewall, autocenter,
+                            projection, fov, scanline, shadows, stereo, eye_separation, axes},
+             rest...);
+  };
+}
+
+Request make_request(const RenderKeywords& k) {
+  const auto& [imgsize, camera, shading, aa, background, threads, aov, view, viewall, autocenter, projection, fov,
+               scanline, shadows, stereo, eye_separation, axes] = k;
   Request r;
   RenderOptions& o = r.options;
   if (py::isinstance<py::str>(imgsize) || !py::hasattr(imgsize, "__len__") || py::len(imgsize) != 2)
@@ -49,6 +86,7 @@ Request make_request(py::handle imgsize, py::handle camera, py::handle shading, 
   o.threads = unsigned(to_int(threads, "threads", 0, 1 << 16));
   o.scanline = scanline;
   o.axes = axes;
+  o.axis_label = text::label_mesh;
   if (!camera.is_none()) {
     if (py::isinstance<Camera>(camera)) {
       o.view.camera = py::cast<Camera>(camera);
@@ -63,10 +101,7 @@ Request make_request(py::handle imgsize, py::handle camera, py::handle shading, 
     }
   }
   if (!view.is_none()) {
-    const std::string name = py::cast<std::string>(view);
-    if (!named_view_direction(name))
-      throw UsageError("view: unknown view '" + name + "' (iso front back left right top bottom)");
-    o.view.named_view = name;
+    o.view.named_view = parse_named_view(py::cast<std::string>(view), "view");
   }
   o.view.viewall = viewall;
   o.view.autocenter = autocenter;
@@ -81,7 +116,7 @@ Request make_request(py::handle imgsize, py::handle camera, py::handle shading, 
     if (!(f > 0 && f < 180)) throw UsageError("fov: expected degrees in (0, 180)");
     o.view.fov = f;
   }
-  if (!shading.is_none()) o.shading = to_shading(py::cast<std::string>(shading));
+  if (!shading.is_none()) set_shading(o, parse_shading(py::cast<std::string>(shading), "shading"));
   if (!background.is_none()) {
     if (py::isinstance<py::str>(background) && py::cast<std::string>(background) == "transparent") o.transparent = true;
     else o.background = to_color(background, "background");
@@ -179,53 +214,35 @@ py::bytes scene_png(const Scene& scene) {
   RenderOptions o;
   o.width = 480;
   o.height = 360;
+  o.axis_label = text::label_mesh;  // a scene's axes(length)
   const RenderResult r = without_gil([&] { return render(scene, o); });
   return png_bytes(r.color);
 }
 
 void declare_render(py::module_& m) {
-  const auto n = py::none();
   // pybind11 keeps the pointer: the texts live as long as the module.
   static const std::string render_doc = std::string("Renders a Scene (r3d::render).\n") + kOptionsDoc;
   static const std::string render_file_doc =
       std::string("Loads a scene or mesh file (load_scene: defines, library_paths, t, echo) and renders it,\n"
                   "as `render3d FILE -o OUT` does.\n") + kOptionsDoc;
-  m.def("render",
-        [](const Scene& scene, py::handle imgsize, py::handle camera, py::handle shading, py::handle aa,
-           py::handle background, py::handle threads, py::handle aov, py::handle view, bool viewall, bool autocenter,
-           py::handle projection, py::handle fov, bool scanline, py::handle shadows, py::handle stereo,
-           py::handle eye_separation, bool axes) {
-          const Request r = make_request(imgsize, camera, shading, aa, background, threads, aov, view, viewall,
-                                         autocenter, projection, fov, scanline, shadows, stereo, eye_separation, axes);
-          return run(scene, r);
-        },
-        py::arg("scene"), py::arg("imgsize") = py::make_tuple(800, 600), py::arg("camera") = n,
-        py::arg("shading") = n, py::arg("aa") = 1, py::arg("background") = n, py::arg("threads") = 0,
-        py::arg("aov") = n, py::kw_only(), py::arg("view") = n, py::arg("viewall") = false,
-        py::arg("autocenter") = false, py::arg("projection") = n, py::arg("fov") = n, py::arg("scanline") = false,
-        py::arg("shadows") = n, py::arg("stereo") = n, py::arg("eye_separation") = n, py::arg("axes") = false,
-        render_doc.c_str());
-
-  m.def("render_file",
-        [](py::handle path, py::handle imgsize, py::handle camera, py::handle shading, py::handle aa,
-           py::handle background, py::handle threads, py::handle aov, py::handle view, bool viewall, bool autocenter,
-           py::handle projection, py::handle fov, bool scanline, py::handle shadows, py::handle stereo,
-           py::handle eye_separation, bool axes, py::handle defines, py::handle library_paths, double t,
-           py::handle echo) {
-          const std::string p = to_path(path);
-          const Request r = make_request(imgsize, camera, shading, aa, background, threads, aov, view, viewall,
-                                         autocenter, projection, fov, scanline, shadows, stereo, eye_separation, axes);
-          Scene scene = load_scene_checked(p, load_options(defines, library_paths, t), echo);
-          return run(std::move(scene), r, p);
-        },
-        py::arg("path"), py::arg("imgsize") = py::make_tuple(800, 600), py::arg("camera") = n,
-        py::arg("shading") = n, py::arg("aa") = 1, py::arg("background") = n, py::arg("threads") = 0,
-        py::arg("aov") = n, py::kw_only(), py::arg("view") = n, py::arg("viewall") = false,
-        py::arg("autocenter") = false, py::arg("projection") = n, py::arg("fov") = n, py::arg("scanline") = false,
-        py::arg("shadows") = n, py::arg("stereo") = n, py::arg("eye_separation") = n, py::arg("axes") = false,
-        py::arg("defines") = n, py::arg("library_paths") = n, py::arg("t") = 0.0,
-        py::arg("echo") = n,
-        render_file_doc.c_str());
+  std::apply([&](auto... keywords) {
+    m.def("render",
+          with_keywords<const Scene&>([](const Scene& scene, const RenderKeywords& k) {
+            return run(scene, make_request(k));
+          }),
+          py::arg("scene"), keywords..., render_doc.c_str());
+    m.def("render_file",
+          with_keywords<py::handle, py::handle, py::handle, double, py::handle>(
+              [](py::handle path, const RenderKeywords& k, py::handle defines, py::handle library_paths, double t,
+                 py::handle echo) {
+                const std::string p = to_path(path);
+                const Request r = make_request(k);
+                Scene scene = load_scene_checked(p, load_options(defines, library_paths, t), echo);
+                return run(std::move(scene), r, p);
+              }),
+          py::arg("path"), keywords..., py::arg("defines") = py::none(), py::arg("library_paths") = py::none(),
+          py::arg("t") = 0.0, py::arg("echo") = py::none(), render_file_doc.c_str());
+  }, render_keywords());
 }
 
 }  // namespace r3d::py_bind

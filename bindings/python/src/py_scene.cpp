@@ -237,7 +237,7 @@ C = color (linear RGB, 0..1), specular untinted. alpha is the opacity (0..1).)do
              mat.diffuse = diffuse;
              mat.specular = specular;
              mat.shininess = shininess;
-             mat.shading = to_shading(shading);
+             set_shading(mat, parse_shading(shading, "shading"));
              return mat;
            }),
            py::kw_only(), py::arg("color") = py::none(), py::arg("ambient") = 0.1f, py::arg("diffuse") = 0.7f,
@@ -253,12 +253,12 @@ C = color (linear RGB, 0..1), specular untinted. alpha is the opacity (0..1).)do
       .def_readwrite("diffuse", &Material::diffuse)
       .def_readwrite("specular", &Material::specular)
       .def_readwrite("shininess", &Material::shininess, "specular exponent (POV-Ray roughness = 1/shininess)")
-      .def_property("shading", [](const Material& mat) { return shading_name(mat.shading); },
-                    [](Material& mat, const std::string& s) { mat.shading = to_shading(s); })
+      .def_property("shading", [](const Material& mat) { return shading_name(mat); },
+                    [](Material& mat, const std::string& s) { set_shading(mat, parse_shading(s, "shading")); })
       .def("__repr__", [](const Material& mat) {
         return std::string(py::str("Material(color={}, alpha={}, ambient={}, diffuse={}, specular={}, shininess={}, shading='{}')")
                                .format(color3(mat.color), mat.color.a, mat.ambient, mat.diffuse, mat.specular,
-                                       mat.shininess, shading_name(mat.shading)));
+                                       mat.shininess, shading_name(mat)));
       });
 
   py::class_<ObjectRef>(m, "Object", R"doc(

@@ -2,8 +2,8 @@
 // SVG/PNG writers, with render3d.Drawing holding the sheet's lines.
 #include "common.h"
 
-#include "r3d/export/drawing_writer.h"
-#include "r3d/render/multiview.h"
+#include "r3d/drawing/drawing_writer.h"
+#include "r3d/drawing/multiview.h"
 
 #include <cmath>
 #include <memory>
@@ -13,8 +13,12 @@ namespace {
 
 using DrawingPtr = std::shared_ptr<Drawing>;
 
-const char* kind_name(LineKind k) {
-  return k == LineKind::visible ? "visible" : k == LineKind::hidden ? "hidden" : k == LineKind::thin ? "thin" : "center";
+// A view of the drawing by its name: KeyError when it has no such view.
+const SheetView& sheet_view(const Drawing& d, const std::string& name) {
+  const auto kind = parse_sheet_view(name);
+  const SheetView* v = kind ? d.view(*kind) : nullptr;
+  if (!v) throw py::key_error("no view '" + name + "' in this drawing");
+  return *v;
 }
 
 DrawingOptions drawing_options(const std::string& angle, bool iso, bool dimensions, bool hidden, py::handle scale,
@@ -40,7 +44,8 @@ DrawingOptions drawing_options(const std::string& angle, bool iso, bool dimensio
   return o;
 }
 
-// The drawing of a Scene or Solid, or of a scene or mesh file (loaded as load_scene loads it).
+// The drawing of a Scene or Solid, or of a scene or mesh file (loaded as load_scene loads it);
+// what it warns about goes to Python's warnings.
 DrawingPtr make_drawing(py::object source, const DrawingOptions& o, py::handle defines, py::handle library_paths,
                         double t, py::handle echo) {
   if (py::isinstance(source, py::module_::import("render3d._render3d").attr("Solid"))) {
@@ -49,17 +54,17 @@ DrawingPtr make_drawing(py::object source, const DrawingOptions& o, py::handle d
     scene.attr("add")(source);
     source = scene;
   }
+  Diagnostics found;
+  DrawingPtr d;
   if (py::isinstance<Scene>(source)) {
     const Scene scene = py::cast<const Scene&>(source);  // a copy: the GIL is released below
-    return without_gil([&] { return std::make_shared<Drawing>(draw_views(scene, o)); });
+    d = without_gil([&] { return std::make_shared<Drawing>(draw_views(scene, o, found)); });
+  } else {
+    const std::string path = to_path(source);
+    const Scene scene = load_scene_checked(path, load_options(defines, library_paths, t), echo);
+    d = without_gil(path, [&] { return std::make_shared<Drawing>(draw_views(scene, o, found)); });
   }
-  const std::string path = to_path(source);
-  const Scene scene = load_scene_checked(path, load_options(defines, library_paths, t), echo);
-  return without_gil(path, [&] { return std::make_shared<Drawing>(draw_views(scene, o)); });
-}
-
-DrawingPtr warned(DrawingPtr d) {
-  for (const std::string& w : d->warnings) warn(w);
+  for (const Diagnostic& w : found.all()) warn(w.message);
   return d;
 }
 
@@ -78,29 +83,26 @@ Shows itself inline in Jupyter (SVG).)doc")
                              "'third' or 'first' angle projection.")
       .def_property_readonly("view_names", [](const Drawing& d) {
             std::vector<std::string> names;
-            for (const auto& v : d.views) names.push_back(v.name);
+            for (const auto& v : d.views) names.push_back(sheet_view_name(v.kind));
             return names;
           }, "The views drawn: 'front', 'top', 'right' and, with iso=True, 'iso'.")
       .def("view_box", [](const Drawing& d, const std::string& name) {
-            const SheetView* v = d.view(name);
-            if (!v) throw py::key_error("no view '" + name + "' in this drawing");
-            return py::make_tuple(v->lo.x, v->lo.y, v->hi.x, v->hi.y);
+            const SheetView& v = sheet_view(d, name);
+            return py::make_tuple(v.lo.x, v.lo.y, v.hi.x, v.hi.y);
           }, py::arg("name"), "The view's box on the sheet: (x0, y0, x1, y1) in mm.")
       .def("lines", [](const Drawing& d, py::object view, py::object kind) {
             std::size_t first = 0, count = d.lines.size();
             if (!view.is_none()) {
-              const SheetView* v = d.view(py::cast<std::string>(view));
-              if (!v) throw py::key_error("no view '" + py::cast<std::string>(view) + "' in this drawing");
-              first = v->first_line;
-              count = v->line_count;
+              const SheetView& v = sheet_view(d, py::cast<std::string>(view));
+              first = v.first_line;
+              count = v.line_count;
             }
-            std::string want = kind.is_none() ? "" : py::cast<std::string>(kind);
-            if (!want.empty() && want != "visible" && want != "hidden" && want != "thin" && want != "center")
-              throw UsageError("kind: expected 'visible', 'hidden', 'thin' or 'center', got '" + want + "'");
+            const std::optional<LineKind> want =
+                kind.is_none() ? std::nullopt : std::optional(parse_line_kind(py::cast<std::string>(kind), "kind"));
             std::vector<double> flat;
             for (std::size_t i = first; i < first + count; ++i) {
               const SheetLine& l = d.lines[i];
-              if (!want.empty() && want != kind_name(l.kind)) continue;
+              if (want && *want != l.kind) continue;
               flat.insert(flat.end(), {l.a.x, l.a.y, l.b.x, l.b.y});
             }
             py::array_t<double> out({py::ssize_t(flat.size() / 4), py::ssize_t(4)});
@@ -109,13 +111,8 @@ Shows itself inline in Jupyter (SVG).)doc")
           }, py::arg("view") = py::none(), py::arg("kind") = py::none(),
           "The sheet's lines as an (N, 4) float64 array of x1, y1, x2, y2 (mm), optionally of one\n"
           "view ('front', 'top', 'right', 'iso') and one kind ('visible', 'hidden', 'thin', 'center').")
-      .def("count", [](const Drawing& d, const std::string& kind) {
-            if (kind == "visible") return d.count(LineKind::visible);
-            if (kind == "hidden") return d.count(LineKind::hidden);
-            if (kind == "thin") return d.count(LineKind::thin);
-            if (kind == "center") return d.count(LineKind::center);
-            throw UsageError("kind: expected 'visible', 'hidden', 'thin' or 'center', got '" + kind + "'");
-          }, py::arg("kind"), "How many lines of a kind the sheet has.")
+      .def("count", [](const Drawing& d, const std::string& kind) { return d.count(parse_line_kind(kind, "kind")); },
+           py::arg("kind"), "How many lines of a kind the sheet has.")
       .def_property_readonly("texts", [](const Drawing& d) {
             std::vector<std::string> out;
             for (const auto& t : d.texts) out.push_back(t.text);
@@ -134,8 +131,8 @@ Shows itself inline in Jupyter (SVG).)doc")
   m.def("views",
         [](py::object source, const std::string& angle, bool iso, bool dimensions, bool hidden, py::object scale,
            double crease_angle, bool merge, py::object defines, py::object library_paths, double t, py::object echo) {
-          return warned(make_drawing(source, drawing_options(angle, iso, dimensions, hidden, scale, crease_angle, merge),
-                                     defines, library_paths, t, echo));
+          return make_drawing(source, drawing_options(angle, iso, dimensions, hidden, scale, crease_angle, merge),
+                              defines, library_paths, t, echo);
         },
         py::arg("source"), py::kw_only(), py::arg("angle") = "third", py::arg("iso") = false,
         py::arg("dimensions") = false, py::arg("hidden") = true, py::arg("scale") = py::none(),
@@ -162,9 +159,9 @@ Edges are clipped exactly against the occluding triangles (vector hidden-line re
           const std::string out = to_path(path);
           DrawingPtr d = py::isinstance<Drawing>(source)
                              ? py::cast<DrawingPtr>(source)
-                             : warned(make_drawing(source, drawing_options(angle, iso, dimensions, hidden, scale,
-                                                                           crease_angle, merge),
-                                                   defines, library_paths, t, echo));
+                             : make_drawing(source, drawing_options(angle, iso, dimensions, hidden, scale,
+                                                                    crease_angle, merge),
+                                            defines, library_paths, t, echo);
           without_gil(out, [&] { write_drawing(*d, out, dpi); });
           return d;
         },

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <utility>
 
 namespace r3d {
 namespace {
@@ -57,6 +58,7 @@ void Diagnostics::warn(std::string message, SourceLoc loc, std::vector<Note> not
 void Diagnostics::add(Diagnostic d) {
   std::lock_guard lock(mutex_);
   items_.push_back(std::move(d));
+  count_.store(items_.size(), std::memory_order_release);
 }
 
 std::vector<Diagnostic> Diagnostics::all() const {
@@ -64,10 +66,13 @@ std::vector<Diagnostic> Diagnostics::all() const {
   return items_;
 }
 
-std::size_t Diagnostics::count() const {
+std::vector<Diagnostic> Diagnostics::take() {
   std::lock_guard lock(mutex_);
-  return items_.size();
+  count_.store(0, std::memory_order_release);
+  return std::exchange(items_, {});
 }
+
+std::size_t Diagnostics::count() const { return count_.load(std::memory_order_acquire); }
 
 std::size_t Diagnostics::warnings() const {
   std::lock_guard lock(mutex_);

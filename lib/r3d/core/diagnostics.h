@@ -3,6 +3,7 @@
 
 #include "r3d/core/error.h"
 
+#include <atomic>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -32,12 +33,15 @@ class Diagnostics {
   void warn(std::string message, SourceLoc loc = {}, std::vector<Note> notes = {});
   void add(Diagnostic d);
   std::vector<Diagnostic> all() const;
-  std::size_t count() const;
+  // All of them, leaving none: for a caller that passes them on with their place.
+  std::vector<Diagnostic> take();
+  std::size_t count() const;  // without taking the lock (cheap for a hot path that rarely warns)
   std::size_t warnings() const;
 
  private:
   mutable std::mutex mutex_;
   std::vector<Diagnostic> items_;
+  std::atomic<std::size_t> count_{0};  // items_.size()
 };
 
 }  // namespace r3d

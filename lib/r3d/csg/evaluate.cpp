@@ -11,7 +11,7 @@
 #include "r3d/core/progress.h"
 
 #include "r3d/csg/evaluate_2d.h"
-#include "r3d/csg/nef/exact_mesh.h"
+#include "r3d/csg/cgal/exact_mesh.h"
 #include "r3d/csg/projection.h"
 #include "r3d/csg/triangulate_2d.h"
 
@@ -28,12 +28,12 @@
 namespace r3d::csg {
 namespace {
 
-using nef::BoolOp;
-using nef::ExactMesh;
+using cgal::BoolOp;
+using cgal::ExactMesh;
 
 bool same_material(const Material& a, const Material& b) {
   return a.color == b.color && a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular &&
-         a.shininess == b.shininess && a.shading == b.shading;
+         a.shininess == b.shininess && a.lighting == b.lighting && a.draw == b.draw;
 }
 
 // Closed boxes: touching counts as overlapping (the solids may share a face).
@@ -58,7 +58,7 @@ struct Component {
 };
 using Value = std::vector<Component>;
 
-nef::Origin origin_of(const Node* n) {
+cgal::Origin origin_of(const Node* n) {
   if (!n) return {};
   return {n->name, n->loc};
 }
@@ -163,7 +163,7 @@ class Evaluator {
         part(parts, c.material).mesh.append(*c.mesh);
         continue;
       }
-      nef::Rounded r = nef::to_meshes(*c.exact, true);
+      cgal::Rounded r = cgal::to_meshes(*c.exact, true);
       if (r.self_intersections)
         diag_.warn(label(c.origin) + ": rounding the exact result to double precision left " +
                        std::to_string(r.self_intersections) + " intersecting or degenerate triangle" +
@@ -221,7 +221,7 @@ class Evaluator {
 
   static void move(Component& c, const mat4& xf) {
     if (c.exact) {
-      c.exact = nef::transformed(*c.exact, xf);
+      c.exact = cgal::transformed(*c.exact, xf);
       c.bounds = c.exact->bounds();
     } else if (c.mesh) {
       auto m = std::make_shared<Mesh>(*c.mesh);
@@ -252,7 +252,7 @@ class Evaluator {
   // The exact solid of a component (a leaf is checked and converted once).
   const ExactMesh& exact(Component& c) {
     if (!c.exact) {
-      nef::FromMeshResult r = nef::from_mesh(*c.mesh, c.material, origin_of(c.origin));
+      cgal::FromMeshResult r = cgal::from_mesh(*c.mesh, c.material, origin_of(c.origin));
       if (r.reoriented)
         diag_.warn(label(c.origin) + ": the mesh was inside out (or inconsistently wound); its faces were reversed",
                    c.origin ? c.origin->loc : SourceLoc{});
@@ -263,9 +263,9 @@ class Evaluator {
   }
 
   Component run(Component& a, Component& b, BoolOp op, const Node& n) {
-    nef::BooleanInfo info;
+    cgal::BooleanInfo info;
     Component r;
-    r.exact = nef::boolean(exact(a), exact(b), op, opt_.force_nef, origin_of(&n), &info);
+    r.exact = cgal::boolean(exact(a), exact(b), op, opt_.force_nef, origin_of(&n), &info);
     r.origin = &n;
     r.bounds = r.exact->bounds();
     progress_.step();
@@ -441,15 +441,10 @@ Polygon2d evaluate_cut(const NodePtr& root, Diagnostics& diagnostics, const Sour
   // Components are apart from each other, so their sections are too: the pieces just add up.
   CutPieces pieces;
   for (const auto& c : ev.eval(*root, mat4(1.0), 0)) {
-    if (c.exact) {
-      nef::ExactCut x = nef::cut_z0(*c.exact);
-      std::move(x.loops.begin(), x.loops.end(), std::back_inserter(pieces.loops));
-      pieces.flat.insert(pieces.flat.end(), x.flat.begin(), x.flat.end());
-    } else if (c.mesh) {
-      CutPieces p = cut_pieces(*c.mesh);
-      std::move(p.loops.begin(), p.loops.end(), std::back_inserter(pieces.loops));
-      pieces.flat.insert(pieces.flat.end(), p.flat.begin(), p.flat.end());
-    }
+    if (!c.exact && !c.mesh) continue;
+    CutPieces p = c.exact ? cgal::cut_z0(*c.exact) : cut_pieces(*c.mesh);
+    std::move(p.loops.begin(), p.loops.end(), std::back_inserter(pieces.loops));
+    pieces.flat.insert(pieces.flat.end(), p.flat.begin(), p.flat.end());
   }
   return assemble_cut(pieces, loc);
 }

@@ -1,4 +1,4 @@
-// Exact evaluation of a CSG tree (CGAL only under csg/nef/).
+// Exact evaluation of a CSG tree (CGAL only under csg/cgal/).
 #pragma once
 
 #include "r3d/core/diagnostics.h"

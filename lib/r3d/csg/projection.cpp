@@ -1,10 +1,10 @@
 #include "r3d/csg/projection.h"
 
 #include "r3d/csg/clipper_paths.h"
+#include "r3d/csg/plane_section.h"
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 namespace r3d::csg {
 namespace {
@@ -30,29 +30,28 @@ Polygon2d union_of(const ClipperLib::Paths& paths, ClipperLib::PolyFillType fill
   return from_tree(tree);
 }
 
-// Drops the points a triangulated face put in the middle of a straight piece of the section
-// (where OpenSCAD's polygonal faces give none): collinear up to rounding. The walk starts at
-// the lexicographically smallest point, a corner of any loop, so that every test is against a
-// point that stays (starting anywhere, a run of drops at the start compared each point with
-// a dropped one, and walked off along curves: example021 lost 3 % of a section).
-Outline2d without_collinear(Outline2d o) {
-  if (o.size() < 3) return o;
-  std::rotate(o.begin(), std::min_element(o.begin(), o.end(), [](const vec2& a, const vec2& b) {
-                return a.x < b.x || (a.x == b.x && a.y < b.y);
-              }), o.end());
-  auto between = [](const vec2& a, const vec2& b, const vec2& c) {  // b on segment a-c, up to rounding
+// The section's geometry on doubles: collinear up to rounding.
+struct DoubleGeom {
+  using Point3 = vec3;
+  using Point2 = vec2;
+  struct Less {
+    bool operator()(const vec2& a, const vec2& b) const { return a.x < b.x || (a.x == b.x && a.y < b.y); }
+  };
+  static bool on_plane(const vec3& p) { return p.z == 0; }
+  static bool above(const vec3& p) { return p.z >= 0; }
+  static vec2 crossing(const vec3& p, const vec3& q) {  // p below, q above
+    if (q.z == 0) return vec2(q);
+    const double t = p.z / (p.z - q.z);
+    return vec2(p.x + (q.x - p.x) * t, p.y + (q.y - p.y) * t);
+  }
+  static bool strictly_between(const vec2& a, const vec2& b, const vec2& c) {
     const vec2 u = b - a, w = c - a;
     const double cross = u.x * w.y - u.y * w.x;
     return std::fabs(cross) <= 1e-10 * glm::dot(w, w) && glm::dot(u, w) > 0 && glm::dot(u, u) < glm::dot(w, w);
-  };
-  Outline2d out;
-  for (const vec2& p : o) {
-    out.push_back(p);
-    while (out.size() >= 3 && between(out[out.size() - 3], out[out.size() - 2], out.back())) out.erase(out.end() - 2);
   }
-  while (out.size() >= 3 && between(out[out.size() - 2], out.back(), out[0])) out.pop_back();
-  return out;
-}
+  static vec2 rounded(const vec3& p) { return vec2(p); }
+  static vec2 rounded(const vec2& p) { return p; }
+};
 
 }  // namespace
 
@@ -113,66 +112,15 @@ Polygon2d project_shadow(const Mesh& solid, const SourceLoc& loc) {
 }
 
 CutPieces cut_pieces(const Mesh& solid) {
-  // Points with z >= 0 count as above the plane (a symbolic perturbation), so that every
-  // triangle crossing the plane gives exactly one segment and the segments close into loops.
-  auto above = [](const vec3& p) { return p.z >= 0; };
-  auto crossing = [](const vec3& p, const vec3& q) {  // p below, q above
-    if (q.z == 0) return vec2(q);
-    const double t = p.z / (p.z - q.z);
-    return vec2(p.x + (q.x - p.x) * t, p.y + (q.y - p.y) * t);
-  };
-  // Segments keyed by their start point; loops are followed from start to end.
-  std::multimap<std::pair<double, double>, vec2> next;
-  CutPieces pieces;
-  for (const auto& t : solid.triangles) {
-    const vec3 v[3] = {solid.positions[t.x], solid.positions[t.y], solid.positions[t.z]};
-    if (v[0].z == 0 && v[1].z == 0 && v[2].z == 0) {
-      pieces.flat.push_back({vec2(v[0]), vec2(v[1]), vec2(v[2])});
-      continue;
-    }
-    const int n_above = int(above(v[0])) + int(above(v[1])) + int(above(v[2]));
-    if (n_above == 0 || n_above == 3) continue;
-    // The lone vertex on its side, and its two edges to the others; the segment's direction
-    // follows the triangle's winding, so loops chain head to tail.
-    int k = 0;
-    for (int i = 0; i < 3; ++i)
-      if (above(v[i]) == (n_above == 1)) k = i;
-    const vec3& lone = v[k];
-    const vec3& p1 = v[(k + 1) % 3];
-    const vec3& p2 = v[(k + 2) % 3];
-    vec2 a, b;
-    if (n_above == 1) {
-      a = crossing(p2, lone);
-      b = crossing(p1, lone);
-    } else {
-      a = crossing(lone, p1);
-      b = crossing(lone, p2);
-    }
-    if (a != b) next.emplace(std::make_pair(a.x, a.y), b);
-  }
-  while (!next.empty()) {
-    auto it = next.begin();
-    const auto start = it->first;
-    Outline2d o{vec2(start.first, start.second)};
-    vec2 cur = it->second;
-    next.erase(it);
-    while (std::make_pair(cur.x, cur.y) != start) {
-      o.push_back(cur);
-      auto jt = next.find({cur.x, cur.y});
-      if (jt == next.end()) break;  // an open chain (the solid was not closed): keep what there is
-      cur = jt->second;
-      next.erase(jt);
-    }
-    o = without_collinear(std::move(o));
-    if (o.size() >= 3) pieces.loops.push_back(std::move(o));
-  }
-  return pieces;
+  PlaneSection<DoubleGeom> section;
+  for (const auto& t : solid.triangles) section.add(solid.positions[t.x], solid.positions[t.y], solid.positions[t.z]);
+  return std::move(section).take();
 }
 
 Polygon2d assemble_cut(const CutPieces& pieces, const SourceLoc& loc) {
-  // The loops of a closed, outward solid already wind counter-clockwise around material and
-  // clockwise around holes (or all the other way for an inside-out one). Kept off Clipper's
-  // grid: OpenSCAD's cut is exact (CGAL) too.
+  // The loops of a closed, outward solid wind clockwise around material and counter-clockwise
+  // around holes (or all the other way for an inside-out one): the total area says which.
+  // Kept off Clipper's grid: OpenSCAD's cut is exact (CGAL) too.
   Polygon2d section;
   double total = 0;
   for (const auto& o : pieces.loops) {

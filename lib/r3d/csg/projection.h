@@ -2,11 +2,9 @@
 #pragma once
 
 #include "r3d/core/error.h"
+#include "r3d/csg/plane_section.h"
 #include "r3d/geometry/mesh.h"
 #include "r3d/geometry/polygon2d.h"
-
-#include <array>
-#include <vector>
 
 namespace r3d::csg {
 
@@ -18,12 +16,6 @@ Polygon2d project_shadow(const Mesh& solid, const SourceLoc& loc);
 // For booleans' results, csg::evaluate_cut slices the exact solids instead.
 Polygon2d project_cut(const Mesh& solid, const SourceLoc& loc);
 
-// A section in pieces: closed loops (counter-clockwise around material for an outward solid,
-// points in the middle of straight pieces dropped) and the triangles lying in the plane.
-struct CutPieces {
-  std::vector<Outline2d> loops;
-  std::vector<std::array<vec2, 3>> flat;
-};
 // The pieces of a double mesh's section (points with z >= 0 count as above the plane).
 CutPieces cut_pieces(const Mesh& solid);
 // The section made of pieces (of one solid, or of several solids apart from each other).

@@ -1,5 +1,5 @@
 // Hull and Minkowski sums of solids (OpenSCAD's hull() and minkowski()). Exact predicates and
-// constructions through CGAL under csg/nef/; this header includes no CGAL.
+// constructions through CGAL under csg/cgal/; this header includes no CGAL.
 #pragma once
 
 #include "r3d/core/diagnostics.h"

@@ -1,5 +1,6 @@
 # The csg module: the CSG tree and its exact evaluation. CGAL is included only by the
-# files under nef/ (each costs 45-60 s and about 2 GB of compiler memory).
+# files under cgal/ (corefinement and the Nef fallback, hull, Minkowski, 2D triangulation,
+# exact sections; each costs 45-60 s and about 2 GB of compiler memory).
 find_package(CGAL CONFIG REQUIRED)
 # Clipper (Debian's libpolyclipping) for the 2D booleans and offsets.
 find_package(PkgConfig REQUIRED)
@@ -18,20 +19,20 @@ target_sources(render3d PRIVATE
 target_link_libraries(render3d PRIVATE PkgConfig::R3D_POLYCLIPPING)
 # The CGAL files build as an object library of their own, so that CGAL's usage requirements
 # (-frounding-math above all, which stops the vectorizer) apply to them and to nothing else.
-add_library(render3d_nef OBJECT
-  ${CMAKE_CURRENT_LIST_DIR}/nef/exact_mesh.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/nef/nef_boolean.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/nef/coplanar_faces.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/nef/rounded_repair.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/nef/touching_shells.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/nef/exact_cut.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/nef/triangulate_2d.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/nef/convex_hull.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/nef/minkowski.cpp
+add_library(render3d_cgal OBJECT
+  ${CMAKE_CURRENT_LIST_DIR}/cgal/exact_mesh.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cgal/nef_boolean.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cgal/coplanar_faces.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cgal/rounded_repair.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cgal/touching_shells.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cgal/exact_cut.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cgal/triangulate_2d.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cgal/convex_hull.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cgal/minkowski.cpp
 )
-target_include_directories(render3d_nef PRIVATE ${PROJECT_SOURCE_DIR}/lib)
-target_compile_features(render3d_nef PRIVATE cxx_std_20)
-target_compile_options(render3d_nef PRIVATE -Wall -Wextra)
-target_link_libraries(render3d_nef PRIVATE CGAL::CGAL glm::glm)
-target_sources(render3d PRIVATE $<TARGET_OBJECTS:render3d_nef>)
+target_include_directories(render3d_cgal PRIVATE ${PROJECT_SOURCE_DIR}/lib)
+target_compile_features(render3d_cgal PRIVATE cxx_std_20)
+target_compile_options(render3d_cgal PRIVATE -Wall -Wextra)
+target_link_libraries(render3d_cgal PRIVATE CGAL::CGAL glm::glm)
+target_sources(render3d PRIVATE $<TARGET_OBJECTS:render3d_cgal>)
 target_link_libraries(render3d PRIVATE $<LINK_ONLY:CGAL::CGAL>)

@@ -1,6 +1,6 @@
 // Triangles of a clean 2D shape (csg::evaluate_2d's output: outlines that do not cross,
 // counter-clockwise around material, clockwise around holes). A constrained Delaunay
-// triangulation with exact predicates (CGAL, in csg/nef/triangulate_2d.cpp).
+// triangulation with exact predicates (CGAL, in csg/cgal/triangulate_2d.cpp).
 #pragma once
 
 #include "r3d/geometry/polygon2d.h"

@@ -11,8 +11,8 @@ namespace {
 
 std::string vec(const vec3& v) { return fmt::format("<{:.10g},{:.10g},{:.10g}>", v.x, v.y, v.z); }
 
-void write_object(std::string& out, const Object& obj, Shading shading, bool casts_shadows) {
-  const auto mesh = shading_mesh(obj, shading);  // keep it alive while writing
+void write_object(std::string& out, const Object& obj, const Material& drawn, bool casts_shadows) {
+  const auto mesh = shading_mesh(obj, drawn);  // keep it alive while writing
   const Mesh& m = *mesh;
   const Material& mat = obj.material;
   out += fmt::format("// {}\nmesh2 {{\n  vertex_vectors {{ {}", obj.name.empty() ? "object" : obj.name,
@@ -21,7 +21,7 @@ void write_object(std::string& out, const Object& obj, Shading shading, bool cas
   out += "\n  }\n";
   // POV-Ray interpolates mesh2 normals per pixel, which is Phong shading (it has no Gouraud);
   // without normals it shades with the face normal, which is flat shading.
-  const bool smooth = (shading == Shading::phong || shading == Shading::gouraud) && m.has_normals();
+  const bool smooth = smooth_shaded(drawn) && m.has_normals();
   if (smooth) {
     out += fmt::format("  normal_vectors {{ {}", m.normals.size());
     for (const auto& n : m.normals) out += ",\n    " + vec(n);
@@ -93,7 +93,7 @@ std::string pov_scene(const Scene& scene, const RenderOptions& opt) {
   if (opt.shadows)
     for (auto& l : lights) l.shadows = *opt.shadows;
   // The renderer draws no shadows in line drawings.
-  const bool lines = opt.shading == Shading::hidden_line || opt.shading == Shading::wireframe;
+  const bool lines = opt.draw && *opt.draw != DrawMode::surface;
   bool any_shadows = false;
   for (const auto& l : lights) any_shadows |= l.shadows && !lines;
   for (const auto& l : lights) {
@@ -111,8 +111,8 @@ std::string pov_scene(const Scene& scene, const RenderOptions& opt) {
   }
   for (const auto& obj : scene.objects) {
     if (!obj.mesh || obj.mesh->triangles.empty()) continue;
-    const Shading s = opt.shading.value_or(obj.material.shading);
-    write_object(out, obj, s, any_shadows && s != Shading::wireframe);
+    const Material drawn = drawn_material(obj, opt);
+    write_object(out, obj, drawn, any_shadows && drawn.draw != DrawMode::wireframe);
   }
   return out;
 }

@@ -1,5 +1,6 @@
 #include "r3d/geometry/mesh.h"
 
+#include <algorithm>
 #include <array>
 #include <map>
 #include <utility>
@@ -53,21 +54,98 @@ std::vector<std::uint32_t> welded_ids(const Mesh& mesh) {
   return id;
 }
 
-bool closed_surface(const Mesh& mesh, const std::vector<std::uint32_t>& ids) {
-  // (low id, high id) -> uses from low to high minus uses from high to low.
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
-  for (const uvec3& t : mesh.triangles) {
-    const std::uint32_t v[3] = {ids.empty() ? t.x : ids[t.x], ids.empty() ? t.y : ids[t.y],
-                                ids.empty() ? t.z : ids[t.z]};
-    if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) continue;
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = v[k], b = v[(k + 1) % 3];
-      edges[{std::min(a, b), std::max(a, b)}] += a < b ? 1 : -1;
-    }
+namespace {
+
+// Every directed edge a -> b of the triangles, by the vertices' ids (the indices themselves
+// when `ids` is empty), grouped by a and sorted by b: the edges from a end at
+// to[start[a]] .. to[start[a + 1] - 1]. Triangles degenerate under the ids are left out and
+// counted. Built in two passes over the triangles, without a map (a million triangles in a
+// few tens of milliseconds: Scene::add runs it on every mesh).
+struct DirectedEdges {
+  std::vector<std::uint32_t> start, to;
+  std::size_t degenerate = 0;
+
+  std::size_t uses(std::uint32_t a, std::uint32_t b) const {
+    const auto first = to.begin() + start[a], last = to.begin() + start[a + 1];
+    const auto [lo, hi] = std::equal_range(first, last, b);
+    return std::size_t(hi - lo);
   }
-  for (const auto& e : edges)
-    if (e.second != 0) return false;
-  return !edges.empty();
+};
+
+DirectedEdges directed_edges(const Mesh& mesh, const std::vector<std::uint32_t>& ids) {
+  auto id = [&](std::uint32_t v) { return ids.empty() ? v : ids[v]; };
+  std::size_t n = 0;
+  for (const uvec3& t : mesh.triangles) n = std::max<std::size_t>({n, id(t.x) + 1u, id(t.y) + 1u, id(t.z) + 1u});
+  DirectedEdges e;
+  e.start.assign(n + 1, 0);
+  auto proper = [&](const uvec3& t) { return id(t.x) != id(t.y) && id(t.y) != id(t.z) && id(t.x) != id(t.z); };
+  for (const uvec3& t : mesh.triangles) {
+    if (!proper(t)) {
+      ++e.degenerate;
+      continue;
+    }
+    for (int k = 0; k < 3; ++k) ++e.start[id(t[k]) + 1];
+  }
+  for (std::size_t a = 0; a < n; ++a) e.start[a + 1] += e.start[a];
+  e.to.resize(e.start[n]);
+  std::vector<std::uint32_t> fill(e.start.begin(), e.start.end() - 1);
+  for (const uvec3& t : mesh.triangles)
+    if (proper(t))
+      for (int k = 0; k < 3; ++k) e.to[fill[id(t[k])]++] = id(t[(k + 1) % 3]);
+  for (std::size_t a = 0; a < n; ++a) std::sort(e.to.begin() + e.start[a], e.to.begin() + e.start[a + 1]);
+  return e;
+}
+
+}  // namespace
+
+bool closed_surface(const Mesh& mesh, const std::vector<std::uint32_t>& ids) {
+  const DirectedEdges e = directed_edges(mesh, ids);
+  for (std::uint32_t a = 0; a + 1 < e.start.size(); ++a)
+    for (std::uint32_t k = e.start[a]; k < e.start[a + 1]; ++k)
+      if (e.uses(a, e.to[k]) != e.uses(e.to[k], a)) return false;
+  return !e.to.empty();
+}
+
+bool closed_oriented(const Mesh& mesh) {
+  const DirectedEdges e = directed_edges(mesh, {});
+  if (e.degenerate > 0 || e.to.empty()) return false;
+  for (std::uint32_t a = 0; a + 1 < e.start.size(); ++a)
+    for (std::uint32_t k = e.start[a]; k < e.start[a + 1]; ++k) {
+      const std::uint32_t b = e.to[k];
+      if ((k + 1 < e.start[a + 1] && e.to[k + 1] == b) || e.uses(b, a) != 1) return false;
+    }
+  return true;
+}
+
+std::vector<Mesh> connected_pieces(const Mesh& mesh, const std::vector<std::uint32_t>& ids) {
+  auto weld = [&](std::uint32_t v) { return ids.empty() ? v : ids[v]; };
+  std::vector<std::uint32_t> parent(mesh.positions.size());
+  for (std::uint32_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto find = [&](std::uint32_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (const uvec3& t : mesh.triangles)
+    for (int k = 1; k < 3; ++k) parent[find(weld(t[k]))] = find(weld(t[0]));
+  std::map<std::uint32_t, std::size_t> piece_of;  // root -> piece, numbered by first triangle
+  std::vector<Mesh> pieces;
+  std::vector<std::map<std::uint32_t, std::uint32_t>> index;  // mesh vertex -> piece vertex
+  for (const uvec3& t : mesh.triangles) {
+    const auto [it, fresh] = piece_of.emplace(find(weld(t[0])), pieces.size());
+    if (fresh) pieces.emplace_back(), index.emplace_back();
+    Mesh& m = pieces[it->second];
+    uvec3 out;
+    for (int k = 0; k < 3; ++k) {
+      const auto [v, added] = index[it->second].emplace(t[k], std::uint32_t(m.positions.size()));
+      if (added) {
+        m.positions.push_back(mesh.positions[t[k]]);
+        if (mesh.has_normals()) m.normals.push_back(mesh.normals[t[k]]);
+      }
+      out[k] = v->second;
+    }
+    m.triangles.push_back(out);
+  }
+  return pieces;
 }
 
 }  // namespace r3d

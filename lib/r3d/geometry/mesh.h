@@ -45,6 +45,17 @@ std::vector<std::uint32_t> welded_ids(const Mesh& mesh);
 // under the ids left out: a closed, consistently oriented surface. False for no triangles.
 bool closed_surface(const Mesh& mesh, const std::vector<std::uint32_t>& ids = {});
 
+// Whether every edge is used exactly once in each direction and no triangle is degenerate:
+// closed and consistently oriented, with no edge shared by more than two faces (what
+// analyze_topology calls closed, but vertices where two sheets only touch are allowed). No
+// half-edge mesh is built: this is what Scene::add decides back-face culling by.
+bool closed_oriented(const Mesh& mesh);
+
+// The connected pieces of a mesh, joined through shared vertex ids (`ids`: welded_ids, or the
+// indices themselves when empty), in the order of their first triangles; each piece keeps its
+// vertices' normals.
+std::vector<Mesh> connected_pieces(const Mesh& mesh, const std::vector<std::uint32_t>& ids = {});
+
 // Returns the mesh with area-weighted vertex normals computed through OpenMesh's halfedge
 // structure. Around each vertex, faces meeting across an edge whose dihedral angle exceeds
 // crease_degrees get separate normals (the vertex is split). crease_degrees >= 180 never splits;

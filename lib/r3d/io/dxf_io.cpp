@@ -402,7 +402,7 @@ struct Builder {
 
 }  // namespace
 
-DxfDrawing read_dxf(const std::string& path, const DxfReadOptions& options) {
+DxfDrawing read_dxf(const std::string& path, const DxfReadOptions& options, Diagnostics& diagnostics) {
   Reader reader(options);
   DL_Dxf dxf;
   if (!dxf.in(path, &reader)) throw IoError("cannot open the DXF file '" + path + "'");
@@ -426,8 +426,8 @@ DxfDrawing read_dxf(const std::string& path, const DxfReadOptions& options) {
     out.dimensions.push_back(d);
   }
   for (const auto& [what, n] : reader.unsupported_)
-    out.warnings.push_back("Unsupported DXF Entity '" + what + "' (" + std::to_string(n) + ") in '" + path + "'");
-  for (const auto& name : b.missing) out.warnings.push_back("DXF block '" + name + "' is not defined in '" + path + "'");
+    diagnostics.warn("Unsupported DXF Entity '" + what + "' (" + std::to_string(n) + ") in '" + path + "'");
+  for (const auto& name : b.missing) diagnostics.warn("DXF block '" + name + "' is not defined in '" + path + "'");
   return out;
 }
 

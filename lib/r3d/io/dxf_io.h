@@ -7,6 +7,7 @@
 // (open ones closed from their last point to their first, as OpenSCAD closes them).
 #pragma once
 
+#include "r3d/core/diagnostics.h"
 #include "r3d/geometry/polygon2d.h"
 
 #include <functional>
@@ -39,11 +40,11 @@ struct DxfDimension {
 struct DxfDrawing {
   std::vector<DxfPath> paths;
   std::vector<DxfDimension> dimensions;
-  std::vector<std::string> warnings;  // unsupported entities, open paths
 };
 
-// Throws IoError when the file cannot be opened.
-DxfDrawing read_dxf(const std::string& path, const DxfReadOptions& options);
+// Unsupported entities and undefined blocks are warned about in diagnostics (without a place:
+// the caller knows where the file was asked for). Throws IoError when the file cannot be opened.
+DxfDrawing read_dxf(const std::string& path, const DxfReadOptions& options, Diagnostics& diagnostics);
 
 // The paths as a shape, open ones closed (not sanitized: filled by the even-odd rule).
 Polygon2d dxf_shape(const DxfDrawing& drawing);

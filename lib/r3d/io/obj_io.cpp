@@ -1,13 +1,16 @@
 #include "r3d/io/obj_io.h"
 
 #include "r3d/core/error.h"
+#include "r3d/core/thread_pool.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <exception>
 #include <fstream>
-#include <map>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 
 namespace r3d {
@@ -42,26 +45,151 @@ struct Corner {
   long v, vn;  // vn -1: none
 };
 
-}  // namespace
+// What the keyword of a line is, after a '#' comment is cut off: a statement is read only by
+// what its first word says, so that the counting pass and the reading pass agree.
+std::string_view statement(std::string_view& line, std::size_t& at) {
+  if (auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+  at = 0;
+  return word(line, at);
+}
 
-Mesh read_obj(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("cannot open the OBJ file '" + path + "'", SourceLoc{path});
-  std::vector<vec3> positions, normals;
-  long texcoords = 0;
+// A piece of the file, whole lines, and how many lines and v/vn/vt statements come before it.
+struct Chunk {
+  std::string_view text;
+  long first_line = 1;
+  long positions = 0, normals = 0, texcoords = 0;  // before the chunk (counts, then offsets)
+  // What the chunk reads.
+  std::vector<vec3> chunk_positions, chunk_normals;
   std::vector<Corner> corners;     // every face's corners, one after the other
-  std::vector<std::size_t> sizes;  // the number of corners of each face
-  std::string text;
-  for (int n = 1; std::getline(in, text); ++n) {
-    std::string_view line(text);
+  std::vector<std::uint32_t> sizes;  // the number of corners of each face
+  std::exception_ptr error;
+};
+
+// Each line as a string_view without its '\n', in order.
+template <class F>
+void for_each_line(std::string_view text, F&& f) {
+  while (!text.empty()) {
+    const std::size_t end = text.find('\n');
+    f(text.substr(0, end));
+    if (end == std::string_view::npos) break;
+    text.remove_prefix(end + 1);
+  }
+}
+
+// The counting pass: lines and v/vn/vt statements of a chunk.
+void count(Chunk& c) {
+  long lines = 0;
+  for_each_line(c.text, [&](std::string_view line) {
+    ++lines;
+    std::size_t at;
+    const std::string_view kw = statement(line, at);
+    c.positions += kw == "v";
+    c.normals += kw == "vn";
+    c.texcoords += kw == "vt";
+  });
+  c.first_line = lines;
+}
+
+// The common lines, well formed ("v x y z", "vn x y z", "vt u ...", "f a b c ...", each
+// corner a, a/t, a//n or a/t/n), read without splitting them into words first: the reader's
+// inner loop. False, with nothing read, for anything else (a comment, another statement, an
+// error), which the general path then reads or reports exactly.
+struct Fast {
+  const char* p;
+  const char* end;
+
+  void skip_space() {
+    while (p < end && is_space(*p)) ++p;
+  }
+  bool at_break() const { return p == end || is_space(*p); }
+  bool number(double& x) {
+    skip_space();
+    if (p < end && *p == '+') ++p;
+    const auto [q, ec] = std::from_chars(p, end, x);
+    if (ec != std::errc() || q == p) return false;
+    p = q;
+    return at_break();
+  }
+  // A corner's number, resolved as resolve() does; false where resolve would say -1.
+  bool index(long count, long& i) {
+    const bool negative = p < end && *p == '-';
+    const char* q = p + negative;
+    long v = 0;
+    const char* digits = q;
+    while (q < end && *q >= '0' && *q <= '9' && q - digits < 12) v = v * 10 + (*q++ - '0');
+    if (q == digits || (q < end && *q >= '0' && *q <= '9') || v == 0 || v > count) return false;
+    p = q;
+    i = negative ? count - v : v - 1;
+    return true;
+  }
+};
+
+bool read_fast(std::string_view line, Chunk& c, long& positions, long& normals, long& texcoords) {
+  if (line.size() < 2 || !is_space(line[1] == 'n' || line[1] == 't' ? (line.size() > 2 ? line[2] : '#') : line[1]))
+    return false;
+  Fast f{line.data() + 1, line.data() + line.size()};
+  if (line[0] == 'v') {
+    double x[3];
+    if (line[1] == 't') {  // only the first number matters (texture coordinates are counted)
+      ++f.p;
+      if (!f.number(x[0])) return false;
+      ++texcoords;
+      return true;
+    }
+    const bool normal = line[1] == 'n';
+    f.p += normal;
+    if (!f.number(x[0]) || !f.number(x[1]) || !f.number(x[2])) return false;
+    (normal ? c.chunk_normals : c.chunk_positions).emplace_back(x[0], x[1], x[2]);
+    ++(normal ? normals : positions);
+    return true;
+  }
+  if (line[0] != 'f' || line[1] == 'n' || line[1] == 't') return false;
+  const std::size_t first = c.corners.size();
+  std::uint32_t k = 0;
+  for (f.skip_space(); f.p < f.end; f.skip_space(), ++k) {
+    Corner corner{-1, -1};
+    long unused;
+    bool ok = f.index(positions, corner.v);
+    if (ok && f.p < f.end && *f.p == '/') {
+      ++f.p;
+      if (f.p < f.end && *f.p != '/') ok = f.index(texcoords, unused);
+      else if (f.p == f.end || is_space(*f.p)) ok = false;  // "1/" is the general path's error
+      if (ok && f.p < f.end && *f.p == '/') {
+        ++f.p;
+        ok = f.index(normals, corner.vn);
+      }
+    }
+    if (!ok || !f.at_break()) {
+      c.corners.resize(first);
+      return false;
+    }
+    c.corners.push_back(corner);
+  }
+  if (k < 3) {
+    c.corners.resize(first);
+    return false;
+  }
+  c.sizes.push_back(k);
+  return true;
+}
+
+// The reading pass, with the counts before the chunk known, so that negative corner numbers
+// and the check that a corner names something already defined work as in one sequential read.
+void read_chunk(Chunk& c, const std::string& path) {
+  long n = c.first_line, positions = c.positions, normals = c.normals, texcoords = c.texcoords;
+  for_each_line(c.text, [&](std::string_view line) {
+    if (read_fast(line, c, positions, normals, texcoords)) {
+      ++n;
+      return;
+    }
+    const std::string_view whole = line;
     // At the word w of the line (an empty w at the line's end).
     auto bad = [&](std::string_view w, const std::string& what) {
-      const int column = w.empty() ? int(line.size()) + 1 : int(w.data() - text.data()) + 1;
-      return IoError(what, SourceLoc{path, n, column});
+      const int column = w.empty() ? int(line.size()) + 1 : int(w.data() - whole.data()) + 1;
+      return IoError(what, SourceLoc{path, int(n), column});
     };
-    if (auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-    std::size_t at = 0;
-    const std::string_view kw = word(line, at);
+    std::size_t at;
+    const std::string_view kw = statement(line, at);
     if (kw == "v" || kw == "vn" || kw == "vt") {
       const int needed = kw == "vt" ? 1 : 3;
       double x[3] = {0, 0, 0};
@@ -71,17 +199,23 @@ Mesh read_obj(const std::string& path) {
           throw bad(w, "'" + std::string(kw) + "' needs " + std::to_string(needed) + " numbers" +
                     (w.empty() ? "" : ", not '" + std::string(w) + "'"));
       }
-      if (kw == "v") positions.emplace_back(x[0], x[1], x[2]);
-      else if (kw == "vn") normals.emplace_back(x[0], x[1], x[2]);
-      else ++texcoords;
+      if (kw == "v") {
+        c.chunk_positions.emplace_back(x[0], x[1], x[2]);
+        ++positions;
+      } else if (kw == "vn") {
+        c.chunk_normals.emplace_back(x[0], x[1], x[2]);
+        ++normals;
+      } else {
+        ++texcoords;
+      }
     } else if (kw == "f") {
-      std::size_t k = 0;
+      std::uint32_t k = 0;
       for (std::string_view w = word(line, at); !w.empty(); w = word(line, at), ++k) {
         // v, v/vt, v//vn or v/vt/vn
         const std::size_t s1 = w.find('/');
         const std::size_t s2 = s1 == std::string_view::npos ? s1 : w.find('/', s1 + 1);
-        Corner c{resolve(w.substr(0, s1), long(positions.size())), -1};
-        if (c.v < 0) throw bad(w, "face corner '" + std::string(w) + "' names no existing vertex");
+        Corner corner{resolve(w.substr(0, s1), positions), -1};
+        if (corner.v < 0) throw bad(w, "face corner '" + std::string(w) + "' names no existing vertex");
         if (s1 != std::string_view::npos) {
           const std::string_view t = w.substr(s1 + 1, s2 == std::string_view::npos ? s2 : s2 - s1 - 1);
           if (!t.empty() && resolve(t, texcoords) < 0)
@@ -89,16 +223,86 @@ Mesh read_obj(const std::string& path) {
           if (t.empty() && s2 == std::string_view::npos) throw bad(w, "face corner '" + std::string(w) + "' is incomplete");
         }
         if (s2 != std::string_view::npos) {
-          c.vn = resolve(w.substr(s2 + 1), long(normals.size()));
-          if (c.vn < 0) throw bad(w, "face corner '" + std::string(w) + "' names no existing normal");
+          corner.vn = resolve(w.substr(s2 + 1), normals);
+          if (corner.vn < 0) throw bad(w, "face corner '" + std::string(w) + "' names no existing normal");
         }
-        corners.push_back(c);
+        c.corners.push_back(corner);
       }
       if (k < 3) throw bad(kw, "a face needs at least three corners");
-      sizes.push_back(k);
+      c.sizes.push_back(k);
     }
+    ++n;
+  });
+}
+
+// Moves the chunks' pieces, in order, into one vector.
+template <class T>
+std::vector<T> joined(std::vector<Chunk>& chunks, std::vector<T> Chunk::*part) {
+  std::size_t total = 0;
+  for (const Chunk& c : chunks) total += (c.*part).size();
+  std::vector<T> out;
+  out.reserve(total);
+  for (Chunk& c : chunks) {
+    out.insert(out.end(), (c.*part).begin(), (c.*part).end());
+    std::vector<T>().swap(c.*part);
   }
-  if (in.bad()) throw IoError("cannot read the OBJ file '" + path + "'", SourceLoc{path});
+  return out;
+}
+
+// The whole file in memory (one read: the chunks are views into it).
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError("cannot open the OBJ file '" + path + "'", SourceLoc{path});
+  std::string text;
+  in.seekg(0, std::ios::end);
+  const auto size = in.tellg();
+  if (size > 0) {
+    text.resize(std::size_t(size));
+    in.seekg(0);
+    in.read(text.data(), std::streamsize(text.size()));
+  }
+  if (in.bad() || (size > 0 && std::size_t(in.gcount()) != text.size()))
+    throw IoError("cannot read the OBJ file '" + path + "'", SourceLoc{path});
+  return text;
+}
+
+// Chunks of about this many bytes, cut at line ends: the split never depends on the thread
+// count, so neither does anything read.
+constexpr std::size_t kChunkBytes = std::size_t(1) << 20;
+
+}  // namespace
+
+Mesh read_obj(const std::string& path) {
+  const std::string text = file_text(path);
+  std::vector<Chunk> chunks;
+  for (std::string_view rest(text); !rest.empty();) {
+    const std::size_t newline = rest.size() <= kChunkBytes ? std::string_view::npos : rest.find('\n', kChunkBytes);
+    const std::size_t end = newline == std::string_view::npos ? rest.size() : newline + 1;
+    chunks.emplace_back().text = rest.substr(0, end);
+    rest.remove_prefix(end);
+  }
+  // Lines and statements before each chunk, then every chunk read; the first error in the
+  // file's order is the one reported, as a sequential read would stop at it.
+  parallel_for(chunks.size(), 0, [&](std::size_t i) { count(chunks[i]); });
+  long lines = 1, positions_before = 0, normals_before = 0, texcoords_before = 0;
+  for (Chunk& c : chunks) {
+    const long l = c.first_line, p = c.positions, nn = c.normals, t = c.texcoords;
+    c.first_line = lines, c.positions = positions_before, c.normals = normals_before, c.texcoords = texcoords_before;
+    lines += l, positions_before += p, normals_before += nn, texcoords_before += t;
+  }
+  parallel_for(chunks.size(), 0, [&](std::size_t i) {
+    try {
+      read_chunk(chunks[i], path);
+    } catch (...) {
+      chunks[i].error = std::current_exception();
+    }
+  });
+  for (const Chunk& c : chunks)
+    if (c.error) std::rethrow_exception(c.error);
+  std::vector<vec3> positions = joined(chunks, &Chunk::chunk_positions);
+  std::vector<vec3> normals = joined(chunks, &Chunk::chunk_normals);
+  const std::vector<Corner> corners = joined(chunks, &Chunk::corners);
+  const std::vector<std::uint32_t> sizes = joined(chunks, &Chunk::sizes);
 
   // Normals are kept when every corner names a usable one.
   const bool keep_normals = !corners.empty() && std::all_of(corners.begin(), corners.end(), [&](const Corner& c) {
@@ -114,7 +318,7 @@ Mesh read_obj(const std::string& path) {
     // used with makes a new vertex at the end. A vertex no face uses gets +z (never drawn).
     m.normals.assign(m.positions.size(), vec3(0, 0, 1));
     std::vector<long> first_normal(m.positions.size(), -1);
-    std::map<std::pair<long, long>, std::uint32_t> extra;
+    std::unordered_map<std::uint64_t, std::uint32_t> extra;  // (v, vn) -> the new vertex
     for (std::size_t i = 0; i < corners.size(); ++i) {
       const auto [v, vn] = corners[i];
       const vec3 normal = glm::normalize(normals[std::size_t(vn)]);
@@ -126,7 +330,7 @@ Mesh read_obj(const std::string& path) {
         index[i] = std::uint32_t(v);
         continue;
       }
-      auto [it, added] = extra.try_emplace({v, vn}, std::uint32_t(m.positions.size()));
+      auto [it, added] = extra.try_emplace(std::uint64_t(v) << 32 | std::uint64_t(vn), std::uint32_t(m.positions.size()));
       if (added) {
         m.positions.push_back(m.positions[std::size_t(v)]);
         m.normals.push_back(normal);
@@ -137,6 +341,7 @@ Mesh read_obj(const std::string& path) {
     for (std::size_t i = 0; i < corners.size(); ++i) index[i] = std::uint32_t(corners[i].v);
   }
   std::size_t start = 0;
+  m.triangles.reserve(corners.size() - 2 * sizes.size());
   for (std::size_t k : sizes) {
     for (std::size_t j = 1; j + 1 < k; ++j)
       m.triangles.push_back({index[start], index[start + j], index[start + j + 1]});

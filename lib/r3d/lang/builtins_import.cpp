@@ -44,12 +44,13 @@ DxfReadOptions dxf_options(const Value& layer, const Value& origin, const Value&
 Polygon2d read_dxf_shape(ModuleCall& c, const std::string& path, const Value& layer, const Value& origin,
                          const Value& scale) {
   DxfDrawing d;
+  Diagnostics found;
   try {
-    d = read_dxf(path, dxf_options(layer, origin, scale, c.resolution()));
+    d = read_dxf(path, dxf_options(layer, origin, scale, c.resolution()), found);
   } catch (const Error& e) {
     c.fail(e.what());
   }
-  for (const auto& w : d.warnings) c.warn(w);
+  for (const Diagnostic& w : found.all()) c.warn(w.message);
   const std::size_t open = std::count_if(d.paths.begin(), d.paths.end(), [](const DxfPath& p) { return !p.closed; });
   if (open)
     c.warn(c.name() + "(): " + std::to_string(open) + " open path" + (open == 1 ? "" : "s") + " in '" + path +
@@ -135,8 +136,9 @@ DxfFunctionArgs dxf_function_args(FunctionCall& c, const char* fname) {
 }
 
 DxfDrawing read_or_fail(FunctionCall& c, const DxfFunctionArgs& a) {
+  Diagnostics ignored;  // dxf_dim() and dxf_cross() read the drawing for numbers only
   try {
-    return read_dxf(a.path, a.options);
+    return read_dxf(a.path, a.options, ignored);
   } catch (const Error& e) {
     c.ev.fail(e.what(), c.args.loc);
   }

@@ -61,7 +61,7 @@ Value b_log(FunctionCall& c) {
 }
 
 bool value_less(const Value& a, const Value& b) {
-  std::string ignored;
+  Diagnostics ignored;  // incomparable values are not less (min, max, sort)
   return binary_op(Op::lt, a, b, ignored).truthy();
 }
 

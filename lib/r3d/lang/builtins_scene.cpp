@@ -97,10 +97,9 @@ csg::NodePtr m_material(ModuleCall& c) {
   m.shininess = number_arg(c, a[4], "shininess", m.shininess);
   m.color.a = number_arg(c, a[5], "alpha", m.color.a);
   if (!a[6].is_undef()) {
-    std::optional<Shading> s = a[6].is_string() ? parse_shading(a[6].as_string()) : std::nullopt;
-    if (!s || *s == Shading::wireframe || *s == Shading::hidden_line)
-      c.fail("material(): shading must be \"flat\", \"gouraud\" or \"phong\", not " + a[6].to_echo());
-    m.shading = *s;
+    const std::optional<Lighting> l = a[6].is_string() ? parse_lighting(a[6].as_string()) : std::nullopt;
+    if (!l) c.fail("material(): shading must be \"flat\", \"gouraud\" or \"phong\", not " + a[6].to_echo());
+    m.lighting = *l;
   }
   return with_appearance(c, m);
 }

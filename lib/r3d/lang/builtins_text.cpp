@@ -48,12 +48,13 @@ csg::NodePtr m_text(ModuleCall& c) {
   if (o.text.empty() || o.size == 0) return nullptr;
 
   text::TextShape shape;
+  Diagnostics found;
   try {
-    shape = text::make_text(o);
+    shape = text::make_text(o, found);
   } catch (const Error& e) {
     c.fail("text(): " + e.message());
   }
-  for (const auto& w : shape.warnings) c.warn("text(): " + w);
+  for (const Diagnostic& w : found.all()) c.warn("text(): " + w.message);
   // EvalOptions::max_steps: each outline point is work for the union of the glyphs after.
   for (const auto& g : shape.glyphs) c.ev.step(c.loc(), g.point_count());
   std::vector<csg::NodePtr> glyphs;

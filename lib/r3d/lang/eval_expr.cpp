@@ -36,9 +36,9 @@ Value Evaluator::eval(const Expr& e, const ScopePtr& scope) {
     case ExprKind::unary: {
       Value a = eval(*e.items[0], scope);
       step_through(e.loc, a);
-      std::string w;
-      Value r = unary_op(e.op, a, w);
-      if (!w.empty()) warn(w, e.loc);
+      Value r = unary_op(e.op, a, operator_warnings_);
+      if (operator_warnings_.count())
+        for (const Diagnostic& d : operator_warnings_.take()) warn(d.message, e.loc);
       return r;
     }
     case ExprKind::binary: {
@@ -53,9 +53,9 @@ Value Evaluator::eval(const Expr& e, const ScopePtr& scope) {
       Value a = eval(*e.items[0], scope);
       Value b = eval(*e.items[1], scope);
       if (options_.max_steps && (a.is_vector() || b.is_vector())) step(e.loc, binary_cost(e.op, a, b, steps_left()));
-      std::string w;
-      Value r = binary_op(e.op, a, b, w);
-      if (!w.empty()) warn(w, e.loc);
+      Value r = binary_op(e.op, a, b, operator_warnings_);
+      if (operator_warnings_.count())  // (all() would copy under the lock every time)
+        for (const Diagnostic& d : operator_warnings_.take()) warn(d.message, e.loc);
       return r;
     }
     case ExprKind::ternary:

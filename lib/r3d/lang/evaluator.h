@@ -184,6 +184,9 @@ class Evaluator {
 
   const EvalOptions& options_;
   Diagnostics& diag_;
+  // What an operator warns, before it gets its place: one for all of them (a Diagnostics made
+  // per operator cost a tenth of an arithmetic loop's time).
+  Diagnostics operator_warnings_;
   EvalResult result_;
   csg::NodePtr root_override_;
   std::vector<Frame> stack_;

@@ -204,21 +204,21 @@ int compare(const Value& a, const Value& b) {
   }
 }
 
-}  // namespace
-
-Value unary_op(Op op, const Value& a, std::string& w) {
+Value unary(Op op, const Value& a, std::string& w) {
   if (op == Op::logical_not) return Value::boolean(!a.truthy());
   if (a.is_number()) return Value::number(-a.as_number());
   if (a.is_vector()) {
     ValueList out;
     out.reserve(a.as_vector().size());
     std::string ignored;
-    for (const auto& e : a.as_vector()) out.push_back(unary_op(op, e, ignored));
+    for (const auto& e : a.as_vector()) out.push_back(unary(op, e, ignored));
     return Value::vector(std::move(out));
   }
   w = std::string("undefined operation (-") + a.type_name() + ")";
   return {};
 }
+
+}  // namespace
 
 std::uint64_t binary_cost(Op op, const Value& a, const Value& b, std::uint64_t cap) {
   if (op == Op::mul && a.is_vector() && b.is_vector() && !a.as_vector().empty() && !b.as_vector().empty() &&
@@ -231,7 +231,9 @@ std::uint64_t binary_cost(Op op, const Value& a, const Value& b, std::uint64_t c
   return na > cap ? na : na + b.deep_count(cap - na);
 }
 
-Value binary_op(Op op, const Value& a, const Value& b, std::string& w) {
+namespace {
+
+Value binary(Op op, const Value& a, const Value& b, std::string& w) {
   switch (op) {
     case Op::add: return add_sub(true, a, b, w);
     case Op::sub: return add_sub(false, a, b, w);
@@ -268,6 +270,23 @@ Value binary_op(Op op, const Value& a, const Value& b, std::string& w) {
       break;
   }
   return {};
+}
+
+}  // namespace
+
+// One message per operation, the last of a nested one's (the element that made it undef).
+Value unary_op(Op op, const Value& a, Diagnostics& diagnostics) {
+  std::string w;
+  Value r = unary(op, a, w);
+  if (!w.empty()) diagnostics.warn(std::move(w));
+  return r;
+}
+
+Value binary_op(Op op, const Value& a, const Value& b, Diagnostics& diagnostics) {
+  std::string w;
+  Value r = binary(op, a, b, w);
+  if (!w.empty()) diagnostics.warn(std::move(w));
+  return r;
 }
 
 }  // namespace r3d::lang

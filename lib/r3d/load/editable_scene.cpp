@@ -62,7 +62,8 @@ std::optional<EditablePart> part_at(const EditableScene& scene, std::size_t stat
   opt.height = height;
   opt.view.camera = camera;
   opt.want_id = true;
-  opt.shading = Shading::flat;  // only ids are read: no smooth normals, no shadows
+  opt.lighting = Lighting::flat;  // only ids are read: no smooth normals, no shadows
+  opt.draw = DrawMode::surface;
   opt.shadows = false;
   const RenderResult r = render(leaves, opt);
   const int id = int(std::lround(r.id.at(x, y, 0)));

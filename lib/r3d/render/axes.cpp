@@ -1,35 +1,10 @@
 #include "r3d/render/axes.h"
 
-#include "r3d/csg/clipper_paths.h"
-#include "r3d/csg/triangulate_2d.h"
-#include "r3d/text/text_shape.h"
-
 #include <algorithm>
 #include <cmath>
 #include <memory>
 
 namespace r3d {
-namespace {
-
-// The letter's triangles, glyph units (capital height about 1, centred on the origin); empty
-// when no font can be loaded (the axes are still drawn).
-csg::Triangulation2d letter(char c) {
-  text::TextOptions o;
-  o.text = std::string(1, c);
-  o.size = 1;
-  o.halign = "center";
-  o.valign = "center";
-  try {
-    Polygon2d shape;
-    for (auto& g : text::make_text(o).glyphs)
-      shape.outlines.insert(shape.outlines.end(), g.outlines.begin(), g.outlines.end());
-    return csg::triangulate(csg::sanitize(shape, {}));
-  } catch (const Error&) {
-    return {};
-  }
-}
-
-}  // namespace
 
 double default_axes_length(const Bounds& b) {
   if (b.empty()) return 1.0;
@@ -38,7 +13,7 @@ double default_axes_length(const Bounds& b) {
 }
 
 std::vector<Object> axes_objects(double length, const Camera& cam, double aspect, int width, int height,
-                                 double pixel) {
+                                 double pixel, const AxisLabel& label) {
   const mat4 m = camera_matrix(cam, aspect);
   const CameraCentre centre = camera_centre(cam, aspect);
   // Screen position (samples) of a world point; false behind the eye or beyond a vanishing plane.
@@ -62,9 +37,16 @@ std::vector<Object> axes_objects(double length, const Camera& cam, double aspect
   // "X", "Y", "Z" just past each positive end, facing the viewer, about 12 output pixels tall:
   // drawn in the plane through the end across the line of sight, placed through the screen's
   // local mapping (the inverse of its Jacobian there), so every kind of camera is alike.
+  Mesh letters[3];
+  for (int axis = 0; axis < 3 && label; ++axis) {
+    try {
+      letters[axis] = label(std::string(1, "XYZ"[axis]));
+    } catch (const Error&) {
+      // No font: that axis is drawn unlabelled.
+    }
+  }
   auto add_label = [&](Mesh& mesh, int axis, const vec3& tip) {
-    static const csg::Triangulation2d letters[3] = {letter('X'), letter('Y'), letter('Z')};
-    const csg::Triangulation2d& t = letters[axis];
+    const Mesh& t = letters[axis];
     glm::dvec2 s0, s1, s2, origin;
     const vec3 view = centre.finite ? centre.eye - tip : -centre.forward;
     if (t.triangles.empty() || !(glm::length(view) > 0) || !screen(tip, s0)) return;
@@ -80,11 +62,11 @@ std::vector<Object> axes_objects(double length, const Camera& cam, double aspect
     if (screen(vec3(0), origin) && glm::length(s0 - origin) > 1e-9) out = glm::normalize(s0 - origin);
     const glm::dvec2 centre_px = s0 + out * (0.9 * letter_height);
     const auto base = std::uint32_t(mesh.positions.size());
-    for (const vec2& g : t.points) {
+    for (const vec3& g : t.positions) {
       const glm::dvec2 w = to_world * (centre_px + letter_height * glm::dvec2(g.x, -g.y) - s0);
       mesh.positions.push_back(tip + e1 * w.x + e2 * w.y);
     }
-    for (const auto& tri : t.triangles) mesh.triangles.push_back({base + tri[0], base + tri[1], base + tri[2]});
+    for (const uvec3& tri : t.triangles) mesh.triangles.push_back(tri + uvec3(base));
   };
   const vec3 colors[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   const char* names[3] = {"x axis", "y axis", "z axis"};
@@ -119,7 +101,7 @@ std::vector<Object> axes_objects(double length, const Camera& cam, double aspect
     o.material.ambient = 1.0f;
     o.material.diffuse = 0.0f;
     o.material.specular = 0.0f;
-    o.material.shading = Shading::flat;
+    o.material.lighting = Lighting::flat;
     o.name = names[axis];
     o.two_sided = true;
     out.push_back(std::move(o));

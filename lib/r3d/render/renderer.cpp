@@ -40,11 +40,10 @@ void prepare_objects(const Scene& scene, const RenderOptions& opt, Frame& f) {
     p.object = &obj;
     p.material = obj.material;
     p.casts_shadows = !extra;
-    if (opt.shading && !extra) p.material.shading = *opt.shading;
+    if (!extra) p.material = drawn_material(obj, opt);
     p.cull = obj.two_sided ? CullMode::none : CullMode::back;
-    const Shading s = p.material.shading;
-    p.mesh = shading_mesh(obj, s);
-    if (s == Shading::hidden_line || s == Shading::wireframe) p.edges = feature_edges(*p.mesh, 1.0);
+    p.mesh = shading_mesh(obj, p.material);
+    if (p.material.draw != DrawMode::surface) p.edges = feature_edges(*p.mesh, 1.0);
     p.first_prim = prim;
     prim += std::uint32_t(p.mesh->triangles.size());
     f.objects.push_back(std::move(p));
@@ -61,10 +60,9 @@ void vertex_stage(Frame& f, unsigned threads) {
     p.outcode.resize(n);
     p.screen.resize(n);
     p.pos.resize(n);
-    const bool smooth = m.has_normals() && (p.material.shading == Shading::phong ||
-                                            p.material.shading == Shading::gouraud);
+    const bool smooth = m.has_normals() && smooth_shaded(p.material);
     if (smooth) p.nrm.resize(n);
-    const bool gouraud = smooth && p.material.shading == Shading::gouraud;
+    const bool gouraud = smooth && p.material.lighting == Lighting::gouraud;
     if (gouraud) p.lit.resize(n);
     if (gouraud) p.lit_shadowed.assign(f.shadowed.size(), std::vector<glm::vec3>(n));
     Material no_ambient = p.material;
@@ -110,13 +108,13 @@ int shadow_map_size(const RenderOptions& opt, int width, int height) {
 // The shadow pass: a depth map from each light that asks for shadows, drawn from the same
 // triangles as the view (wireframes, which show no faces, cast nothing).
 void shadow_pass(Frame& f, const RenderOptions& opt, unsigned threads) {
-  if (opt.shading == Shading::hidden_line || opt.shading == Shading::wireframe) return;
+  if (opt.draw && *opt.draw != DrawMode::surface) return;
   std::vector<const Mesh*> casters;
   Bounds bounds;
   for (const auto& p : f.objects) {
     if (!p.casts_shadows) continue;  // the axes: neither cast nor need the map to reach them
     bounds.add(p.mesh->bounds());
-    if (p.material.shading != Shading::wireframe) casters.push_back(p.mesh.get());
+    if (p.material.draw != DrawMode::wireframe) casters.push_back(p.mesh.get());
   }
   if (casters.empty()) return;
   const int size = shadow_map_size(opt, f.width, f.height);
@@ -141,7 +139,7 @@ void setup_chunk(Frame& f, std::size_t c) {
                               [](std::uint32_t v, const PreparedObject& o) { return v < o.first_prim; }) - 1;
   for (std::uint32_t prim = begin; prim < end; ++prim) {
     while (prim >= obj->first_prim + obj->mesh->triangles.size()) ++obj;
-    if (obj->material.shading == Shading::wireframe) continue;  // drawn as lines only
+    if (obj->material.draw == DrawMode::wireframe) continue;  // drawn as lines only
     const uvec3 t = obj->mesh->triangles[prim - obj->first_prim];
     const glm::vec4 &a = obj->clip[t.x], &b = obj->clip[t.y], &cc = obj->clip[t.z];
     const unsigned oa = obj->outcode[t.x], ob = obj->outcode[t.y], oc = obj->outcode[t.z];
@@ -174,7 +172,7 @@ void setup_chunk(Frame& f, std::size_t c) {
 // Projects the feature edges of wireframe objects into screen segments.
 void line_stage(Frame& f) {
   for (const auto& o : f.objects) {
-    if (o.material.shading != Shading::wireframe) continue;
+    if (o.material.draw != DrawMode::wireframe) continue;
     f.line_colors.push_back(glm::vec4(glm::vec3(o.material.color) * kLineDarkening, 1.0f));
     const auto tag = std::uint16_t(std::min<std::size_t>(f.line_colors.size(), 65535));
     const auto& tris = o.mesh->triangles;
@@ -191,9 +189,20 @@ void line_stage(Frame& f) {
 
 }  // namespace
 
-std::shared_ptr<const Mesh> shading_mesh(const Object& object, Shading shading) {
-  const bool smooth = shading == Shading::phong || shading == Shading::gouraud;
-  if (smooth && !object.mesh->has_normals())
+void set_shading(RenderOptions& options, const ShadingChoice& shading) {
+  options.lighting = shading.lighting;
+  options.draw = shading.draw;
+}
+
+Material drawn_material(const Object& object, const RenderOptions& options) {
+  Material m = object.material;
+  if (options.lighting) m.lighting = *options.lighting;
+  if (options.draw) m.draw = *options.draw;
+  return m;
+}
+
+std::shared_ptr<const Mesh> shading_mesh(const Object& object, const Material& drawn) {
+  if (smooth_shaded(drawn) && !object.mesh->has_normals())
     return std::make_shared<const Mesh>(with_vertex_normals(*object.mesh, 30.0));
   return object.mesh;
 }
@@ -243,7 +252,7 @@ void prepare_frame(const Scene& scene, const RenderOptions& opt, unsigned thread
   f.background = opt.transparent ? glm::vec4(0)
                                  : glm::vec4(glm::vec3(opt.background) * opt.background.a, opt.background.a);
   if (axes > 0)
-    for (auto& o : axes_objects(axes, cam, aspect, f.width, f.height, opt.aa))
+    for (auto& o : axes_objects(axes, cam, aspect, f.width, f.height, opt.aa, opt.axis_label))
       f.extra_objects.push_back(std::make_unique<Object>(std::move(o)));
   prepare_objects(scene, opt, f);
   shadow_pass(f, opt, threads);

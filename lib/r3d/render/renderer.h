@@ -2,7 +2,6 @@
 #pragma once
 
 #include "r3d/image/image.h"
-#include "r3d/raster/rasterizer.h"
 #include "r3d/render/view.h"
 #include "r3d/scene/scene.h"
 
@@ -10,6 +9,7 @@
 
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace r3d {
@@ -22,7 +22,9 @@ struct RenderOptions {
   // pixels, a check that the two modes agree. Streaming callers use render_rows directly.
   bool scanline = false;
   bool progress = false;          // a progress bar on stderr for renders over a second (tty only)
-  std::optional<Shading> shading; // overrides every material's shading
+  // Override every scene material's lighting model and draw mode (the CLI's --shading).
+  std::optional<Lighting> lighting;
+  std::optional<DrawMode> draw;
   glm::vec4 background{1.0f, 1.0f, 0.7913f, 1.0f};  // linear RGBA; OpenSCAD's #ffffe5
   bool transparent = false;       // background alpha 0 (colour ignored)
   ViewOptions view;
@@ -31,6 +33,9 @@ struct RenderOptions {
   std::optional<bool> shadows;
   int shadow_map_size = 0;        // texels per side; 0 = from the image size (1024..4096)
   bool axes = false;              // draw the coordinate axes (length fitted) when the scene has none
+  // The axes' letters X, Y, Z as flat meshes (AxisLabel in axes.h; text::label_mesh draws them
+  // in the default font); unset: the axes are unlabelled.
+  std::function<Mesh(const std::string& letter)> axis_label;
   // Arbitrary output variables, taken at the sample nearest each pixel's centre.
   bool want_depth = false;   // distance along the view direction, world units; +inf on background
   bool want_id = false;      // object index + 1; 0 on background
@@ -58,9 +63,15 @@ void render_into(const Scene& scene, const RenderOptions& options, RenderResult&
 using RowSink = std::function<void(int first_row, int rows, const RenderResult& block)>;
 void render_rows(const Scene& scene, const RenderOptions& options, const RowSink& sink);
 
-// The triangles and normals an object is drawn with for a shading: its own mesh, or with
-// OpenMesh vertex normals (split at 30-degree creases) when smooth shading needs them and the
-// mesh has none. The POV-Ray exporter writes exactly these.
-std::shared_ptr<const Mesh> shading_mesh(const Object& object, Shading shading);
+// Sets the overrides as a shading name says (parse_shading): a lighting model for surfaces, or lines.
+void set_shading(RenderOptions& options, const ShadingChoice& shading);
+
+// The material a scene object is drawn with: its own, with the options' overrides.
+Material drawn_material(const Object& object, const RenderOptions& options);
+
+// The triangles and normals an object is drawn with in `drawn` (its drawn_material): its own
+// mesh, or with OpenMesh vertex normals (split at 30-degree creases) when smooth shading needs
+// them and the mesh has none. The POV-Ray exporter writes exactly these.
+std::shared_ptr<const Mesh> shading_mesh(const Object& object, const Material& drawn);
 
 }  // namespace r3d

@@ -84,8 +84,7 @@ struct RowScratch {
 };
 
 bool batched(const PreparedObject& o) {
-  const Shading s = o.material.shading;
-  return s == Shading::flat || s == Shading::phong || (s == Shading::gouraud && o.lit.empty());
+  return o.material.draw == DrawMode::surface && (o.material.lighting != Lighting::gouraud || o.lit.empty());
 }
 
 // The common case, for the whole run of samples of the triangle starting at `col`: positions
@@ -122,7 +121,7 @@ int batch_run(const Frame& f, TriangleCache& tc, const VisKey* keys, int col, fl
   const uvec3 t = tc.tri;
   const glm::vec3 pb = e.x * o.pos[t.x] + e.y * o.pos[t.y] + e.z * o.pos[t.z];
   const glm::vec3 ps = de.x * o.pos[t.x] + de.y * o.pos[t.y] + de.z * o.pos[t.z];
-  const bool smooth = !o.nrm.empty() && o.material.shading != Shading::flat;
+  const bool smooth = !o.nrm.empty() && o.material.lighting != Lighting::flat;
   glm::vec3 nb{0}, ns{0};
   if (smooth) {
     nb = e.x * o.nrm[t.x] + e.y * o.nrm[t.y] + e.z * o.nrm[t.z];
@@ -208,7 +207,7 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
     const float sum = e.x + e.y + e.z;
     const uvec3 t = tc.tri;
     const float a = m.color.a;
-    const bool smooth = !o.nrm.empty() && m.shading != Shading::flat;
+    const bool smooth = !o.nrm.empty() && m.lighting != Lighting::flat;
     const glm::vec3 b = sum != 0.0f ? e / sum : glm::vec3(1.0f / 3);
     const glm::vec3 p = b.x * o.pos[t.x] + b.y * o.pos[t.y] + b.z * o.pos[t.z];
     glm::vec3 n = tc.face;
@@ -220,7 +219,7 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
     if (aovs.depth) aovs.depth[col] = glm::dot(p - f.eye, f.forward);
     if (aovs.id) aovs.id[col] = float(tc.obj_index + 1);
     if (aovs.normal) aovs.normal[col] = n;
-    if (m.shading == Shading::gouraud && !o.lit.empty()) {
+    if (m.lighting == Lighting::gouraud && !o.lit.empty()) {
       glm::vec3 rgb = b.x * o.lit[t.x] + b.y * o.lit[t.y] + b.z * o.lit[t.z];
       for (std::size_t k = 0; k < o.lit_shadowed.size(); ++k) {
         const auto& lk = o.lit_shadowed[k];
@@ -230,7 +229,7 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
       put(rgba + 4 * col, glm::vec4(rgb * a, a) + f.background * (1.0f - a));
       continue;
     }
-    if (m.shading == Shading::hidden_line || m.shading == Shading::wireframe) {
+    if (m.draw != DrawMode::surface) {
       const float d = edge_distance(tc.clip, o.edges[prim - o.first_prim], col + 0.5f, row + 0.5f, f.width, f.height);
       // Lines one output pixel wide on the background colour.
       put(rgba + 4 * col, d <= 0.5f * f.aa ? glm::vec4(glm::vec3(m.color) * kLineDarkening, 1.0f) : f.background);

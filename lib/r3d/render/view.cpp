@@ -1,5 +1,8 @@
 #include "r3d/render/view.h"
 
+#include "r3d/core/error.h"
+#include "r3d/core/names.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -7,6 +10,14 @@
 
 namespace r3d {
 namespace {
+
+constexpr std::array<Named<NamedView>, 7> kNamedViews{{{"iso", NamedView::iso},
+                                                      {"front", NamedView::front},
+                                                      {"back", NamedView::back},
+                                                      {"left", NamedView::left},
+                                                      {"right", NamedView::right},
+                                                      {"top", NamedView::top},
+                                                      {"bottom", NamedView::bottom}}};
 
 // Rotation about a world axis by degrees, as OpenSCAD's glRotated.
 mat4 rot(double deg, const vec3& axis) { return glm::rotate(mat4(1.0), radians(deg), axis); }
@@ -83,16 +94,24 @@ void fit_vanishing(Camera& cam, const Scene& scene, const Bounds& b, double aspe
 
 }  // namespace
 
-std::optional<ViewDirection> named_view_direction(const std::string& name) {
+ViewDirection named_view_direction(NamedView view) {
   const double s = 1 / std::sqrt(3.0);
-  if (name == "iso") return ViewDirection{{s, -s, s}, {0, 0, 1}};
-  if (name == "front") return ViewDirection{{0, -1, 0}, {0, 0, 1}};
-  if (name == "back") return ViewDirection{{0, 1, 0}, {0, 0, 1}};
-  if (name == "left") return ViewDirection{{-1, 0, 0}, {0, 0, 1}};
-  if (name == "right") return ViewDirection{{1, 0, 0}, {0, 0, 1}};
-  if (name == "top") return ViewDirection{{0, 0, 1}, {0, 1, 0}};
-  if (name == "bottom") return ViewDirection{{0, 0, -1}, {0, -1, 0}};
-  return std::nullopt;
+  switch (view) {
+    case NamedView::iso: return {{s, -s, s}, {0, 0, 1}};
+    case NamedView::front: return {{0, -1, 0}, {0, 0, 1}};
+    case NamedView::back: return {{0, 1, 0}, {0, 0, 1}};
+    case NamedView::left: return {{-1, 0, 0}, {0, 0, 1}};
+    case NamedView::right: return {{1, 0, 0}, {0, 0, 1}};
+    case NamedView::top: return {{0, 0, 1}, {0, 1, 0}};
+    case NamedView::bottom: return {{0, 0, -1}, {0, -1, 0}};
+  }
+  return {{0, -1, 0}, {0, 0, 1}};  // not reached: every view is listed
+}
+
+NamedView parse_named_view(std::string_view name, std::string_view what) {
+  if (const auto v = find_named(kNamedViews, name)) return *v;
+  throw UsageError(std::string(what) + ": unknown view '" + std::string(name) + "' (expected " +
+                   named_list(kNamedViews) + ")");
 }
 
 std::optional<Camera> camera_from_values(const std::vector<double>& v) {
@@ -133,11 +152,10 @@ Camera resolve_camera(const Scene& scene, const ViewOptions& options, double asp
   if (options.projection) cam.projection = *options.projection;
   if (options.fov) cam.fov = *options.fov;
   if (options.named_view) {
-    if (auto dir = named_view_direction(*options.named_view)) {
-      cam.eye = cam.center + dir->to_eye * std::max(cam.distance(), 1e-6);
-      cam.up = dir->up;
-      viewall = autocenter = true;
-    }
+    const ViewDirection dir = named_view_direction(*options.named_view);
+    cam.eye = cam.center + dir.to_eye * std::max(cam.distance(), 1e-6);
+    cam.up = dir.up;
+    viewall = autocenter = true;
   }
   if (autocenter) {
     const vec3 shift = fit.center() - cam.center;

@@ -4,15 +4,18 @@
 #include "r3d/scene/scene.h"
 
 #include <optional>
-#include <string>
+#include <string_view>
 #include <vector>
 
 namespace r3d {
 
+// The standard views: looking at the scene from a side, or from its (+x, -y, +z) octant.
+enum class NamedView { iso, front, back, left, right, top, bottom };
+
 // How the caller wants the view set up; unset fields keep what the scene says (SPEC §3).
 struct ViewOptions {
   std::optional<Camera> camera;            // replaces the scene's camera
-  std::optional<std::string> named_view;   // iso front back left right top bottom
+  std::optional<NamedView> named_view;
   bool viewall = false;                    // fit the distance to the scene's bounds
   bool autocenter = false;                 // look at the centre of the scene's bounds
   std::optional<Projection> projection;
@@ -20,10 +23,12 @@ struct ViewOptions {
   Bounds also_in_depth;                    // kept inside the fitted clip planes too (the axes)
 };
 
-// The unit direction from the look-at point towards the eye for a named view, and its up
-// vector; nothing for an unknown name.
+// The unit direction from the look-at point towards the eye for a named view, and its up vector.
 struct ViewDirection { vec3 to_eye; vec3 up; };
-std::optional<ViewDirection> named_view_direction(const std::string& name);
+ViewDirection named_view_direction(NamedView view);
+// "iso", "front", "back", "left", "right", "top", "bottom" (the CLI's --view, Python's view=,
+// the editor's "view"); throws UsageError "what: unknown view 'name' (expected ...)" otherwise.
+NamedView parse_named_view(std::string_view name, std::string_view what);
 
 // OpenSCAD's --camera forms: 6 values eye,center or 7 values tx,ty,tz,rx,ry,rz,dist (gimbal:
 // look at t, rotations in degrees as OpenSCAD's $vpr, distance dist); render3d also takes

@@ -1,25 +1,43 @@
 #include "r3d/scene/material.h"
 
+#include "r3d/core/error.h"
+#include "r3d/core/names.h"
+
+#include <string>
+
 namespace r3d {
+namespace {
 
-std::optional<Shading> parse_shading(const std::string& name) {
-  if (name == "flat") return Shading::flat;
-  if (name == "gouraud") return Shading::gouraud;
-  if (name == "phong") return Shading::phong;
-  if (name == "wireframe") return Shading::wireframe;
-  if (name == "hidden-line" || name == "hidden_line") return Shading::hidden_line;
-  return std::nullopt;
+constexpr std::array<Named<ShadingChoice>, 6> kShadings{{
+    {"flat", {Lighting::flat, DrawMode::surface}},
+    {"gouraud", {Lighting::gouraud, DrawMode::surface}},
+    {"phong", {Lighting::phong, DrawMode::surface}},
+    {"wireframe", {std::nullopt, DrawMode::wireframe}},
+    {"hidden-line", {std::nullopt, DrawMode::hidden_line}},
+    {"hidden_line", {std::nullopt, DrawMode::hidden_line}, true}}};
+
+}  // namespace
+
+ShadingChoice parse_shading(std::string_view name, std::string_view what) {
+  if (const auto s = find_named(kShadings, name)) return *s;
+  throw UsageError(std::string(what) + ": expected " + named_list(kShadings) + ", got '" + std::string(name) + "'");
 }
 
-const char* shading_name(Shading s) {
-  switch (s) {
-    case Shading::flat: return "flat";
-    case Shading::gouraud: return "gouraud";
-    case Shading::phong: return "phong";
-    case Shading::wireframe: return "wireframe";
-    case Shading::hidden_line: return "hidden-line";
-  }
-  return "?";
+void set_shading(Material& m, const ShadingChoice& shading) {
+  if (shading.lighting) m.lighting = *shading.lighting;
+  m.draw = shading.draw;
 }
+
+const char* shading_name(const Material& m) {
+  if (m.draw == DrawMode::surface) return lighting_name(m.lighting);
+  return name_of(kShadings, ShadingChoice{std::nullopt, m.draw});
+}
+
+std::optional<Lighting> parse_lighting(std::string_view name) {
+  const auto s = find_named(kShadings, name);
+  return s && s->draw == DrawMode::surface ? s->lighting : std::nullopt;
+}
+
+const char* lighting_name(Lighting lighting) { return name_of(kShadings, ShadingChoice{lighting, DrawMode::surface}); }
 
 }  // namespace r3d

@@ -9,7 +9,7 @@ Bounds Scene::bounds() const {
 }
 
 Object& Scene::add(Mesh mesh, Material material, std::string name) {
-  const bool closed = analyze_topology(mesh).closed;
+  const bool closed = closed_oriented(mesh);
   objects.push_back({std::make_shared<const Mesh>(std::move(mesh)), material, std::move(name), {}, !closed});
   return objects.back();
 }

@@ -31,7 +31,7 @@ struct Scene {
   double axes = 0;               // axes(length): coordinate axes drawn this long; 0 = none
 
   Bounds bounds() const;
-  // Adds a world-space mesh; two_sided is set from its topology (OpenMesh).
+  // Adds a world-space mesh; two_sided unless it is closed and oriented (closed_oriented).
   Object& add(Mesh mesh, Material material = {}, std::string name = {});
 };
 

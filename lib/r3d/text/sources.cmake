@@ -8,5 +8,6 @@ pkg_check_modules(R3D_FONTCONFIG REQUIRED IMPORTED_TARGET GLOBAL fontconfig)
 target_sources(render3d PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/font_lookup.cpp
   ${CMAKE_CURRENT_LIST_DIR}/text_shape.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/text_mesh.cpp
 )
 target_link_libraries(render3d PRIVATE PkgConfig::R3D_FREETYPE PkgConfig::R3D_HARFBUZZ PkgConfig::R3D_FONTCONFIG)

@@ -128,12 +128,12 @@ struct FontDeleter {
 
 int curve_segments_from_fragments(int fragments) { return std::max(fragments / 8 + 1, 2); }
 
-TextShape make_text(const TextOptions& o) {
+TextShape make_text(const TextOptions& o, Diagnostics& diagnostics) {
   TextShape out;
   out.font = find_font(o.font);
   const std::string asked = o.font.empty() ? kDefaultFont : o.font;
   if (!out.font.family_matched || !out.font.style_matched)
-    out.warnings.push_back("font \"" + asked + "\" is not installed; using " + out.font.describe());
+    diagnostics.warn("font \"" + asked + "\" is not installed; using " + out.font.describe());
   if (o.text.empty()) return out;
 
   std::lock_guard lock(ft_mutex);
@@ -143,7 +143,7 @@ TextShape make_text(const TextOptions& o) {
   hb_buffer_add_utf8(buf.get(), o.text.data(), int(o.text.size()), 0, int(o.text.size()));
   if (!o.direction.empty()) {
     const hb_direction_t d = hb_direction_from_string(o.direction.data(), int(o.direction.size()));
-    if (d == HB_DIRECTION_INVALID) out.warnings.push_back("unknown text direction \"" + o.direction + "\"; using the script's");
+    if (d == HB_DIRECTION_INVALID) diagnostics.warn("unknown text direction \"" + o.direction + "\"; using the script's");
     else hb_buffer_set_direction(buf.get(), d);
   }
   if (!o.script.empty()) hb_buffer_set_script(buf.get(), hb_script_from_string(o.script.data(), int(o.script.size())));
@@ -187,11 +187,11 @@ TextShape make_text(const TextOptions& o) {
   vec2 shift(0.0);
   if (o.halign == "right") shift.x = -width;
   else if (o.halign == "center") shift.x = -width / 2;
-  else if (o.halign != "left") out.warnings.push_back("unknown halign \"" + o.halign + "\"; using \"left\"");
+  else if (o.halign != "left") diagnostics.warn("unknown halign \"" + o.halign + "\"; using \"left\"");
   if (o.valign == "top") shift.y = vertical ? -pen.y : -ascent;
   else if (o.valign == "center") shift.y = vertical ? -pen.y / 2 : -(ascent + descent) / 2;
   else if (o.valign == "bottom") shift.y = vertical ? 0 : -descent;
-  else if (o.valign != "baseline") out.warnings.push_back("unknown valign \"" + o.valign + "\"; using \"baseline\"");
+  else if (o.valign != "baseline") diagnostics.warn("unknown valign \"" + o.valign + "\"; using \"baseline\"");
   shift *= layout_scale;
   if (shift != vec2(0.0))
     for (auto& g : out.glyphs)

@@ -2,6 +2,7 @@
 // HarfBuzz, with Bezier curves flattened into `curve_segments` straight pieces each.
 #pragma once
 
+#include "r3d/core/diagnostics.h"
 #include "r3d/geometry/polygon2d.h"
 #include "r3d/text/font_lookup.h"
 
@@ -28,12 +29,11 @@ struct TextShape {
   // so the text is their union.
   std::vector<Polygon2d> glyphs;
   FontMatch font;
-  // Things a user should hear about (a fallback font, an unknown alignment).
-  std::vector<std::string> warnings;
 };
 
-// Throws r3d::Error when no font can be loaded at all.
-TextShape make_text(const TextOptions& options);
+// Things a user should hear about (a fallback font, an unknown alignment) go to diagnostics,
+// without a place (the caller knows it). Throws r3d::Error when no font can be loaded at all.
+TextShape make_text(const TextOptions& options, Diagnostics& diagnostics);
 
 // Bezier pieces per curve segment from the circle fragment count OpenSCAD computes for
 // r = size ($fn/$fa/$fs): fragments / 8 + 1, at least 2.

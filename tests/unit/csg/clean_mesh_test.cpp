@@ -4,7 +4,8 @@
 // of boolean results is sliced exactly.
 #include "r3d/csg/evaluate.h"
 #include "r3d/csg/evaluate_2d.h"
-#include "r3d/csg/nef/exact_mesh.h"
+#include "r3d/csg/cgal/exact_mesh.h"
+#include "r3d/csg/projection.h"
 #include "r3d/lang/interpreter.h"
 #include "r3d/modeling/primitives.h"
 
@@ -72,7 +73,7 @@ void check_clean(const Mesh& m) {
   const Topology t = topology(m);
   CHECK(t.degenerate == 0);
   CHECK(t.bad_edges == 0);
-  CHECK(nef::count_self_intersections(m) == 0);
+  CHECK(cgal::count_self_intersections(m) == 0);
 }
 
 double area(const Polygon2d& p) {
@@ -178,4 +179,29 @@ TEST_CASE("projection(cut = true) of a boolean result is sliced exactly", "[csg]
       "projection(cut = true) translate([0, 0, -2]) difference() { cube([10, 10, 4]); translate([3, 3, -1]) cube([4, 4, 6]); }",
       "test.scad", {}, d);
   CHECK(area(evaluate_2d(hollow.root, d)) == Approx(84).epsilon(1e-12));
+}
+
+TEST_CASE("exact and double sections: the same loops, where two squares touch at a corner too", "[csg][clean]") {
+  // Two cubes sharing the vertical edge x = y = 2, across z = 0: in one double mesh (sliced as
+  // it is) and as an exact solid (sliced exactly). Both chain through the shared point.
+  Mesh m = make_cube(vec3(2), false);
+  m.transform(glm::translate(mat4(1.0), vec3(0, 0, -1)));
+  Mesh other = m;
+  other.transform(glm::translate(mat4(1.0), vec3(2, 2, 0)));
+  m.append(other);
+  const CutPieces rounded = cut_pieces(m);
+  const CutPieces exact = cgal::cut_z0(cgal::from_mesh(m, 0, {}).solid);
+  for (const CutPieces* c : {&rounded, &exact}) {
+    CHECK(c->flat.empty());
+    std::map<std::pair<double, double>, int> corners;
+    double a = 0;
+    for (const auto& o : c->loops) {
+      a += signed_area(o);
+      for (const vec2& p : o) ++corners[{p.x, p.y}];
+    }
+    CHECK(a == -8.0);  // clockwise around material
+    // Eight corners, the shared one visited by both squares; no point on a straight piece.
+    CHECK(corners.size() == 7);
+    CHECK(corners[{2.0, 2.0}] == 2);
+  }
 }

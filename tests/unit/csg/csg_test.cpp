@@ -2,7 +2,7 @@
 // materials carried per face, input checks, the Nef fallback.
 #include "r3d/csg/evaluate.h"
 #include "r3d/csg/extrude.h"
-#include "r3d/csg/nef/exact_mesh.h"
+#include "r3d/csg/cgal/exact_mesh.h"
 #include "r3d/modeling/primitives.h"
 
 #include <catch2/catch.hpp>
@@ -293,50 +293,50 @@ TEST_CASE("non-manifold results fall back to Nef polyhedra", "[csg]") {
   const Mesh a = make_cube({1, 1, 1}, false);
   Mesh b = make_cube({1, 1, 1}, false);
   b.transform(glm::translate(mat4(1.0), vec3(1, 1, 0)));
-  auto ea = nef::from_mesh(a, 0, {}).solid;
-  auto eb = nef::from_mesh(b, 1, {}).solid;
-  nef::BooleanInfo info;
-  auto u = nef::boolean(ea, eb, nef::BoolOp::union_op, false, {}, &info);
+  auto ea = cgal::from_mesh(a, 0, {}).solid;
+  auto eb = cgal::from_mesh(b, 1, {}).solid;
+  cgal::BooleanInfo info;
+  auto u = cgal::boolean(ea, eb, cgal::BoolOp::union_op, false, {}, &info);
   CHECK(info.corefine_refused);
   CHECK(info.used_nef);
   CHECK(u.non_manifold());
-  CHECK(nef::volume(u) == Approx(2.0).epsilon(1e-14));
-  auto rounded = nef::to_meshes(u);
+  CHECK(cgal::volume(u) == Approx(2.0).epsilon(1e-14));
+  auto rounded = cgal::to_meshes(u);
   REQUIRE(rounded.parts.size() == 2);  // materials 0 and 1 kept
   CHECK(rounded.self_intersections == 0);
   for (const auto& p : rounded.parts) CHECK(signed_volume(p.mesh) == Approx(1.0).epsilon(1e-14));
 
   // Chained on the non-manifold solid (Nef again): cut a slab off the top.
-  auto slab = nef::from_mesh(make_cube({3, 3, 0.5}, false), 2, {}).solid;
-  auto cut = nef::boolean(u, slab, nef::BoolOp::difference, false, {}, &info);
+  auto slab = cgal::from_mesh(make_cube({3, 3, 0.5}, false), 2, {}).solid;
+  auto cut = cgal::boolean(u, slab, cgal::BoolOp::difference, false, {}, &info);
   CHECK(info.used_nef);
-  CHECK(nef::volume(cut) == Approx(1.0).epsilon(1e-14));
+  CHECK(cgal::volume(cut) == Approx(1.0).epsilon(1e-14));
   // ... and a manifold result returns to corefinement next time.
-  auto bridge = nef::from_mesh(make_cube({1, 1, 1}, false), 0, {}).solid;
+  auto bridge = cgal::from_mesh(make_cube({1, 1, 1}, false), 0, {}).solid;
   Mesh bm = make_cube({1, 1, 1}, false);
   bm.transform(glm::translate(mat4(1.0), vec3(1, 0, 0)));
-  auto joined = nef::boolean(u, nef::from_mesh(bm, 0, {}).solid, nef::BoolOp::union_op, false, {}, &info);
+  auto joined = cgal::boolean(u, cgal::from_mesh(bm, 0, {}).solid, cgal::BoolOp::union_op, false, {}, &info);
   CHECK(!joined.non_manifold());
-  CHECK(nef::volume(joined) == Approx(3.0).epsilon(1e-14));
-  auto again = nef::boolean(joined, bridge, nef::BoolOp::difference, false, {}, &info);
+  CHECK(cgal::volume(joined) == Approx(3.0).epsilon(1e-14));
+  auto again = cgal::boolean(joined, bridge, cgal::BoolOp::difference, false, {}, &info);
   CHECK(!info.used_nef);
-  CHECK(nef::volume(again) == Approx(2.0).epsilon(1e-14));
+  CHECK(cgal::volume(again) == Approx(2.0).epsilon(1e-14));
 
   // A solid with a cavity (from corefinement) entering the Nef path keeps its cavity.
   Mesh inner = make_cube({1, 1, 1}, true);
   inner.transform(glm::translate(mat4(1.0), vec3(1)));
-  auto hollow = nef::boolean(nef::from_mesh(make_cube({2, 2, 2}, false), 0, {}).solid,
-                             nef::from_mesh(inner, 0, {}).solid, nef::BoolOp::difference, false, {}, &info);
+  auto hollow = cgal::boolean(cgal::from_mesh(make_cube({2, 2, 2}, false), 0, {}).solid,
+                             cgal::from_mesh(inner, 0, {}).solid, cgal::BoolOp::difference, false, {}, &info);
   CHECK(!info.used_nef);
-  CHECK(nef::volume(hollow) == Approx(7.0).epsilon(1e-14));
+  CHECK(cgal::volume(hollow) == Approx(7.0).epsilon(1e-14));
   Mesh corner = make_cube({1, 1, 1}, false);
   corner.transform(glm::translate(mat4(1.0), vec3(2, 2, 0)));
-  auto hc = nef::boolean(hollow, nef::from_mesh(corner, 0, {}).solid, nef::BoolOp::union_op, false, {}, &info);
+  auto hc = cgal::boolean(hollow, cgal::from_mesh(corner, 0, {}).solid, cgal::BoolOp::union_op, false, {}, &info);
   CHECK(info.used_nef);
-  CHECK(nef::volume(hc) == Approx(8.0).epsilon(1e-14));
-  auto hcut = nef::boolean(hollow, nef::from_mesh(make_cube({1.5, 1.5, 1.5}, false), 0, {}).solid,
-                           nef::BoolOp::intersection, true, {}, &info);
-  CHECK(nef::volume(hcut) == Approx(1.5 * 1.5 * 1.5 - 1).epsilon(1e-14));
+  CHECK(cgal::volume(hc) == Approx(8.0).epsilon(1e-14));
+  auto hcut = cgal::boolean(hollow, cgal::from_mesh(make_cube({1.5, 1.5, 1.5}, false), 0, {}).solid,
+                           cgal::BoolOp::intersection, true, {}, &info);
+  CHECK(cgal::volume(hcut) == Approx(1.5 * 1.5 * 1.5 - 1).epsilon(1e-14));
 
   // Through evaluate: the same union, and its rounded output.
   auto parts = run(make(Op::union_op, {box(vec3(0), vec3(1)), box(vec3(1, 1, 0), vec3(2, 2, 1))}));
@@ -369,37 +369,37 @@ TEST_CASE("a corner or an edge touching the inside of a face, Nef path and coref
   apex_down.positions = {{1, 1, 1}, {0, 0, 2}, {1, 2, 2}, {2, 0, 2}};
   apex_down.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
   const double tetra = 2.0 / 3.0;  // base area 2, height 1
-  const auto cube = nef::from_mesh(make_cube({2, 2, 1}, false), 0, {}).solid;
-  const auto outside = nef::from_mesh(apex_down, 0, {}).solid;
+  const auto cube = cgal::from_mesh(make_cube({2, 2, 1}, false), 0, {}).solid;
+  const auto outside = cgal::from_mesh(apex_down, 0, {}).solid;
   // The same tetrahedron inside the box, its apex on the face x = 0.
   Mesh apex_left;
   apex_left.positions = {{0, 1, 0.5}, {1, 0.5, 0.25}, {1, 1.5, 0.25}, {1, 1, 0.75}};
   apex_left.triangles = {{0, 2, 1}, {0, 3, 2}, {0, 1, 3}, {1, 2, 3}};
-  const auto inside = nef::from_mesh(apex_left, 0, {}).solid;
-  const double small = nef::volume(inside);
+  const auto inside = cgal::from_mesh(apex_left, 0, {}).solid;
+  const double small = cgal::volume(inside);
   REQUIRE(small > 0);
   // A wedge standing on its edge (0.5, 1, 1)-(1.5, 1, 1) on the top face: a prism of section 0.5.
   Mesh wedge;
   wedge.positions = {{0.5, 1, 1}, {1.5, 1, 1}, {0.5, 0.5, 2}, {0.5, 1.5, 2}, {1.5, 0.5, 2}, {1.5, 1.5, 2}};
   wedge.triangles = {{0, 2, 3}, {1, 5, 4}, {0, 1, 4}, {0, 4, 2}, {0, 3, 5}, {0, 5, 1}, {2, 4, 5}, {2, 5, 3}};
-  const auto on_edge = nef::from_mesh(wedge, 0, {}).solid;
+  const auto on_edge = cgal::from_mesh(wedge, 0, {}).solid;
   struct Case {
     const char* what;
-    nef::ExactMesh result;
+    cgal::ExactMesh result;
     double volume;
   };
   const Case cases[] = {
-      {"union, apex on the top face", nef::boolean(cube, outside, nef::BoolOp::union_op, true, {}), 4 + tetra},
-      {"difference, apex on the face x = 0", nef::boolean(cube, inside, nef::BoolOp::difference, true, {}), 4 - small},
-      {"union, a wedge's edge on the top face", nef::boolean(cube, on_edge, nef::BoolOp::union_op, true, {}), 4.5},
-      {"corefinement: union", nef::boolean(cube, outside, nef::BoolOp::union_op, false, {}), 4 + tetra},
-      {"corefinement: the wedge", nef::boolean(cube, on_edge, nef::BoolOp::union_op, false, {}), 4.5},
-      {"corefinement: difference", nef::boolean(cube, inside, nef::BoolOp::difference, false, {}), 4 - small},
+      {"union, apex on the top face", cgal::boolean(cube, outside, cgal::BoolOp::union_op, true, {}), 4 + tetra},
+      {"difference, apex on the face x = 0", cgal::boolean(cube, inside, cgal::BoolOp::difference, true, {}), 4 - small},
+      {"union, a wedge's edge on the top face", cgal::boolean(cube, on_edge, cgal::BoolOp::union_op, true, {}), 4.5},
+      {"corefinement: union", cgal::boolean(cube, outside, cgal::BoolOp::union_op, false, {}), 4 + tetra},
+      {"corefinement: the wedge", cgal::boolean(cube, on_edge, cgal::BoolOp::union_op, false, {}), 4.5},
+      {"corefinement: difference", cgal::boolean(cube, inside, cgal::BoolOp::difference, false, {}), 4 - small},
   };
   for (const auto& c : cases) {
     INFO(c.what);
-    CHECK(nef::volume(c.result) == Approx(c.volume).epsilon(1e-14));
-    const auto rounded = nef::to_meshes(c.result);
+    CHECK(cgal::volume(c.result) == Approx(c.volume).epsilon(1e-14));
+    const auto rounded = cgal::to_meshes(c.result);
     REQUIRE(rounded.parts.size() == 1);
     CHECK(closed_surface(rounded.parts[0].mesh));  // edges may have four triangles: balanced, not paired
     CHECK(rounded.self_intersections == 0);
@@ -419,15 +419,15 @@ TEST_CASE("two ridges crossing at a point: the crossing stays a vertex of both",
                     glm::scale(mat4(1.0), vec3(1, 1, -1)));
   for (auto& t : ridge_y.triangles) std::swap(t[1], t[2]);  // the mirror turned it inside out
   for (auto& p : ridge_y.positions) p = glm::round(p);      // the turn's rounding (cos 90 degrees)
-  const auto a = nef::from_mesh(ridge_x, 0, {}).solid;
-  const auto b = nef::from_mesh(ridge_y, 0, {}).solid;
-  REQUIRE(nef::volume(a) == Approx(2.0));
-  REQUIRE(nef::volume(b) == Approx(2.0));
+  const auto a = cgal::from_mesh(ridge_x, 0, {}).solid;
+  const auto b = cgal::from_mesh(ridge_y, 0, {}).solid;
+  REQUIRE(cgal::volume(a) == Approx(2.0));
+  REQUIRE(cgal::volume(b) == Approx(2.0));
   for (bool force_nef : {false, true}) {
     INFO((force_nef ? "Nef" : "corefinement"));
-    const auto joined = nef::boolean(a, b, nef::BoolOp::union_op, force_nef, {});
-    CHECK(nef::volume(joined) == Approx(4.0).epsilon(1e-14));
-    const auto rounded = nef::to_meshes(joined);
+    const auto joined = cgal::boolean(a, b, cgal::BoolOp::union_op, force_nef, {});
+    CHECK(cgal::volume(joined) == Approx(4.0).epsilon(1e-14));
+    const auto rounded = cgal::to_meshes(joined);
     REQUIRE(rounded.parts.size() == 1);
     CHECK(closed_surface(rounded.parts[0].mesh));
     CHECK(rounded.self_intersections == 0);
@@ -444,9 +444,9 @@ TEST_CASE("a polyhedron's unused points are ignored", "[csg]") {
   Mesh m = make_cube({1, 1, 1}, false);
   m.positions.push_back(vec3(5, 5, 5));  // no triangle uses it
   m.positions.push_back(vec3(0, 0, 0));  // nor this second copy of a corner
-  const auto r = nef::from_mesh(m, 0, {});
+  const auto r = cgal::from_mesh(m, 0, {});
   CHECK(!r.reoriented);
-  CHECK(nef::volume(r.solid) == 1.0);
+  CHECK(cgal::volume(r.solid) == 1.0);
   const auto parts = run(make(Op::union_op, {leaf(m, {}, "polyhedron"), box(vec3(0.5), vec3(1.5))}));
   CHECK(volume(parts) == Approx(2 - 0.125).epsilon(1e-14));
 }
@@ -465,7 +465,7 @@ Mesh joined(Mesh a, const Mesh& b) {
 
 std::string from_mesh_error(const Mesh& m) {
   try {
-    nef::from_mesh(m, 0, {"polyhedron", {}});
+    cgal::from_mesh(m, 0, {"polyhedron", {}});
   } catch (const GeometryError& e) {
     return e.message();
   }
@@ -483,20 +483,20 @@ TEST_CASE("closed shells touching at an edge or a vertex in one mesh bound a sol
   for (const vec3& offset : {vec3(1, 1, 0), vec3(1, 1, 1)}) {  // sharing an edge, a corner
     INFO("second cube at " << offset.x << " " << offset.y << " " << offset.z);
     const Mesh m = joined(cube, moved(cube, offset));
-    auto r = nef::from_mesh(m, 3, {});
+    auto r = cgal::from_mesh(m, 3, {});
     CHECK(!r.reoriented);
     CHECK(r.solid.non_manifold());
-    CHECK(nef::volume(r.solid) == 2.0);
+    CHECK(cgal::volume(r.solid) == 2.0);
     Mesh inside_out = m;
     for (auto& t : inside_out.triangles) std::swap(t.y, t.z);
-    const auto flipped = nef::from_mesh(inside_out, 3, {});
+    const auto flipped = cgal::from_mesh(inside_out, 3, {});
     CHECK(flipped.reoriented);
-    CHECK(nef::volume(flipped.solid) == 2.0);
+    CHECK(cgal::volume(flipped.solid) == 2.0);
     // A boolean with it (the Nef path), rounded to a closed surface of the input's material.
-    const auto cut = nef::boolean(r.solid, nef::from_mesh(moved(cutter, vec3(0.5)), 3, {}).solid,
-                                  nef::BoolOp::difference, false, {});
-    CHECK(nef::volume(cut) == 1.75);
-    const auto rounded = nef::to_meshes(cut);
+    const auto cut = cgal::boolean(r.solid, cgal::from_mesh(moved(cutter, vec3(0.5)), 3, {}).solid,
+                                  cgal::BoolOp::difference, false, {});
+    CHECK(cgal::volume(cut) == 1.75);
+    const auto rounded = cgal::to_meshes(cut);
     CHECK(rounded.self_intersections == 0);
     REQUIRE(rounded.parts.size() == 1);
     CHECK(rounded.parts[0].material == 3);
@@ -506,9 +506,9 @@ TEST_CASE("closed shells touching at an edge or a vertex in one mesh bound a sol
   Mesh cavity = moved(cube, vec3(0.5));
   for (auto& t : cavity.triangles) std::swap(t.y, t.z);
   const Mesh big = make_cube({2, 2, 2}, false);
-  const auto hollow = nef::from_mesh(joined(joined(big, cavity), moved(big, vec3(2, 2, 0))), 0, {});
+  const auto hollow = cgal::from_mesh(joined(joined(big, cavity), moved(big, vec3(2, 2, 0))), 0, {});
   CHECK(!hollow.reoriented);
-  CHECK(nef::volume(hollow.solid) == 8.0 - 1.0 + 8.0);
+  CHECK(cgal::volume(hollow.solid) == 8.0 - 1.0 + 8.0);
 
   // Issue 591's extrusion: two squares scaled to one edge at the top, then cut.
   Polygon2d squares;
@@ -546,19 +546,19 @@ TEST_CASE("touching shells that are no solid are GeometryErrors", "[csg]") {
 }
 
 TEST_CASE("self-intersection count of a double mesh", "[csg]") {
-  CHECK(nef::count_self_intersections(make_cube({1, 1, 1}, false)) == 0);
-  CHECK(nef::count_self_intersections(make_sphere(1, {16, 12, 2})) == 0);
+  CHECK(cgal::count_self_intersections(make_cube({1, 1, 1}, false)) == 0);
+  CHECK(cgal::count_self_intersections(make_sphere(1, {16, 12, 2})) == 0);
   Mesh two = make_cube({1, 1, 1}, false);
   Mesh other = make_cube({1, 1, 1}, false);
   other.transform(glm::translate(mat4(1.0), vec3(0.5)));
   two.append(other);
-  CHECK(nef::count_self_intersections(two) > 0);
+  CHECK(cgal::count_self_intersections(two) > 0);
   // Two cubes sharing an edge (welded vertices) touch but do not cross.
   Mesh edge = make_cube({1, 1, 1}, false);
   Mesh e2 = make_cube({1, 1, 1}, false);
   e2.transform(glm::translate(mat4(1.0), vec3(1, 1, 0)));
   edge.append(e2);
-  CHECK(nef::count_self_intersections(edge) == 0);
+  CHECK(cgal::count_self_intersections(edge) == 0);
 }
 
 TEST_CASE("benchmark: union of two $fn=100 spheres", "[.benchmark]") {

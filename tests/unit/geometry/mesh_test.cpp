@@ -134,3 +134,67 @@ TEST_CASE("closed_surface by index or by welded position and not when open or fl
   CHECK_FALSE(closed_surface(Mesh{}));
   CHECK_FALSE(closed_surface(make_quad()));
 }
+
+TEST_CASE("closed_oriented: each edge once each way, as analyze_topology says closed", "[geometry][mesh]") {
+  const Mesh cube = make_cube(1.0);
+  CHECK(closed_oriented(cube));
+  CHECK(analyze_topology(cube).closed);
+  Mesh flipped = cube;
+  std::swap(flipped.triangles[0].y, flipped.triangles[0].z);
+  Mesh open = cube;
+  open.triangles.pop_back();
+  Mesh degenerate = cube;
+  degenerate.triangles.push_back({0, 0, 1});
+  // Every face twice: four faces on each edge.
+  Mesh doubled = cube;
+  doubled.triangles.insert(doubled.triangles.end(), cube.triangles.begin(), cube.triangles.end());
+  for (const Mesh* m : std::initializer_list<const Mesh*>{&flipped, &open, &degenerate, &doubled, &cube}) {
+    CHECK(closed_oriented(*m) == analyze_topology(*m).closed);
+  }
+  CHECK_FALSE(closed_oriented(doubled));
+  CHECK(closed_surface(doubled));  // balanced, but not what a half-edge mesh holds
+  CHECK_FALSE(closed_oriented(Mesh{}));
+  CHECK_FALSE(closed_oriented(make_quad()));
+  // Two cubes sharing one corner vertex (a vertex where two sheets touch) are closed and
+  // oriented: culling them is right.
+  Mesh corner = make_cube(1.0);
+  corner.append(make_cube(1.0, vec3(2, 2, 2)));
+  const std::size_t second = corner.positions.size() - 8;
+  std::uint32_t shared = 0, moved = 0;
+  for (std::uint32_t i = 0; i < second; ++i)
+    if (corner.positions[i] == vec3(1, 1, 1)) shared = i;
+  for (std::uint32_t i = std::uint32_t(second); i < corner.positions.size(); ++i)
+    if (corner.positions[i] == vec3(1, 1, 1)) moved = i;
+  REQUIRE(moved != 0);
+  for (uvec3& t : corner.triangles)
+    for (int k = 0; k < 3; ++k)
+      if (t[k] == moved) t[k] = shared;
+  CHECK(closed_oriented(corner));
+}
+
+TEST_CASE("connected_pieces splits by shared vertex ids, in the order of first triangles", "[geometry][mesh]") {
+  Mesh two = make_cube(1.0, vec3(5, 0, 0));
+  two.append(make_cube(1.0));  // apart: a second piece, listed second
+  const std::vector<Mesh> pieces = connected_pieces(two);
+  REQUIRE(pieces.size() == 2);
+  CHECK(pieces[0].bounds().min.x == 4);
+  CHECK(pieces[1].bounds().min.x == -1);
+  for (const Mesh& p : pieces) {
+    CHECK(p.positions.size() == 8);
+    CHECK(p.triangles.size() == 12);
+    CHECK(closed_surface(p));
+  }
+  // One cube whose triangles have their own corners: by index 12 pieces, by position one.
+  const Mesh cube = make_cube(1.0);
+  Mesh split;
+  for (const uvec3& t : cube.triangles) {
+    const auto n = std::uint32_t(split.positions.size());
+    for (int k = 0; k < 3; ++k) split.positions.push_back(cube.positions[t[k]]);
+    split.triangles.push_back({n, n + 1, n + 2});
+  }
+  CHECK(connected_pieces(split).size() == 12);
+  const std::vector<Mesh> welded_cube = connected_pieces(split, welded_ids(split));
+  REQUIRE(welded_cube.size() == 1);
+  CHECK(welded_cube[0].triangles == split.triangles);  // vertices kept as they were
+  CHECK(connected_pieces(Mesh{}).empty());
+}

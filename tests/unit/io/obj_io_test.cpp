@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 
@@ -126,4 +127,36 @@ TEST_CASE("read_obj errors name the file and line, and read_mesh checks the rest
   // Through read_mesh: no faces, or a vertex that is not finite.
   CHECK_THROWS_AS(read_mesh(written(dir, "v 0 0 0\n")), GeometryError);
   CHECK_THROWS_AS(read_mesh(written(dir, "v 0 0 inf\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")), GeometryError);
+}
+
+TEST_CASE("read_obj: a file of many chunks reads as one, errors keep their line", "[io][obj]") {
+  // Over 3 MiB, so that it is read in several pieces: faces count back (negative numbers)
+  // across the pieces' borders, and an error far down names its own line.
+  std::string text = "# many triangles\n";
+  const int quads = 40000;
+  for (int i = 0; i < quads; ++i) {
+    text += "v " + std::to_string(i) + " 0 0\nv " + std::to_string(i) + " 1 0\n";
+    text += "v " + std::to_string(i) + " 1 1\nv " + std::to_string(i) + " 0 1\n";
+    text += "vn 1 0 0\nf -4//-1 -3//-1 -2//-1 -1//-1\n";
+  }
+  REQUIRE(text.size() > (std::size_t(3) << 20));
+  TempDir dir;
+  const Mesh m = read_obj(written(dir, text));
+  REQUIRE(m.triangles.size() == std::size_t(2 * quads));
+  REQUIRE(m.positions.size() == std::size_t(4 * quads));
+  REQUIRE(m.has_normals());
+  for (int i : {0, quads / 2, quads - 1}) {
+    const uvec3 t = m.triangles[std::size_t(2 * i + 1)];  // the quad's second fan triangle
+    CHECK(t == uvec3(4 * i, 4 * i + 2, 4 * i + 3));
+    CHECK(m.positions[t.y] == vec3(i, 1, 1));
+  }
+  const long lines = 1 + 6L * quads;
+  CHECK(error_of(dir, text + "f 1 2 x\n") ==
+        dir.file("m.obj") + ":" + std::to_string(lines + 1) + ":7: face corner 'x' names no existing vertex");
+  // The first error in the file wins, wherever the later pieces fail.
+  std::string two = text;
+  const std::size_t at = two.find("vn 1 0 0\n", 1000);
+  two.insert(at, "v 1 2\n");
+  const auto line = 1 + std::count(two.begin(), two.begin() + long(at), '\n');
+  CHECK(error_of(dir, two + "f 1 2 x\n") == dir.file("m.obj") + ":" + std::to_string(line) + ":6: 'v' needs 3 numbers");
 }

@@ -133,7 +133,7 @@ TEST_CASE("geometry: color() and material() set the appearance", "[lang][geometr
   CHECK(n->material->color == glm::vec4(0, 0, 1, 1));  // colour only: the material stays
   CHECK(n->material->specular == 0.9f);
   CHECK(n->material->shininess == 8.0f);
-  CHECK(n->material->shading == Shading::flat);
+  CHECK(n->material->lighting == Lighting::flat);
   n = root_of("color(\"lime\") material(diffuse = 0.2) cube();");
   CHECK(n->material->color == glm::vec4(0, 1, 0, 1));
   CHECK(n->material->diffuse == 0.2f);

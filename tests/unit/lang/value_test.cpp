@@ -78,7 +78,18 @@ TEST_CASE("operators: vector arithmetic and matrix products", "[lang][value]") {
     for (double x : xs) l.push_back(Value::number(x));
     return Value::vector(l);
   };
-  std::string w;
+  r3d::Diagnostics w;
+  // The messages warned since the last look, without a place (the evaluator adds it).
+  auto said = [&w, seen = std::size_t(0)]() mutable {
+    std::vector<std::string> out;
+    const std::vector<r3d::Diagnostic> all = w.all();
+    for (; seen < all.size(); ++seen) {
+      CHECK_FALSE(all[seen].loc.known());
+      out.push_back(all[seen].message);
+    }
+    return out;
+  };
+  using Said = std::vector<std::string>;
   CHECK(binary_op(Op::add, vec({1, 2}), vec({1, 2, 3}), w) == vec({2, 4}));  // shorter length
   CHECK(binary_op(Op::mul, vec({1, 2}), vec({3, 4}), w) == Value::number(11));
   Value m = Value::vector({vec({1, 2}), vec({3, 4})});
@@ -88,16 +99,20 @@ TEST_CASE("operators: vector arithmetic and matrix products", "[lang][value]") {
   CHECK(binary_op(Op::div, Value::number(2), vec({1, 2}), w) == vec({2, 1}));
   CHECK(binary_op(Op::mod, Value::number(-5), Value::number(3), w) == Value::number(-2));
   CHECK(binary_op(Op::pow, Value::number(2), Value::number(10), w) == Value::number(1024));
-  CHECK(w.empty());
+  CHECK(said().empty());
   CHECK(binary_op(Op::add, Value::number(1), Value(), w).is_undef());
-  CHECK(w == "undefined operation (number + undefined)");
-  w.clear();
+  CHECK(said() == Said{"undefined operation (number + undefined)"});
   CHECK(binary_op(Op::lt, vec({1, 2}), vec({1, 3}), w) == Value::boolean(true));
   CHECK(binary_op(Op::lt, Value::string("abc"), Value::string("abd"), w) == Value::boolean(true));
   CHECK(binary_op(Op::gt, Value::boolean(true), Value::boolean(false), w) == Value::boolean(true));
   CHECK(binary_op(Op::lt, Value::boolean(true), Value::number(2), w).is_undef());
-  CHECK(w == "undefined operation (bool < number)");
-  w.clear();
+  CHECK(said() == Said{"undefined operation (bool < number)"});
   CHECK(binary_op(Op::mul, vec({1, 2}), vec({1, 2, 3}), w).is_undef());
-  CHECK(w == "vector*vector requires matching lengths (2 != 3)");
+  CHECK(said() == Said{"vector*vector requires matching lengths (2 != 3)"});
+  // A nested operation warns once, for the last element that did not fit.
+  const Value words = Value::vector({Value::number(1), Value::string("a"), Value::boolean(true)});
+  CHECK(binary_op(Op::add, words, words, w) == Value::vector({Value::number(2), Value(), Value()}));
+  CHECK(said() == Said{"undefined operation (bool + bool)"});
+  CHECK(unary_op(Op::neg, Value::string("a"), w).is_undef());
+  CHECK(said() == Said{"undefined operation (-string)"});
 }

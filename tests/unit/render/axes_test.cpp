@@ -2,6 +2,7 @@
 // in front of them (they are in the Z-buffer), dashed on the negative side, labelled, no shadows.
 #include "r3d/render/axes.h"
 #include "r3d/render/renderer.h"
+#include "r3d/text/text_mesh.h"
 
 #include "render/render_util.h"
 #include "test_meshes.h"
@@ -35,6 +36,7 @@ TEST_CASE("axes: coloured, thin, dashed on the negative side and in the Z-buffer
   RenderOptions opt = options_for(cam, 240, 240);  // 20 pixels per unit
   opt.background = {1, 1, 1, 1};
   opt.want_id = true;
+  opt.axis_label = text::label_mesh;
   const RenderResult r = render(scene, opt);
   const Image& c = r.color;
   // Pixel of world (x, y) at z = 0: centre (120, 120) is (0.5, -0.5).
@@ -63,17 +65,45 @@ TEST_CASE("axes: coloured, thin, dashed on the negative side and in the Z-buffer
   CHECK(off > 20);
   // The letter past the x axis's positive end (px(5)): an "X" about 12 pixels tall. (The "Y" is
   // past the top of this image.)
-  int x_pixels = 0, top = 1000, bottom = -1;
-  for (int y = py(0) - 15; y <= py(0) + 15; ++y)
-    for (int x = px(5) + 2; x <= px(5) + 30; ++x)
-      if (is(c, x, y, 1, 0, 0)) {
-        ++x_pixels;
-        top = std::min(top, y);
-        bottom = std::max(bottom, y);
-      }
+  auto letter_rows = [&](const Image& im, int& pixels) {
+    int top = 1000, bottom = -1;
+    pixels = 0;
+    for (int y = py(0) - 15; y <= py(0) + 15; ++y)
+      for (int x = px(5) + 2; x <= px(5) + 30; ++x)
+        if (is(im, x, y, 1, 0, 0)) {
+          ++pixels;
+          top = std::min(top, y);
+          bottom = std::max(bottom, y);
+        }
+    return bottom - top + 1;
+  };
+  int x_pixels = 0;
+  const int x_rows = letter_rows(c, x_pixels);
   CHECK(x_pixels > 15);
-  CHECK(bottom - top + 1 >= 9);
-  CHECK(bottom - top + 1 <= 14);
+  CHECK(x_rows >= 9);
+  CHECK(x_rows <= 14);
+  SECTION("the letters are the shapes the caller gives; none without (render/ has no fonts)") {
+    RenderOptions o = opt;
+    o.axis_label = {};
+    int pixels = -1;
+    letter_rows(render(scene, o).color, pixels);
+    CHECK(pixels == 0);
+    // A unit square for every letter: a 12 x 12 pixel block past the end.
+    o.axis_label = [](const std::string&) {
+      Mesh square;
+      square.positions = {{-0.5, -0.5, 0}, {0.5, -0.5, 0}, {0.5, 0.5, 0}, {-0.5, 0.5, 0}};
+      square.triangles = {{0, 1, 2}, {0, 2, 3}};
+      return square;
+    };
+    CHECK(letter_rows(render(scene, o).color, pixels) == 12);
+    CHECK(pixels == 144);
+    // A label that cannot be made (no font) leaves the axis unlabelled, drawn.
+    o.axis_label = [](const std::string&) -> Mesh { throw Error("no font"); };
+    const Image unlabelled = render(scene, o).color;
+    CHECK(letter_rows(unlabelled, pixels) <= 0);
+    CHECK(pixels == 0);
+    CHECK((is(unlabelled, px(1.5), py(0), 1, 0, 0) || is(unlabelled, px(1.5), py(0) - 1, 1, 0, 0)));
+  }
   SECTION("--axes without a scene length: fitted, and no effect on the rest of the image") {
     Scene plain = scene;
     plain.axes = 0;

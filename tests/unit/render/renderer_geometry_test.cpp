@@ -129,7 +129,7 @@ TEST_CASE("depth and normals are interpolated perspective-correctly", "[render][
   tri.normals = {nA, nB, nC};
   Scene scene;
   Material m;
-  m.shading = Shading::phong;
+  m.lighting = Lighting::phong;
   scene.add(tri, m);
   const int w = 96, h = 64;
   const double fov = 50, t = std::tan(radians(fov) / 2), aspect = double(w) / h;
@@ -181,7 +181,7 @@ TEST_CASE("Gouraud colours are the vertex colours interpolated perspective-corre
   Mesh tri = make_triangle(P[0], P[1], P[2]);
   tri.normals = {N[0], N[1], N[2]};
   Material m;
-  m.shading = Shading::gouraud;
+  m.lighting = Lighting::gouraud;
   m.color = {0.9f, 0.5f, 0.2f, 1};
   m.ambient = 0.1f;
   m.diffuse = 0.6f;

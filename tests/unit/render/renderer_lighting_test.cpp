@@ -26,10 +26,10 @@ Scene lit_quad(const Material& m, std::vector<Light> lights) {
 
 TEST_CASE("a quad lit at 60 degrees has exactly the Lambert value cos 60", "[render][lighting]") {
   const Scene scene = lit_quad(lambert_white(), {directional_light(tilted_from_z(60))});
-  for (Shading shading : {Shading::flat, Shading::gouraud, Shading::phong}) {
-    INFO("shading " << shading_name(shading));
+  for (Lighting lighting : {Lighting::flat, Lighting::gouraud, Lighting::phong}) {
+    INFO("lighting " << lighting_name(lighting));
     RenderOptions opt = options_for(camera_down_z(5, Projection::parallel, 1.0), 32, 24);
-    opt.shading = shading;
+    opt.lighting = lighting;
     const RenderResult r = render(scene, opt);
     REQUIRE(r.color.width() == 32);
     REQUIRE(r.color.height() == 24);

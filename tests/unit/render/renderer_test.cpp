@@ -32,7 +32,7 @@ Scene busy_scene() {
   s.add(make_cube(0.6, {1.2, -1.0, 0.6}), red);
   Material grey;
   grey.color = {0.5f, 0.5f, 0.5f, 0.6f};
-  grey.shading = Shading::gouraud;
+  grey.lighting = Lighting::gouraud;
   s.add(make_quad(3.0), grey);
   return s;
 }
@@ -217,7 +217,7 @@ TEST_CASE("hidden-line drawings show feature edges only, not the diagonals of fa
   cam.view_height = 4.0;
   const int n = 81;  // the cube spans pixels 20 .. 60; its front face's diagonal runs through 40,40
   RenderOptions opt = options_for(cam, n, n);
-  opt.shading = Shading::hidden_line;
+  opt.draw = DrawMode::hidden_line;
   opt.background = {1, 1, 1, 1};
   const RenderResult r = render(scene, opt);
   const float line = 0.15f;
@@ -242,9 +242,9 @@ TEST_CASE("wireframes show hidden edges, hidden-line drawings do not", "[render]
   RenderOptions opt = options_for(cam, n, n);
   opt.background = {1, 1, 1, 1};
   opt.want_id = true;
-  opt.shading = Shading::wireframe;
+  opt.draw = DrawMode::wireframe;
   const RenderResult wire = render(scene, opt);
-  opt.shading = Shading::hidden_line;
+  opt.draw = DrawMode::hidden_line;
   const RenderResult hidden = render(scene, opt);
   const float line = 0.15f;
   CHECK(wire.color.at(30, 50, 0) == Approx(line));
@@ -304,13 +304,18 @@ TEST_CASE("shading_mesh adds split vertex normals only when smooth shading needs
   Scene scene;
   scene.add(make_cube(1.0));
   const Object& o = scene.objects[0];
-  CHECK(shading_mesh(o, Shading::flat) == o.mesh);
-  CHECK(shading_mesh(o, Shading::hidden_line) == o.mesh);
-  const auto smooth = shading_mesh(o, Shading::phong);
+  Material flat, lines, phong;
+  flat.lighting = Lighting::flat;
+  lines.draw = DrawMode::hidden_line;  // lit as phong, were it drawn as a surface
+  CHECK(shading_mesh(o, flat) == o.mesh);
+  CHECK(shading_mesh(o, lines) == o.mesh);
+  const auto smooth = shading_mesh(o, phong);
   REQUIRE(smooth->has_normals());
   CHECK(smooth->vertex_count() == 24);  // split at the 90-degree creases
   Mesh with = make_quad(1.0);
   with.normals.assign(4, vec3(0, 0, 1));
   scene.add(with);
-  CHECK(shading_mesh(scene.objects[1], Shading::gouraud) == scene.objects[1].mesh);
+  Material gouraud;
+  gouraud.lighting = Lighting::gouraud;
+  CHECK(shading_mesh(scene.objects[1], gouraud) == scene.objects[1].mesh);
 }

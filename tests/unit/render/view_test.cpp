@@ -1,4 +1,5 @@
 // Choosing the view: OpenSCAD camera values, named views, fitting, default light.
+#include "r3d/core/error.h"
 #include "r3d/render/view.h"
 
 #include "test_meshes.h"
@@ -72,17 +73,16 @@ TEST_CASE("camera_from_values: OpenSCAD's default $vpr = [55, 0, 25] looks from 
 
 TEST_CASE("camera_from_values: OpenSCAD's rotations for the named views", "[view]") {
   // $vpr of OpenSCAD's View menu, and where each one puts the eye.
-  struct Case { const char* name; double rx, ry, rz; };
-  const Case cases[] = {{"top", 0, 0, 0},      {"bottom", 180, 0, 0}, {"front", 90, 0, 0},
-                        {"back", 90, 0, 180},  {"left", 90, 0, 270},  {"right", 90, 0, 90}};
+  struct Case { NamedView view; double rx, ry, rz; };
+  const Case cases[] = {{NamedView::top, 0, 0, 0},     {NamedView::bottom, 180, 0, 0}, {NamedView::front, 90, 0, 0},
+                        {NamedView::back, 90, 0, 180}, {NamedView::left, 90, 0, 270},  {NamedView::right, 90, 0, 90}};
   for (const auto& c : cases) {
-    INFO(c.name);
+    INFO(int(c.view));
     const auto cam = camera_from_values({0, 0, 0, c.rx, c.ry, c.rz, 5});
-    const auto named = named_view_direction(c.name);
+    const ViewDirection named = named_view_direction(c.view);
     REQUIRE(cam);
-    REQUIRE(named);
-    check_vec(to_eye(*cam), named->to_eye, 1e-12);
-    check_vec(glm::normalize(cam->up), named->up, 1e-12);
+    check_vec(to_eye(*cam), named.to_eye, 1e-12);
+    check_vec(glm::normalize(cam->up), named.up, 1e-12);
   }
   // ry rolls the view about the line of sight.
   const auto rolled = camera_from_values({0, 0, 0, 90, 30, 0, 5});
@@ -94,21 +94,34 @@ TEST_CASE("camera_from_values: OpenSCAD's rotations for the named views", "[view
 TEST_CASE("named_view_direction gives unit directions with a perpendicular up", "[view]") {
   for (const char* name : {"iso", "front", "back", "left", "right", "top", "bottom"}) {
     INFO(name);
-    const auto v = named_view_direction(name);
-    REQUIRE(v);
-    CHECK(glm::length(v->to_eye) == Approx(1.0));
-    CHECK(glm::length(v->up) == Approx(1.0));
+    const ViewDirection v = named_view_direction(parse_named_view(name, "view"));
+    CHECK(glm::length(v.to_eye) == Approx(1.0));
+    CHECK(glm::length(v.up) == Approx(1.0));
     // Up is usable: far from the line of sight (view_matrix makes it perpendicular).
-    CHECK(glm::length(glm::cross(v->to_eye, v->up)) > 0.5);
+    CHECK(glm::length(glm::cross(v.to_eye, v.up)) > 0.5);
   }
-  for (const char* name : {"front", "back", "left", "right", "top", "bottom"})
-    CHECK(glm::dot(named_view_direction(name)->to_eye, named_view_direction(name)->up) == 0.0);
-  check_vec(named_view_direction("iso")->to_eye, glm::normalize(vec3(1, -1, 1)));
-  check_vec(named_view_direction("front")->to_eye, {0, -1, 0});
-  check_vec(named_view_direction("top")->to_eye, {0, 0, 1});
-  check_vec(named_view_direction("right")->to_eye, {1, 0, 0});
-  CHECK_FALSE(named_view_direction("diagonal"));
-  CHECK_FALSE(named_view_direction(""));
+  for (NamedView view : {NamedView::front, NamedView::back, NamedView::left, NamedView::right, NamedView::top,
+                         NamedView::bottom})
+    CHECK(glm::dot(named_view_direction(view).to_eye, named_view_direction(view).up) == 0.0);
+  check_vec(named_view_direction(NamedView::iso).to_eye, glm::normalize(vec3(1, -1, 1)));
+  check_vec(named_view_direction(NamedView::front).to_eye, {0, -1, 0});
+  check_vec(named_view_direction(NamedView::top).to_eye, {0, 0, 1});
+  check_vec(named_view_direction(NamedView::right).to_eye, {1, 0, 0});
+}
+
+TEST_CASE("parse_named_view reads the view names and lists them for any other", "[view]") {
+  CHECK(parse_named_view("iso", "--view") == NamedView::iso);
+  CHECK(parse_named_view("bottom", "--view") == NamedView::bottom);
+  for (const char* bad : {"diagonal", "", "Top"}) {
+    INFO(bad);
+    try {
+      parse_named_view(bad, "--view");
+      FAIL("no error");
+    } catch (const UsageError& e) {
+      CHECK(e.message() == "--view: unknown view '" + std::string(bad) +
+                               "' (expected 'iso', 'front', 'back', 'left', 'right', 'top' or 'bottom')");
+    }
+  }
 }
 
 TEST_CASE("resolve_camera fits the scene's bounding sphere in the view", "[view]") {
@@ -172,7 +185,7 @@ TEST_CASE("resolve_camera honours the scene camera and the options that override
 
   ViewOptions vo;
   vo.fov = 60;
-  vo.named_view = "top";
+  vo.named_view = NamedView::top;
   cam = resolve_camera(scene, vo, 1.0);
   check_vec(to_eye(cam), {0, 0, 1});
   CHECK(cam.fov == 60);

@@ -1,4 +1,5 @@
 // Cameras, materials and scenes: the plain data and its few functions.
+#include "r3d/core/error.h"
 #include "r3d/scene/scene.h"
 
 #include "test_meshes.h"
@@ -80,13 +81,41 @@ TEST_CASE("Scene::add draws closed meshes one-sided and open ones two-sided", "[
   CHECK(Scene{}.bounds().empty());
 }
 
-TEST_CASE("parse_shading and shading_name are inverses", "[scene]") {
-  for (Shading s : {Shading::flat, Shading::gouraud, Shading::phong, Shading::wireframe, Shading::hidden_line}) {
-    const auto back = parse_shading(shading_name(s));
-    REQUIRE(back);
-    CHECK(*back == s);
+TEST_CASE("a shading name is a lighting model for surfaces or a draw mode for lines", "[scene]") {
+  using S = ShadingChoice;
+  CHECK(parse_shading("flat", "shading") == S{Lighting::flat, DrawMode::surface});
+  CHECK(parse_shading("gouraud", "shading") == S{Lighting::gouraud, DrawMode::surface});
+  CHECK(parse_shading("phong", "shading") == S{Lighting::phong, DrawMode::surface});
+  CHECK(parse_shading("wireframe", "shading") == S{std::nullopt, DrawMode::wireframe});
+  CHECK(parse_shading("hidden-line", "shading") == S{std::nullopt, DrawMode::hidden_line});
+  CHECK(parse_shading("hidden_line", "shading") == S{std::nullopt, DrawMode::hidden_line});
+  for (const char* bad : {"Phong", "", "toon"}) {
+    INFO(bad);
+    try {
+      parse_shading(bad, "--shading");
+      FAIL("no error");
+    } catch (const UsageError& e) {
+      CHECK(e.message() == "--shading: expected 'flat', 'gouraud', 'phong', 'wireframe' or 'hidden-line', got '" +
+                               std::string(bad) + "'");
+    }
   }
-  CHECK(parse_shading("hidden_line") == Shading::hidden_line);
-  CHECK_FALSE(parse_shading("Phong"));
-  CHECK_FALSE(parse_shading(""));
+  // material(shading=) takes the lighting models alone.
+  CHECK(parse_lighting("gouraud") == Lighting::gouraud);
+  CHECK_FALSE(parse_lighting("wireframe"));
+  CHECK_FALSE(parse_lighting("Phong"));
+}
+
+TEST_CASE("shading_name gives back the name a material's shading was set from", "[scene]") {
+  for (const char* name : {"flat", "gouraud", "phong", "wireframe", "hidden-line"}) {
+    Material m;
+    set_shading(m, parse_shading(name, "shading"));
+    CHECK(std::string(shading_name(m)) == name);
+  }
+  // A line drawing leaves the lighting model as it was: it comes back with the surfaces.
+  Material m;
+  set_shading(m, parse_shading("flat", "shading"));
+  set_shading(m, parse_shading("wireframe", "shading"));
+  CHECK(m.lighting == Lighting::flat);
+  CHECK(m.draw == DrawMode::wireframe);
+  CHECK_FALSE(smooth_shaded(m));
 }

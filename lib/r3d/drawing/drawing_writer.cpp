@@ -1,5 +1,6 @@
-#include "r3d/export/drawing_writer.h"
+#include "r3d/drawing/drawing_writer.h"
 
+#include "r3d/core/diagnostics.h"
 #include "r3d/core/error.h"
 #include "r3d/io/atomic_file.h"
 #include "r3d/io/image_io.h"
@@ -32,10 +33,6 @@ std::string xml_escape(const std::string& s) {
     else out += c;
   }
   return out;
-}
-
-const char* kind_name(LineKind k) {
-  return k == LineKind::visible ? "visible" : k == LineKind::hidden ? "hidden" : k == LineKind::thin ? "thin" : "center";
 }
 
 // On and off lengths (mm) of a kind's dash pattern; empty for a solid line.
@@ -99,7 +96,7 @@ std::string svg_drawing(const Drawing& d) {
     }
     if (body.empty()) return;
     s += fmt::format("<g class=\"{}\" fill=\"none\" stroke=\"black\" stroke-width=\"{}\" stroke-linecap=\"round\"{}>\n",
-                     kind_name(kind), num(line_weight(kind)),
+                     line_kind_name(kind), num(line_weight(kind)),
                      [&] {
                        std::string a;
                        for (double v : dash_pattern(kind)) a += (a.empty() ? "" : " ") + num(v);
@@ -109,7 +106,7 @@ std::string svg_drawing(const Drawing& d) {
   };
   std::size_t in_views = 0;
   for (const SheetView& v : d.views) {
-    s += fmt::format("<g id=\"{}\">\n", v.name);
+    s += fmt::format("<g id=\"{}\">\n", sheet_view_name(v.kind));
     group(LineKind::visible, v.first_line, v.line_count);
     group(LineKind::hidden, v.first_line, v.line_count);
     group(LineKind::center, v.first_line, v.line_count);
@@ -202,7 +199,8 @@ Image raster_drawing(const Drawing& d, double dpi) {
     to.size = t.size;
     to.halign = t.centred ? "center" : "left";
     to.curve_segments = 4;
-    const text::TextShape shape = text::make_text(to);
+    Diagnostics ignored;  // the default font and alignments
+    const text::TextShape shape = text::make_text(to, ignored);
     const double a = radians(t.angle);
     // Glyph x along the reading direction, glyph y up: on the sheet (y down) rotated by angle.
     const vec2 xdir(std::cos(a), -std::sin(a)), ydir(-std::sin(a), -std::cos(a));

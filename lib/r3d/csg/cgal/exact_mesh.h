@@ -1,8 +1,8 @@
 // The project's own face of CGAL: exact solids and booleans on them. This header includes no
-// CGAL; only csg/nef/*.cpp do (exact_mesh.cpp: corefinement, checks, rounding; nef_boolean.cpp:
+// CGAL; only csg/cgal/*.cpp do (exact_mesh.cpp: corefinement, checks, rounding; nef_boolean.cpp:
 // the Nef_polyhedron_3 fallback; coplanar_faces.cpp: results back to the solid's own faces;
 // rounded_repair.cpp: the doubles made a clean surface; exact_cut.cpp: sections). Private to the csg module: not API (lib/CMakeLists.txt
-// installs every header; excluding csg/nef/ there would keep CGAL out of the install).
+// installs every header; excluding csg/cgal/ there would keep CGAL out of the install).
 //
 // An ExactMesh is a closed solid with coordinates exact rationals (CGAL's EPECK), so chains of
 // booleans never round in between; it rounds to double only in to_meshes(). Each face carries
@@ -10,15 +10,15 @@
 #pragma once
 
 #include "r3d/core/error.h"
+#include "r3d/csg/plane_section.h"
 #include "r3d/geometry/mesh.h"
 
-#include <array>
 #include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
 
-namespace r3d::csg::nef {
+namespace r3d::csg::cgal {
 
 enum class BoolOp { union_op, intersection, difference };
 
@@ -95,15 +95,9 @@ struct Rounded {
 };
 Rounded to_meshes(const ExactMesh& solid, bool check_self_intersections = true);
 
-// The section of the solid by the plane z = 0, computed exactly (exact_cut.cpp): loops where
-// it crosses the plane (points with z >= 0 count as above), counter-clockwise around
-// material, without points strictly between their neighbours on a line, rounded at the end;
-// and the triangles lying in the plane.
-struct ExactCut {
-  std::vector<std::vector<vec2>> loops;
-  std::vector<std::array<vec2, 3>> flat;
-};
-ExactCut cut_z0(const ExactMesh& solid);
+// The section of the solid by the plane z = 0 (csg/plane_section.h), computed on the exact
+// points and rounded at the end (exact_cut.cpp).
+CutPieces cut_z0(const ExactMesh& solid);
 
 // Exact enclosed volume, rounded at the end (world units cubed).
 double volume(const ExactMesh& solid);
@@ -112,4 +106,4 @@ double volume(const ExactMesh& solid);
 // predicates; triangles sharing vertices (by exact position) are allowed to touch there.
 std::size_t count_self_intersections(const Mesh& mesh);
 
-}  // namespace r3d::csg::nef
+}  // namespace r3d::csg::cgal

@@ -1,13 +1,16 @@
 // Three-view (orthographic multiview) drawings: front, top and right side views of a scene in
 // parallel projection at one shared scale, laid out in first- or third-angle projection, with
 // an optional isometric view, labels and overall dimensions. Vector lines on a sheet; the
-// writers in export/drawing_writer.h turn a Drawing into SVG or PNG.
+// writers in drawing/drawing_writer.h turn a Drawing into SVG or PNG.
 #pragma once
 
-#include "r3d/render/hidden_lines.h"
+#include "r3d/core/diagnostics.h"
+#include "r3d/drawing/hidden_lines.h"
 #include "r3d/scene/scene.h"
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace r3d {
@@ -38,6 +41,10 @@ struct DrawingOptions {
 // dashed, thin 0.13 (dimension and extension lines), centre 0.13 long-dash-dotted (the axes
 // of a round hole or boss seen end on).
 enum class LineKind { visible, hidden, thin, center };
+// "visible", "hidden", "thin", "center": the SVG's class names and Python's kind names.
+const char* line_kind_name(LineKind kind);
+// Throws UsageError "what: expected 'visible', ... or 'center', got 'name'" for another name.
+LineKind parse_line_kind(std::string_view name, std::string_view what);
 
 // Sheet coordinates: millimetres, origin at the sheet's top-left corner, x right, y down.
 struct SheetLine {
@@ -59,8 +66,14 @@ struct SheetText {
   double angle = 0;     // degrees, counter-clockwise on the paper
   bool centred = true;  // anchor at the middle of the baseline, else at its start
 };
+// The views of a sheet: the three principal views and the optional isometric one.
+enum class SheetViewKind { front, top, right, iso };
+// "front", "top", "right", "iso": the SVG's group ids and Python's view names.
+const char* sheet_view_name(SheetViewKind kind);
+std::optional<SheetViewKind> parse_sheet_view(std::string_view name);
+
 struct SheetView {
-  std::string name;          // "front", "top", "right", "iso"
+  SheetViewKind kind;
   ViewFrame frame;
   vec2 origin;               // sheet position of the view plane's origin
   vec2 lo, hi;               // the view's box on the sheet
@@ -80,14 +93,15 @@ struct Drawing {
   struct Circle { vec2 center; double radius; };
   std::vector<SheetLine> symbol_lines;
   std::vector<Circle> symbol_circles;
-  std::vector<std::string> warnings;  // e.g. the union failed and objects were drawn apart
 
   std::size_t count(LineKind kind) const;
-  const SheetView* view(const std::string& name) const;
+  const SheetView* view(SheetViewKind kind) const;  // nullptr when not drawn
 };
 
-// Throws GeometryError for an empty scene, UsageError for a bad option.
-Drawing draw_views(const Scene& scene, const DrawingOptions& options = {});
+// Warns in diagnostics (without a place: the whole scene) when objects that meet are drawn
+// apart (too many to unite, or the union failed). Throws GeometryError for an empty scene,
+// UsageError for a bad option.
+Drawing draw_views(const Scene& scene, const DrawingOptions& options, Diagnostics& diagnostics);
 
 // "1:1", "2:1", "1:50"; other ratios as "1:2.5".
 std::string scale_label(double scale);

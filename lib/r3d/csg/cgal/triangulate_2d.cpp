@@ -4,7 +4,7 @@
 // inconsistent orientation tests even for nearly collinear points.
 #include "r3d/csg/triangulate_2d.h"
 
-#include "r3d/csg/nef/cdt_depths.h"
+#include "r3d/csg/cgal/cdt_depths.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -56,7 +56,7 @@ Triangulation2d triangulate(const Polygon2d& shape) {
     }
     if (prev != first) cdt.insert_constraint(prev, first);
   }
-  nef::mark_nesting_depths(cdt);
+  cgal::mark_nesting_depths(cdt);
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
     if (v->info().index == kNoIndex) {  // where two constraints crossed
       v->info().index = std::uint32_t(out.points.size());

@@ -4,7 +4,7 @@
 // by the CSG evaluator's corefinement: OpenSCAD's method, and several times faster than
 // CGAL's minkowski_sum_3 (measured 5.2 s against 1.4 s for OpenSCAD on a frame plus a sphere),
 // which stays as the fallback should the decomposition fail.
-#include "r3d/csg/nef/nef_types.h"
+#include "r3d/csg/cgal/nef_types.h"
 #include "r3d/csg/solids.h"
 
 #include "r3d/csg/evaluate.h"
@@ -44,20 +44,20 @@ Mesh convex_sum(const std::vector<Mesh>& operands) {
 
 using Piece = std::vector<vec3>;  // a convex piece as its vertices
 
-vec3 approx(const nef::Point& p) {
+vec3 approx(const cgal::Point& p) {
   return vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
 }
 
 std::vector<Piece> convex_pieces(const Mesh& m, std::size_t index, const SourceLoc& loc, const std::string& name) {
   if (is_convex(m)) return {unique_points(m.positions)};
-  nef::FromMeshResult r = nef::from_mesh(m, 0, {name + " operand " + std::to_string(index + 1), loc});
-  nef::Nef n = nef::nef_of(*r.solid.impl());
+  cgal::FromMeshResult r = cgal::from_mesh(m, 0, {name + " operand " + std::to_string(index + 1), loc});
+  cgal::Nef n = cgal::nef_of(*r.solid.impl());
   CGAL::convex_decomposition_3(n);
   std::vector<Piece> out;
   // The first volume is the outside; the marked ones are the convex pieces.
   for (auto v = ++n.volumes_begin(); v != n.volumes_end(); ++v) {
     if (!v->mark()) continue;
-    CGAL::Polyhedron_3<nef::Kernel> p;
+    CGAL::Polyhedron_3<cgal::Kernel> p;
     n.convert_inner_shell_to_polyhedron(v->shells_begin(), p);
     Piece piece;
     for (auto it = p.points_begin(); it != p.points_end(); ++it) piece.push_back(approx(*it));
@@ -89,16 +89,16 @@ Mesh pieces_sum(const std::vector<Mesh>& operands, const SourceLoc& loc, const s
 }
 
 Mesh nef_sum(const std::vector<Mesh>& operands, const SourceLoc& loc, const std::string& name) {
-  nef::Nef acc;
+  cgal::Nef acc;
   for (std::size_t i = 0; i < operands.size(); ++i) {
-    nef::FromMeshResult r = nef::from_mesh(operands[i], 0, {name + " operand " + std::to_string(i + 1), loc});
-    nef::Nef n = nef::nef_of(*r.solid.impl());
+    cgal::FromMeshResult r = cgal::from_mesh(operands[i], 0, {name + " operand " + std::to_string(i + 1), loc});
+    cgal::Nef n = cgal::nef_of(*r.solid.impl());
     acc = i == 0 ? n : CGAL::minkowski_sum_3(acc, n);
   }
   acc = acc.regularization();
-  std::vector<nef::Point> pts;
+  std::vector<cgal::Point> pts;
   std::vector<std::array<std::uint32_t, 3>> tris;
-  nef::boundary_soup(acc, pts, tris);
+  cgal::boundary_soup(acc, pts, tris);
   Mesh out;
   out.positions.reserve(pts.size());
   for (auto& p : pts) {

@@ -4,9 +4,9 @@
 // Nef polyhedra carry no per-face data, so the material of every result triangle is found
 // geometrically: the input triangle (of either operand) that contains its centroid, exactly,
 // preferring one with the same facing. Corefinement keeps materials by construction instead.
-#include "r3d/csg/nef/nef_types.h"
+#include "r3d/csg/cgal/nef_types.h"
 
-#include "r3d/csg/nef/cdt_depths.h"
+#include "r3d/csg/cgal/cdt_depths.h"
 #include "r3d/math/saturate.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
@@ -17,7 +17,7 @@
 #include <cmath>
 #include <map>
 
-namespace r3d::csg::nef {
+namespace r3d::csg::cgal {
 
 namespace {
 
@@ -340,4 +340,4 @@ std::shared_ptr<NefHolder> transformed_nef(const NefHolder& n, const Kernel::Aff
   return out;
 }
 
-}  // namespace r3d::csg::nef
+}  // namespace r3d::csg::cgal

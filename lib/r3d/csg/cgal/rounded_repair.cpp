@@ -5,7 +5,7 @@
 // use. Those are collapsed and flipped away here with exact predicates on the doubles
 // themselves, so what is degenerate is decided for the points that will be written. A CGAL
 // file (only the inexact kernel).
-#include "r3d/csg/nef/exact_mesh_impl.h"
+#include "r3d/csg/cgal/exact_mesh_impl.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
@@ -14,7 +14,7 @@
 
 #include <map>
 
-namespace r3d::csg::nef {
+namespace r3d::csg::cgal {
 namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -89,4 +89,4 @@ bool repair_rounded(std::vector<vec3>& points, std::vector<SoupTriangle>& triang
   }
 }
 
-}  // namespace r3d::csg::nef
+}  // namespace r3d::csg::cgal

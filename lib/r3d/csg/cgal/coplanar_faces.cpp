@@ -5,8 +5,8 @@
 // (edge-connected coplanar triangles of one material and facing) lose every vertex that is
 // not a corner of the solid, and each is triangulated again from its boundary alone, as
 // CGAL's Nef-to-polygon-mesh conversion with triangulated faces would. A CGAL file.
-#include "r3d/csg/nef/cdt_depths.h"
-#include "r3d/csg/nef/exact_mesh_impl.h"
+#include "r3d/csg/cgal/cdt_depths.h"
+#include "r3d/csg/cgal/exact_mesh_impl.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
@@ -18,7 +18,7 @@
 #include <numeric>
 #include <unordered_map>
 
-namespace r3d::csg::nef {
+namespace r3d::csg::cgal {
 namespace {
 
 using VertexIndex = SurfaceMesh::Vertex_index;
@@ -333,4 +333,4 @@ bool merge_coplanar_faces(SurfaceMesh& sm) {
   }
 }
 
-}  // namespace r3d::csg::nef
+}  // namespace r3d::csg::cgal

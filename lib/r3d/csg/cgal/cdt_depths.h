@@ -1,13 +1,13 @@
 // Nesting depth of every face of a constrained triangulation: the number of constraints
 // crossed on the way from the infinite face. With outlines that never cross, odd depth is
 // inside (a hole's outline inside a polygon's makes depth 2, outside again). The face info
-// must have an `int depth` that starts at -1. A CGAL header (csg/nef only).
+// must have an `int depth` that starts at -1. A CGAL header (csg/cgal only).
 #pragma once
 
 #include <deque>
 #include <utility>
 
-namespace r3d::csg::nef {
+namespace r3d::csg::cgal {
 
 // Breadth-first, so regions are reached in order of depth: each region is flooded across its
 // unconstrained edges, and its constrained borders seed the next depth.
@@ -40,4 +40,4 @@ void mark_nesting_depths(CDT& cdt) {
   }
 }
 
-}  // namespace r3d::csg::nef
+}  // namespace r3d::csg::cgal

@@ -1,6 +1,6 @@
 // Exact solids: input checks, corefinement booleans with per-face materials, rounding.
 // One of the files that include CGAL (see sources.cmake).
-#include "r3d/csg/nef/exact_mesh_impl.h"
+#include "r3d/csg/cgal/exact_mesh_impl.h"
 
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -21,7 +21,7 @@
 #include <tuple>
 #include <unordered_map>
 
-namespace r3d::csg::nef {
+namespace r3d::csg::cgal {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
 
@@ -611,4 +611,4 @@ std::size_t count_self_intersections(const Mesh& mesh) {
   return count;
 }
 
-}  // namespace r3d::csg::nef
+}  // namespace r3d::csg::cgal

@@ -1,10 +1,10 @@
-// Writes a three-view Drawing (render/multiview.h) as SVG (vector, millimetre units) or as a
+// Writes a three-view Drawing (drawing/multiview.h) as SVG (vector, millimetre units) or as a
 // raster image made from the same lines (the project's capsule rasterizer, 3 x 3 samples per
 // pixel, glyph outlines of Liberation Sans filled for the text).
 #pragma once
 
 #include "r3d/image/image.h"
-#include "r3d/render/multiview.h"
+#include "r3d/drawing/multiview.h"
 
 #include <string>
 

@@ -1,9 +1,9 @@
 // Three-view drawings: exact hidden-line removal per view, the sheet layout, the writers.
-#include "r3d/export/drawing_writer.h"
+#include "r3d/drawing/drawing_writer.h"
+#include "r3d/drawing/hidden_lines.h"
+#include "r3d/drawing/multiview.h"
 #include "r3d/io/atomic_file.h"
 #include "r3d/load/scene_file.h"
-#include "r3d/render/hidden_lines.h"
-#include "r3d/render/multiview.h"
 
 #include "test_meshes.h"
 #include "test_util.h"
@@ -32,6 +32,21 @@ Scene scene_of(const std::string& scad) {
   write_text(dir.file("part.scad"), scad);
   Diagnostics diagnostics;
   return load_scene_file(dir.file("part.scad"), {}, diagnostics).scene;
+}
+
+// draw_views, with the messages it warned about (never with a place: the whole scene).
+struct Drawn : Drawing {
+  std::vector<std::string> warnings;
+};
+
+Drawn drawn(const Scene& scene, const DrawingOptions& options = {}) {
+  Diagnostics diagnostics;
+  Drawn d{draw_views(scene, options, diagnostics), {}};
+  for (const Diagnostic& w : diagnostics.all()) {
+    CHECK_FALSE(w.loc.known());
+    d.warnings.push_back(w.message);
+  }
+  return d;
 }
 
 int count(const std::vector<ViewLine>& lines, bool hidden) {
@@ -70,7 +85,18 @@ difference() {
 
 }  // namespace
 
-TEST_CASE("A cube's three views have exactly 4 visible edges each and no hidden ones", "[render][views]") {
+TEST_CASE("Sheet views and line kinds have the names the SVG and Python use", "[drawing][views]") {
+  for (SheetViewKind k : {SheetViewKind::front, SheetViewKind::top, SheetViewKind::right, SheetViewKind::iso})
+    CHECK(parse_sheet_view(sheet_view_name(k)) == k);
+  CHECK(std::string(sheet_view_name(SheetViewKind::right)) == "right");
+  CHECK_FALSE(parse_sheet_view("side"));
+  for (LineKind k : {LineKind::visible, LineKind::hidden, LineKind::thin, LineKind::center})
+    CHECK(parse_line_kind(line_kind_name(k), "kind") == k);
+  CHECK_THROWS_WITH(parse_line_kind("dotted", "kind"),
+                    "kind: expected 'visible', 'hidden', 'thin' or 'center', got 'dotted'");
+}
+
+TEST_CASE("A cube's three views have exactly 4 visible edges each and no hidden ones", "[drawing][views]") {
   Scene scene;
   scene.add(make_cube(1.0, vec3(3, 2, 1)));
   for (const ViewFrame& f : {kFront, kTop, kRight}) {
@@ -90,7 +116,7 @@ TEST_CASE("A cube's three views have exactly 4 visible edges each and no hidden 
   }
 }
 
-TEST_CASE("A through hole shows as hidden silhouette lines in the side views only", "[render][views]") {
+TEST_CASE("A through hole shows as hidden silhouette lines in the side views only", "[drawing][views]") {
   const Scene s = scene_of("$fn = 32; difference() { cube([20, 16, 10]); translate([8, 6, -1]) cylinder(h = 12, r = 3); }");
   const auto front = hidden_lines(s, kFront), top = hidden_lines(s, kTop), right = hidden_lines(s, kRight);
   // Top: the outline and the hole's 32 edges, the bottom circle under the top one.
@@ -112,7 +138,7 @@ TEST_CASE("A through hole shows as hidden silhouette lines in the side views onl
   CHECK(hidden_lines(s, kFront, visible_only).size() == 4);
 }
 
-TEST_CASE("An L-bracket's hole and slot are dashed in the views that look through material", "[render][views]") {
+TEST_CASE("An L-bracket's hole and slot are dashed in the views that look through material", "[drawing][views]") {
   const Scene s = scene_of(kBracket);
   const auto front = hidden_lines(s, kFront), top = hidden_lines(s, kTop), right = hidden_lines(s, kRight);
   // Front (x, z): the L outline (6 lines), the hole's silhouettes at x = 19, 31 in the base,
@@ -138,7 +164,7 @@ TEST_CASE("An L-bracket's hole and slot are dashed in the views that look throug
   CHECK(horizontal_at(top, true, 20, 0, 8) == 1);
 }
 
-TEST_CASE("A sphere's view is its silhouette, visible, near the true circle", "[render][views]") {
+TEST_CASE("A sphere's view is its silhouette, visible, near the true circle", "[drawing][views]") {
   const Scene s = scene_of("sphere(r = 5, $fn = 24);");
   const auto lines = hidden_lines(s, kFront);
   CHECK(count(lines, true) == 0);
@@ -151,7 +177,7 @@ TEST_CASE("A sphere's view is its silhouette, visible, near the true circle", "[
     }
 }
 
-TEST_CASE("merge_collinear joins pieces and lets visible win over hidden", "[render][views]") {
+TEST_CASE("merge_collinear joins pieces and lets visible win over hidden", "[drawing][views]") {
   const std::vector<ViewLine> in = {
       {{0, 0}, {2, 0}, false}, {{2, 0}, {3, 0}, false},  // touching: one line 0..3
       {{1, 0}, {5, 0}, true},                            // hidden: only 3..5 remains
@@ -165,41 +191,42 @@ TEST_CASE("merge_collinear joins pieces and lets visible win over hidden", "[ren
   CHECK(horizontal_at(out, true, 1, 0, 1) == 1);
 }
 
-TEST_CASE("draw_views lays out third and first angle projections with shared axes", "[render][views]") {
+TEST_CASE("draw_views lays out third and first angle projections with shared axes", "[drawing][views]") {
   const Scene s = scene_of(kBracket);
   DrawingOptions third;
   DrawingOptions first;
   first.angle = ProjectionAngle::first;
-  const Drawing t = draw_views(s, third), f = draw_views(s, first);
+  const Drawing t = drawn(s, third), f = drawn(s, first);
   for (const Drawing* d : {&t, &f}) {
-    const SheetView &front = *d->view("front"), &top = *d->view("top"), &right = *d->view("right");
+    const SheetView &front = *d->view(SheetViewKind::front), &top = *d->view(SheetViewKind::top),
+                    &right = *d->view(SheetViewKind::right);
     // One scale; front and top share x, front and right share z.
     CHECK(front.origin.x == top.origin.x);
     CHECK(front.origin.y == right.origin.y);
     CHECK(front.hi.x - front.lo.x == Approx(40 * d->scale));
     CHECK(right.hi.x - right.lo.x == Approx(30 * d->scale));
-    CHECK(d->view("iso") == nullptr);
+    CHECK(d->view(SheetViewKind::iso) == nullptr);
     CHECK(d->count(LineKind::visible) == 6 + 9 + 53);
     CHECK(d->count(LineKind::hidden) == 4 + 2 + 2);
   }
   CHECK(t.scale == 2.0);  // the largest standard scale that fits A4 landscape
   // Sheet y points down: third angle puts the top view above the front view and the right
   // view on its right; first angle swaps both.
-  CHECK(t.view("top")->hi.y < t.view("front")->lo.y);
-  CHECK(t.view("right")->lo.x > t.view("front")->hi.x);
-  CHECK(f.view("top")->lo.y > f.view("front")->hi.y);
-  CHECK(f.view("right")->hi.x < f.view("front")->lo.x);
+  CHECK(t.view(SheetViewKind::top)->hi.y < t.view(SheetViewKind::front)->lo.y);
+  CHECK(t.view(SheetViewKind::right)->lo.x > t.view(SheetViewKind::front)->hi.x);
+  CHECK(f.view(SheetViewKind::top)->lo.y > f.view(SheetViewKind::front)->hi.y);
+  CHECK(f.view(SheetViewKind::right)->hi.x < f.view(SheetViewKind::front)->lo.x);
 
   DrawingOptions iso = third;
   iso.iso = true;
   iso.dimensions = true;
   iso.scale = 0.5;
-  const Drawing d = draw_views(s, iso);
+  const Drawing d = drawn(s, iso);
   CHECK(d.scale == 0.5);
-  REQUIRE(d.view("iso") != nullptr);
+  REQUIRE(d.view(SheetViewKind::iso) != nullptr);
   // The isometric view sits in the free corner: right of the top view, above the right view.
-  CHECK(d.view("iso")->lo.x > d.view("top")->hi.x);
-  CHECK(d.view("iso")->hi.y < d.view("right")->lo.y);
+  CHECK(d.view(SheetViewKind::iso)->lo.x > d.view(SheetViewKind::top)->hi.x);
+  CHECK(d.view(SheetViewKind::iso)->hi.y < d.view(SheetViewKind::right)->lo.y);
   CHECK(d.count(LineKind::thin) == 9);  // three dimensions: two extension lines and a line each
   CHECK(d.fills.size() == 6);           // their arrowheads
   std::vector<std::string> texts;
@@ -209,29 +236,29 @@ TEST_CASE("draw_views lays out third and first angle projections with shared axe
   CHECK(std::count(texts.begin(), texts.end(), "THIRD ANGLE PROJECTION   SCALE 1:2") == 1);
 }
 
-TEST_CASE("draw_views refuses empty scenes and bad options", "[render][views]") {
-  CHECK_THROWS_AS(draw_views(Scene{}), GeometryError);
+TEST_CASE("draw_views refuses empty scenes and bad options", "[drawing][views]") {
+  CHECK_THROWS_AS(drawn(Scene{}), GeometryError);
   Scene s;
   s.add(make_cube());
   DrawingOptions o;
   o.scale = -1;
-  CHECK_THROWS_AS(draw_views(s, o), UsageError);
+  CHECK_THROWS_AS(drawn(s, o), UsageError);
   CHECK(scale_label(2) == "2:1");
   CHECK(scale_label(0.05) == "1:20");
   CHECK(scale_label(1) == "1:1");
 }
 
-TEST_CASE("Drawings are written as SVG with one <line> per line, and rasterized", "[render][views][export]") {
+TEST_CASE("Drawings are written as SVG with one <line> per line, and rasterized", "[drawing][views][export]") {
   Scene s;
   s.add(make_cube(5.0, vec3(5)));
   DrawingOptions o;
   o.iso = true;
-  const Drawing d = draw_views(s, o);
+  const Drawing d = drawn(s, o);
   const std::string svg = svg_drawing(d);
-  CHECK(svg == svg_drawing(draw_views(s, o)));  // deterministic
+  CHECK(svg == svg_drawing(drawn(s, o)));  // deterministic
   DrawingOptions one_thread = o;
   one_thread.threads = 1;
-  CHECK(svg == svg_drawing(draw_views(s, one_thread)));  // whatever the thread count
+  CHECK(svg == svg_drawing(drawn(s, one_thread)));  // whatever the thread count
   std::size_t lines = 0;
   for (std::size_t at = svg.find("<line "); at != std::string::npos; at = svg.find("<line ", at + 1)) ++lines;
   CHECK(lines == d.lines.size() + d.symbol_lines.size());
@@ -246,7 +273,7 @@ TEST_CASE("Drawings are written as SVG with one <line> per line, and rasterized"
   CHECK(im.width() == int(std::ceil(d.width * 100 / 25.4)));
   CHECK(im.height() == int(std::ceil(d.height * 100 / 25.4)));
   // Ink on the front view's bottom edge, paper in the middle of its square.
-  const SheetView& front = *d.view("front");
+  const SheetView& front = *d.view(SheetViewKind::front);
   const double k = 100 / 25.4;
   const vec2 mid_bottom(0.5 * (front.lo.x + front.hi.x), front.hi.y), centre = 0.5 * (front.lo + front.hi);
   CHECK(im.at(int(mid_bottom.x * k), int(mid_bottom.y * k), 0) < 0.5f);
@@ -260,7 +287,7 @@ TEST_CASE("Drawings are written as SVG with one <line> per line, and rasterized"
   CHECK(dir.entries() == 1);
 }
 
-TEST_CASE("Overlapping objects are drawn as their union, material seams as nothing", "[render][views]") {
+TEST_CASE("Overlapping objects are drawn as their union, material seams as nothing", "[drawing][views]") {
   auto sorted_lines = [](const Drawing& d) {
     std::vector<std::tuple<int, double, double, double, double>> out;
     for (const auto& l : d.lines) {
@@ -280,24 +307,24 @@ TEST_CASE("Overlapping objects are drawn as their union, material seams as nothi
   const Scene united = scene_of("cube(2, center = true); translate([1, 1, 1]) cube(2, center = true);");
   DrawingOptions o;
   o.scale = 10;
-  const Drawing merged = draw_views(apart, o), reference = draw_views(united, o);
+  const Drawn merged = drawn(apart, o), reference = drawn(united, o);
   CHECK(merged.warnings.empty());
   CHECK(sorted_lines(merged) == sorted_lines(reference));
   // Apart, the isometric view misses the creases where the cubes meet.
   o.iso = true;
-  const Drawing merged_iso = draw_views(apart, o);
+  const Drawing merged_iso = drawn(apart, o);
   // Both cubes in one object (as a molecule's same-coloured balls and sticks come): united
   // piece by piece, the same drawing, creases and all.
   Scene one_object;
   Mesh both = make_cube(1.0);
   both.append(make_cube(1.0, vec3(1)));
   one_object.add(both);
-  const Drawing pieces = draw_views(one_object, o);
+  const Drawn pieces = drawn(one_object, o);
   CHECK(pieces.warnings.empty());
   CHECK(sorted_lines(pieces) == sorted_lines(merged_iso));
   o.merge = false;
-  const Drawing separate_iso = draw_views(apart, o);
-  const SheetView &m_iso = *merged_iso.view("iso"), &s_iso = *separate_iso.view("iso");
+  const Drawing separate_iso = drawn(apart, o);
+  const SheetView &m_iso = *merged_iso.view(SheetViewKind::iso), &s_iso = *separate_iso.view(SheetViewKind::iso);
   CHECK(m_iso.line_count > s_iso.line_count);
 
   // A chain of 130 overlapping cubes in one object is more than a drawing unites.
@@ -308,7 +335,7 @@ TEST_CASE("Overlapping objects are drawn as their union, material seams as nothi
   o.iso = false;
   o.merge = true;
   o.scale = 1;
-  const Drawing too_many = draw_views(chain, o);
+  const Drawn too_many = drawn(chain, o);
   REQUIRE(too_many.warnings.size() == 1);
   CHECK(too_many.warnings[0].find("more than 128 overlapping solids") != std::string::npos);
 
@@ -322,28 +349,28 @@ TEST_CASE("Overlapping objects are drawn as their union, material seams as nothi
   }
 }
 
-TEST_CASE("A molecule is drawn as the union of its balls and sticks", "[render][views][molecule]") {
+TEST_CASE("A molecule is drawn as the union of its balls and sticks", "[drawing][views][molecule]") {
   // One object per element colour, each holding balls and half-bonds that overlap.
   const Scene water = scene_of("molecule(file=\"" + std::string(R3D_TEST_DATA_DIR) + "/molecules/sdf/water.sdf\");");
   REQUIRE(water.objects.size() == 2);
   DrawingOptions o;
   o.scale = 20;
-  const Drawing united = draw_views(water, o);
+  const Drawn united = drawn(water, o);
   CHECK(united.warnings.empty());
   o.merge = false;
-  const Drawing apart = draw_views(water, o);
+  const Drawing apart = drawn(water, o);
   // Apart, the sticks show dashed inside the balls; united, only the far side of the molecule.
   CHECK(united.count(LineKind::hidden) < apart.count(LineKind::hidden));
   CHECK(united.count(LineKind::visible) > 0);
 }
 
-TEST_CASE("Dashes run on along a hidden curve's pieces", "[render][views]") {
+TEST_CASE("Dashes run on along a hidden curve's pieces", "[drawing][views]") {
   // A blind hole from the back: seen from the front its circle is hidden, 32 short pieces.
   const Scene s = scene_of("difference() { cube(20); translate([10, 21, 10]) rotate([90, 0, 0]) cylinder(h = 11, r = 5, $fn = 32); }");
   DrawingOptions o;
   o.scale = 2;
-  const Drawing d = draw_views(s, o);
-  const SheetView& front = *d.view("front");
+  const Drawing d = drawn(s, o);
+  const SheetView& front = *d.view(SheetViewKind::front);
   std::vector<SheetLine> hidden;
   for (std::size_t i = front.first_line; i < front.first_line + front.line_count; ++i)
     if (d.lines[i].kind == LineKind::hidden) hidden.push_back(d.lines[i]);
@@ -371,7 +398,7 @@ TEST_CASE("Dashes run on along a hidden curve's pieces", "[render][views]") {
   CHECK(svg.find("stroke-dashoffset") != std::string::npos);
 }
 
-TEST_CASE("A cube turned any way shows 9 visible edges and its 3 back edges hidden", "[render][views]") {
+TEST_CASE("A cube turned any way shows 9 visible edges and its 3 back edges hidden", "[drawing][views]") {
   // Convex: an edge shows exactly when one of its faces is turned towards the viewer. Seen
   // from a generic direction three faces are, so 9 edges show and the 3 meeting at the far
   // corner are hidden (a point on none of the others).
@@ -397,23 +424,23 @@ TEST_CASE("A cube turned any way shows 9 visible edges and its 3 back edges hidd
   }
 }
 
-TEST_CASE("Circles seen end on get centre lines, other views none", "[render][views]") {
+TEST_CASE("Circles seen end on get centre lines, other views none", "[drawing][views]") {
   const Scene s = scene_of("$fn = 32; difference() { cube([20, 16, 10]); translate([8, 6, -1]) cylinder(h = 12, r = 3); }");
   DrawingOptions o;
   o.scale = 2;
   o.iso = true;
-  const Drawing d = draw_views(s, o);
-  auto centre_lines = [&](const std::string& view) {
+  const Drawing d = drawn(s, o);
+  auto centre_lines = [&](SheetViewKind view) {
     std::vector<SheetLine> out;
     const SheetView& v = *d.view(view);
     for (std::size_t i = v.first_line; i < v.first_line + v.line_count; ++i)
       if (d.lines[i].kind == LineKind::center) out.push_back(d.lines[i]);
     return out;
   };
-  const auto top = centre_lines("top");
+  const auto top = centre_lines(SheetViewKind::top);
   REQUIRE(top.size() == 2);
   // Through the hole's centre (8, 6) on the sheet, 3 mm past its radius (3 world = 6 mm).
-  const SheetView& tv = *d.view("top");
+  const SheetView& tv = *d.view(SheetViewKind::top);
   const vec2 centre(tv.origin.x + 8 * 2, tv.origin.y - 6 * 2);
   for (const SheetLine& l : top) {
     CHECK(glm::length(0.5 * (l.a + l.b) - centre) < 1e-9);
@@ -421,10 +448,10 @@ TEST_CASE("Circles seen end on get centre lines, other views none", "[render][vi
   }
   CHECK(top[0].a.y == top[0].b.y);  // one horizontal, one vertical
   CHECK(top[1].a.x == top[1].b.x);
-  CHECK(centre_lines("front").empty());
-  CHECK(centre_lines("right").empty());
-  CHECK(centre_lines("iso").empty());
+  CHECK(centre_lines(SheetViewKind::front).empty());
+  CHECK(centre_lines(SheetViewKind::right).empty());
+  CHECK(centre_lines(SheetViewKind::iso).empty());
   CHECK(svg_drawing(d).find("stroke-dasharray=\"8 1.5 1 1.5\"") != std::string::npos);
   o.center_lines = false;
-  CHECK(draw_views(s, o).count(LineKind::center) == 0);
+  CHECK(drawn(s, o).count(LineKind::center) == 0);
 }

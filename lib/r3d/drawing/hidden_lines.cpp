@@ -1,4 +1,4 @@
-#include "r3d/render/hidden_lines.h"
+#include "r3d/drawing/hidden_lines.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,8 @@
-#include "r3d/render/multiview.h"
+#include "r3d/drawing/multiview.h"
 
+#include "r3d/core/diagnostics.h"
 #include "r3d/core/error.h"
+#include "r3d/core/names.h"
 #include "r3d/core/thread_pool.h"
 #include "r3d/csg/evaluate.h"
 #include "r3d/text/text_shape.h"
@@ -16,6 +18,15 @@
 namespace r3d {
 namespace {
 
+constexpr std::array<Named<SheetViewKind>, 4> kSheetViews{{{"front", SheetViewKind::front},
+                                                          {"top", SheetViewKind::top},
+                                                          {"right", SheetViewKind::right},
+                                                          {"iso", SheetViewKind::iso}}};
+constexpr std::array<Named<LineKind>, 4> kLineKinds{{{"visible", LineKind::visible},
+                                                     {"hidden", LineKind::hidden},
+                                                     {"thin", LineKind::thin},
+                                                     {"center", LineKind::center}}};
+
 // Sheet spacing, mm.
 constexpr double kMargin = 12;
 constexpr double kLabelSize = 3.5;
@@ -27,7 +38,8 @@ constexpr std::size_t kMaxUnited = 128, kMaxUnitedTriangles = 200000;
 
 // A view before placement: its frame and its extent in view-plane coordinates (world units).
 struct PlannedView {
-  std::string name, label;
+  SheetViewKind kind;
+  std::string label;
   ViewFrame frame;
   vec2 lo, hi;
   bool hidden;
@@ -59,8 +71,9 @@ double text_width(const SheetText& t) {
   o.text = t.text;
   o.size = t.size;
   double lo = INFINITY, hi = -INFINITY;
+  Diagnostics ignored;  // the default font, as the PNG writer fills it
   try {
-    for (const Polygon2d& g : text::make_text(o).glyphs)
+    for (const Polygon2d& g : text::make_text(o, ignored).glyphs)
       for (const Outline2d& outline : g.outlines)
         for (const vec2& p : outline) { lo = std::min(lo, p.x); hi = std::max(hi, p.x); }
   } catch (const Error&) {
@@ -208,42 +221,6 @@ void add_center_lines(std::vector<SheetLine>& lines, std::size_t first, std::siz
   }
 }
 
-// The connected pieces of a mesh, joined through shared vertex ids (welded_ids, or the
-// indices when `weld` is empty). An object may hold several closed solids that overlap: the
-// csg evaluator gathers its results by material, and a molecule's balls and sticks are drawn
-// as they were made, not united.
-std::vector<Mesh> connected_pieces(const Mesh& mesh, std::vector<std::uint32_t> weld) {
-  if (weld.empty())
-    for (std::uint32_t i = 0; i < mesh.positions.size(); ++i) weld.push_back(i);
-  std::vector<std::uint32_t> parent(mesh.positions.size());
-  for (std::uint32_t i = 0; i < parent.size(); ++i) parent[i] = i;
-  auto find = [&](std::uint32_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for (const uvec3& t : mesh.triangles)
-    for (int k = 1; k < 3; ++k) parent[find(weld[t[k]])] = find(weld[t[0]]);
-  std::map<std::uint32_t, std::size_t> piece_of;  // root -> piece, numbered by first triangle
-  std::vector<Mesh> pieces;
-  std::vector<std::map<std::uint32_t, std::uint32_t>> index;  // mesh vertex -> piece vertex
-  for (const uvec3& t : mesh.triangles) {
-    const auto [it, fresh] = piece_of.emplace(find(weld[t[0]]), pieces.size());
-    if (fresh) pieces.emplace_back(), index.emplace_back();
-    Mesh& m = pieces[it->second];
-    uvec3 out;
-    for (int k = 0; k < 3; ++k) {
-      const auto [v, added] = index[it->second].emplace(t[k], std::uint32_t(m.positions.size()));
-      if (added) {
-        m.positions.push_back(mesh.positions[t[k]]);
-        if (mesh.has_normals()) m.normals.push_back(mesh.normals[t[k]]);
-      }
-      out[k] = v->second;
-    }
-    m.triangles.push_back(out);
-  }
-  return pieces;
-}
-
 // The solids of a closed object: its pieces by index when it is closed by index, as each
 // piece then is (balls and sticks that touch stay apart: two half-bonds share their end
 // disc's positions), else by position (a mesh whose vertices were split for hard-edged normals).
@@ -254,7 +231,7 @@ std::vector<Mesh> solid_pieces(const Mesh& mesh) {
 
 // The scene a drawing shows: with merge, the pieces of its closed objects that meet another
 // are united exactly into one solid (open surfaces stay apart: they bound no volume to unite).
-Scene drawn_scene(const Scene& scene, bool merge, std::vector<std::string>& warnings) {
+Scene drawn_scene(const Scene& scene, bool merge, Diagnostics& diagnostics) {
   if (!merge) return scene;
   auto closed = [](const Object& o) { return !o.two_sided && !o.mesh->triangles.empty(); };
   auto touches = [](const Bounds& a, const Bounds& b) {
@@ -299,7 +276,7 @@ Scene drawn_scene(const Scene& scene, bool merge, std::vector<std::string>& warn
   if (count < 2) return scene;
   // Exact unions of many solids take long (CGAL); a drawing should not.
   if (count > kMaxUnited || triangles > kMaxUnitedTriangles) {
-    warnings.push_back(count > kMaxUnited ? "more than " + std::to_string(kMaxUnited) +
+    diagnostics.warn(count > kMaxUnited ? "more than " + std::to_string(kMaxUnited) +
                                                 " overlapping solids are too many to unite for a drawing; each is drawn on its own"
                                           : std::to_string(count) + " overlapping solids (" + std::to_string(triangles) +
                                                 " triangles) are too many to unite for a drawing; each is drawn on its own");
@@ -319,15 +296,16 @@ Scene drawn_scene(const Scene& scene, bool merge, std::vector<std::string>& warn
   for (std::size_t i = 0; i < pieces.size(); ++i)
     if (!meets[i] && taken[pieces[i].object]) out.add(std::move(pieces[i].mesh), scene.objects[pieces[i].object].material,
                                                       scene.objects[pieces[i].object].name);
-  Diagnostics diagnostics;
+  Diagnostics found;
   Mesh united;
   try {
-    for (csg::Part& p : csg::evaluate(csg::make(csg::Op::union_op, solids), diagnostics)) united.append(p.mesh);
+    for (csg::Part& p : csg::evaluate(csg::make(csg::Op::union_op, solids), found)) united.append(p.mesh);
   } catch (const GeometryError& e) {
-    warnings.push_back("the objects could not be united (" + e.message() + "); each is drawn on its own");
+    diagnostics.warn("the objects could not be united (" + e.message() + "); each is drawn on its own");
     return scene;
   }
-  for (const Diagnostic& d : diagnostics.all()) warnings.push_back(d.message);
+  // The union's own warnings are about the drawing as a whole, as the ones above.
+  for (const Diagnostic& d : found.all()) diagnostics.warn(d.message);
   out.add(std::move(united), {}, "union");
   return out;
 }
@@ -338,11 +316,19 @@ std::size_t Drawing::count(LineKind kind) const {
   return std::size_t(std::count_if(lines.begin(), lines.end(), [&](const SheetLine& l) { return l.kind == kind; }));
 }
 
-const SheetView* Drawing::view(const std::string& name) const {
+const SheetView* Drawing::view(SheetViewKind kind) const {
   for (const auto& v : views)
-    if (v.name == name) return &v;
+    if (v.kind == kind) return &v;
   return nullptr;
 }
+
+const char* line_kind_name(LineKind kind) { return name_of(kLineKinds, kind); }
+LineKind parse_line_kind(std::string_view name, std::string_view what) {
+  if (const auto k = find_named(kLineKinds, name)) return *k;
+  throw UsageError(std::string(what) + ": expected " + named_list(kLineKinds) + ", got '" + std::string(name) + "'");
+}
+const char* sheet_view_name(SheetViewKind kind) { return name_of(kSheetViews, kind); }
+std::optional<SheetViewKind> parse_sheet_view(std::string_view name) { return find_named(kSheetViews, name); }
 
 std::string scale_label(double scale) {
   if (scale >= 1) return length_text(scale) + ":1";
@@ -364,7 +350,7 @@ double parse_scale(const std::string& text) {
   return p / q;
 }
 
-Drawing draw_views(const Scene& input, const DrawingOptions& options) {
+Drawing draw_views(const Scene& input, const DrawingOptions& options, Diagnostics& diagnostics) {
   if (!(options.scale >= 0) || !std::isfinite(options.scale))
     throw UsageError("views: the scale must be a positive number, got " + fmt::format("{}", options.scale));
   if (!(options.crease_degrees >= 0 && options.crease_degrees <= 180))
@@ -373,16 +359,16 @@ Drawing draw_views(const Scene& input, const DrawingOptions& options) {
   if (b.empty() || !std::isfinite(b.min.x + b.min.y + b.min.z + b.max.x + b.max.y + b.max.z))
     throw GeometryError("views: the scene has no geometry to draw");
   Drawing d;
-  const Scene scene = drawn_scene(input, options.merge, d.warnings);
+  const Scene scene = drawn_scene(input, options.merge, diagnostics);
 
   // The principal views share the scene's box, so their extents line up exactly.
   std::vector<PlannedView> plan;
   const ViewFrame front = ViewFrame::looking_from({0, -1, 0}, {0, 0, 1});
   const ViewFrame top = ViewFrame::looking_from({0, 0, 1}, {0, 1, 0});
   const ViewFrame right = ViewFrame::looking_from({1, 0, 0}, {0, 0, 1});
-  plan.push_back({"front", "FRONT", front, {b.min.x, b.min.z}, {b.max.x, b.max.z}, options.hidden});
-  plan.push_back({"top", "TOP", top, {b.min.x, b.min.y}, {b.max.x, b.max.y}, options.hidden});
-  plan.push_back({"right", "RIGHT", right, {b.min.y, b.min.z}, {b.max.y, b.max.z}, options.hidden});
+  plan.push_back({SheetViewKind::front, "FRONT", front, {b.min.x, b.min.z}, {b.max.x, b.max.z}, options.hidden});
+  plan.push_back({SheetViewKind::top, "TOP", top, {b.min.x, b.min.y}, {b.max.x, b.max.y}, options.hidden});
+  plan.push_back({SheetViewKind::right, "RIGHT", right, {b.min.y, b.min.z}, {b.max.y, b.max.z}, options.hidden});
   if (options.iso) {
     const ViewFrame iso = ViewFrame::looking_from({1, -1, 1}, {0, 0, 1});
     vec2 lo(INFINITY), hi(-INFINITY);
@@ -391,7 +377,7 @@ Drawing draw_views(const Scene& input, const DrawingOptions& options) {
         lo = glm::min(lo, iso.project(p));
         hi = glm::max(hi, iso.project(p));
       }
-    plan.push_back({"iso", "ISOMETRIC", iso, lo, hi, false});
+    plan.push_back({SheetViewKind::iso, "ISOMETRIC", iso, lo, hi, false});
   }
   const PlannedView &pf = plan[0], &pt = plan[1], &pr = plan[2];
   const vec2 iso_size = options.iso ? plan[3].size() : vec2(0);
@@ -401,14 +387,16 @@ Drawing draw_views(const Scene& input, const DrawingOptions& options) {
   const bool third = options.angle == ProjectionAngle::third;
   const double gap = options.dimensions ? 30 : 20;
   // Label baselines below a view: further under the views dimensioned below (front, right).
-  auto label_drop = [&](const std::string& name) { return options.dimensions && (name == "front" || name == "right") ? 20.0 : 8.0; };
+  auto label_drop = [&](SheetViewKind kind) {
+    return options.dimensions && (kind == SheetViewKind::front || kind == SheetViewKind::right) ? 20.0 : 8.0;
+  };
   const double col_x = pf.size().x, col_side = std::max(pr.size().x, iso_size.x);
   const double row_z = pf.size().y, row_top = std::max(pt.size().y, iso_size.y);
   const double world_w = col_x + col_side, world_h = row_z + row_top;
   double s = options.scale;
   if (s == 0) {
     const double room_w = options.max_width - gap - (options.dimensions ? 20 : 0);
-    const double room_h = options.max_height - gap - label_drop("front") - 10;
+    const double room_h = options.max_height - gap - label_drop(SheetViewKind::front) - 10;
     double limit = INFINITY;
     if (world_w > 0) limit = std::min(limit, room_w / world_w);
     if (world_h > 0) limit = std::min(limit, room_h / world_h);
@@ -434,13 +422,13 @@ Drawing draw_views(const Scene& input, const DrawingOptions& options) {
     const vec2 size = v.size() * s;
     // Place each view's box: aligned to the neighbour it shares an axis with.
     double x, y;  // the box's top-left corner
-    if (v.name == "front") {
+    if (v.kind == SheetViewKind::front) {
       x = third ? x_col0 : x_col1;
       y = third ? y_row1 : y_row0 + r0h - size.y;
-    } else if (v.name == "top") {
+    } else if (v.kind == SheetViewKind::top) {
       x = third ? x_col0 : x_col1;
       y = third ? y_row0 + r0h - size.y : y_row1;
-    } else if (v.name == "right") {
+    } else if (v.kind == SheetViewKind::right) {
       x = third ? x_col1 : x_col0 + c0w - size.x;
       y = third ? y_row1 : y_row0 + r0h - size.y;
     } else {  // iso: the free corner
@@ -448,7 +436,7 @@ Drawing draw_views(const Scene& input, const DrawingOptions& options) {
       y = third ? y_row0 + r0h - size.y : y_row1;
     }
     SheetView sv;
-    sv.name = v.name;
+    sv.kind = v.kind;
     sv.frame = v.frame;
     sv.lo = {x, y};
     sv.hi = {x + size.x, y + size.y};
@@ -459,14 +447,14 @@ Drawing draw_views(const Scene& input, const DrawingOptions& options) {
       auto to_sheet = [&](const vec2& p) { return vec2(sv.origin.x + p.x * s, sv.origin.y - p.y * s); };
       d.lines.push_back({to_sheet(l.a), to_sheet(l.b), l.hidden ? LineKind::hidden : LineKind::visible});
     }
-    if (options.center_lines && v.name != "iso") add_center_lines(d.lines, sv.first_line, d.lines.size() - sv.first_line);
+    if (options.center_lines && v.kind != SheetViewKind::iso) add_center_lines(d.lines, sv.first_line, d.lines.size() - sv.first_line);
     sv.line_count = d.lines.size() - sv.first_line;
     chain_dashes(d.lines, sv.first_line, sv.line_count);
     d.views.push_back(sv);
-    d.texts.push_back({{0.5 * (sv.lo.x + sv.hi.x), sv.hi.y + label_drop(v.name)}, v.label, kLabelSize, 0, true});
+    d.texts.push_back({{0.5 * (sv.lo.x + sv.hi.x), sv.hi.y + label_drop(v.kind)}, v.label, kLabelSize, 0, true});
   }
   if (options.dimensions) {
-    const SheetView &f = *d.view("front"), &r = *d.view("right");
+    const SheetView &f = *d.view(SheetViewKind::front), &r = *d.view(SheetViewKind::right);
     const vec3 size = b.size();
     add_dimension(d, {f.lo.x, f.hi.y}, {f.hi.x, f.hi.y}, {0, 1}, size.x);   // width under the front view
     add_dimension(d, {f.lo.x, f.hi.y}, {f.lo.x, f.lo.y}, {-1, 0}, size.z);  // height left of it

@@ -1,7 +1,7 @@
-// CGAL types behind ExactMesh. Included only by csg/nef/*.cpp (never by a header outside).
+// CGAL types behind ExactMesh. Included only by csg/cgal/*.cpp (never by a header outside).
 #pragma once
 
-#include "r3d/csg/nef/exact_mesh.h"
+#include "r3d/csg/cgal/exact_mesh.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace r3d::csg::nef {
+namespace r3d::csg::cgal {
 
 using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
 using Point = Kernel::Point_3;
@@ -95,4 +95,4 @@ NefResult nef_of_shells(const std::vector<Point>& points, const std::vector<Soup
 // The Nef polyhedron moved by an affine map (nef_boolean.cpp).
 std::shared_ptr<NefHolder> transformed_nef(const NefHolder& n, const Kernel::Aff_transformation_3& t);
 
-}  // namespace r3d::csg::nef
+}  // namespace r3d::csg::cgal

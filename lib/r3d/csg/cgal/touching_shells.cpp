@@ -1,7 +1,7 @@
 // Input meshes whose shells touch: the closed surfaces of solids that share an edge or a
 // vertex (two squares extruded to one edge, tangent circles extruded, cubes meeting at a
 // corner) in one mesh. Such a mesh is not a 2-manifold, but each shell is.
-#include "r3d/csg/nef/exact_mesh_impl.h"
+#include "r3d/csg/cgal/exact_mesh_impl.h"
 
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -11,7 +11,7 @@
 #include <string>
 #include <utility>
 
-namespace r3d::csg::nef {
+namespace r3d::csg::cgal {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
 
@@ -85,4 +85,4 @@ TouchingShells touching_shells(const std::vector<Point>& points, std::vector<std
   return out;
 }
 
-}  // namespace r3d::csg::nef
+}  // namespace r3d::csg::cgal
