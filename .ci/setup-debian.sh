@@ -14,6 +14,7 @@ PACKAGES=(
   povray openscad openscad-mcad
   libegl-dev libgl-dev libgl1-mesa-dri
   libcpp-httplib-dev chromium nodejs
+  debootstrap
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

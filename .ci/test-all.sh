@@ -19,7 +19,7 @@ stage() { echo "== $1 (at ${SECONDS} s)"; }
 # build/python/ (bindings/python/tests.cmake).
 stage "Python venv"
 python3 -m venv .venv
-.venv/bin/pip install -q numpy pytest
+.venv/bin/pip install -q numpy pytest scikit-build-core auditwheel patchelf
 
 stage "Release build"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DR3D_REQUIRE_REFERENCE=ON -DR3D_BUILD_PYTHON=ON \
@@ -27,6 +27,10 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DR3D_REQUIRE_REFERENCE=
 cmake --build build -j "$JOBS"
 stage "Release tests"
 ctest --test-dir build --output-on-failure -j "$JOBS"
+# The binary wheel (pip + auditwheel), installed and run in a bare Debian 12 root; after the
+# Release build, whose objects it takes from ccache.
+stage "wheel"
+tests/wheel/run.sh build
 
 # AddressSanitizer + UBSan and fuzzing from one clang build (docs/testing.md): every file is
 # also instrumented for libFuzzer (coverage only; the tests and the CLI link no fuzzer), so the

@@ -3,6 +3,7 @@
 #include "r3d/image/color.h"
 #include "r3d/text/text_mesh.h"
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <cmath>

@@ -5,12 +5,16 @@
 #include "r3d/render/renderer.h"
 #include "r3d/render/stereo.h"
 
-#include <CLI/CLI.hpp>
-
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
+
+// CLI11's App, declared only: the header is slow to compile, so only the files that register
+// options include it.
+namespace CLI {
+class App;
+}
 
 namespace cli {
 

@@ -1,5 +1,7 @@
 #include "views_options.h"
 
+#include <CLI/CLI.hpp>
+
 namespace cli {
 
 void add_views_options(CLI::App& cmd, ViewsArgs& a) {

@@ -5,9 +5,13 @@
 
 #include "r3d/drawing/multiview.h"
 
-#include <CLI/CLI.hpp>
-
 #include <string>
+
+// CLI11's App, declared only: the header is slow to compile, so only the files that register
+// options include it.
+namespace CLI {
+class App;
+}
 
 namespace cli {
 

@@ -46,7 +46,19 @@ else()
 endif()
 install(TARGETS _render3d LIBRARY DESTINATION ${R3D_PYTHON_INSTALL_DIR} COMPONENT python)
 # The image plugin (JPEG, TIFF, EXR) beside the module, where io/image_plugin.cpp looks first.
+# The wheel keeps it but not OpenImageIO's ~250 libraries (tests/wheel/build_wheel.sh): it
+# loads where the system has OpenImageIO 2.4 (Debian's libopenimageio2.4); PNG never needs it.
 install(TARGETS render3d_oiio LIBRARY DESTINATION ${R3D_PYTHON_INSTALL_DIR} COMPONENT python)
+# The wheel's fonts, for machines with none installed (text/font_lookup.cpp looks in fonts/
+# beside the module): the Liberation fonts (SIL Open Font License) of the build machine, the
+# same files the CLI's fontconfig finds there, so text() draws the same pixels.
+if(DEFINED SKBUILD_PROJECT_NAME)
+  find_path(R3D_LIBERATION_FONTS LiberationSans-Regular.ttf PATHS /usr/share/fonts/truetype/liberation2 REQUIRED)
+  install(DIRECTORY ${R3D_LIBERATION_FONTS}/ DESTINATION ${R3D_PYTHON_INSTALL_DIR}/fonts COMPONENT python
+    FILES_MATCHING PATTERN "*.ttf")
+  install(FILES /usr/share/doc/fonts-liberation2/copyright DESTINATION ${R3D_PYTHON_INSTALL_DIR}/fonts
+    RENAME LICENSE COMPONENT python)
+endif()
 # The standard library's .scad files (use <render3d/NAME.scad>) go into the package too, where
 # lang/library_folder.cpp looks next to the module: render3d/libraries/render3d/.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/r3d/lang/stdlib/render3d DESTINATION ${R3D_PYTHON_INSTALL_DIR}/libraries

@@ -1,10 +1,14 @@
 // `render3d edit SCENE [--port N]`: the interactive editor, a web page served on 127.0.0.1.
 #pragma once
 
-#include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <string>
+
+// CLI11's App, declared only: the header is slow to compile, so only the files that register
+// options include it.
+namespace CLI {
+class App;
+}
 
 namespace editor {
 

@@ -9,6 +9,8 @@
 #include "r3d/core/error.h"
 #include "r3d/core/plugin.h"
 
+#include <CLI/CLI.hpp>
+
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>

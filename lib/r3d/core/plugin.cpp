@@ -1,5 +1,7 @@
 #include "r3d/core/plugin.h"
 
+#include "r3d/core/code_location.h"
+
 #include <dlfcn.h>
 
 #include <cstdlib>
@@ -26,13 +28,9 @@ namespace {
 std::vector<fs::path> plugin_dirs() {
   if (const char* chosen = std::getenv("RENDER3D_PLUGIN_DIR"); chosen && *chosen) return {chosen};
   std::vector<fs::path> out;
-  Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&plugin_dirs), &info) != 0 && info.dli_fname) {
-    const fs::path binary(info.dli_fname);
-    if (binary.is_absolute()) {
-      out.push_back(binary.parent_path());
-      out.push_back(binary.parent_path() / ".." / R3D_INSTALL_PLUGIN_DIR_RELATIVE);
-    }
+  if (const fs::path code = code_folder(); !code.empty()) {
+    out.push_back(code);
+    out.push_back(code / ".." / R3D_INSTALL_PLUGIN_DIR_RELATIVE);
   }
   for (const char* configured : {R3D_INSTALL_PLUGIN_DIR, R3D_BUILD_PLUGIN_DIR})
     if (*configured) out.emplace_back(configured);

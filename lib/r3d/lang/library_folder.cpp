@@ -1,6 +1,6 @@
 #include "r3d/lang/library_folder.h"
 
-#include <dlfcn.h>
+#include "r3d/core/code_location.h"
 
 #include <filesystem>
 #include <system_error>
@@ -22,20 +22,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void add_next_to(const fs::path& binary, std::vector<fs::path>& out) {
-  if (binary.empty() || !binary.is_absolute()) return;
-  const fs::path dir = binary.parent_path();
+void add_in(const fs::path& dir, std::vector<fs::path>& out) {
+  if (dir.empty() || !dir.is_absolute()) return;
   out.push_back(dir / ".." / R3D_INSTALL_DATADIR_RELATIVE / "render3d" / "libraries");
   out.push_back(dir / "libraries");
 }
 
 std::string find_folder() {
   std::vector<fs::path> candidates;
-  Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&find_folder), &info) != 0 && info.dli_fname)
-    add_next_to(fs::path(info.dli_fname), candidates);
+  add_in(code_folder(), candidates);
   std::error_code ec;
-  add_next_to(fs::read_symlink("/proc/self/exe", ec), candidates);
+  add_in(fs::read_symlink("/proc/self/exe", ec).parent_path(), candidates);
   for (const char* configured : {R3D_INSTALL_LIBRARY_FOLDER, R3D_SOURCE_LIBRARY_FOLDER})
     if (*configured) candidates.emplace_back(configured);
   for (const auto& c : candidates)

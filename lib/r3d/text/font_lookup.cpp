@@ -1,10 +1,12 @@
 #include "r3d/text/font_lookup.h"
 
+#include "r3d/core/code_location.h"
 #include "r3d/core/error.h"
 
 #include <fontconfig/fontconfig.h>
 
 #include <cctype>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 
@@ -16,9 +18,24 @@ struct PatternDeleter {
 };
 using Pattern = std::unique_ptr<FcPattern, PatternDeleter>;
 
-// One configuration for the process, loaded from the system's fontconfig files on first use.
+// The system's fontconfig configuration, plus the fonts shipped beside the library (the
+// Python wheel's render3d/fonts/, for machines with no fonts installed). Where the system has
+// no configuration file at all (a bare container), an empty one: fontconfig would print its
+// own error and find nothing.
+FcConfig* load_config() {
+  FcChar8* system_file = FcConfigFilename(nullptr);
+  FcConfig* c = system_file ? FcInitLoadConfigAndFonts() : FcConfigCreate();
+  FcStrFree(system_file);
+  std::error_code ec;
+  const std::filesystem::path bundled = code_folder() / "fonts";
+  if (c && !code_folder().empty() && std::filesystem::is_directory(bundled, ec))
+    FcConfigAppFontAddDir(c, reinterpret_cast<const FcChar8*>(bundled.c_str()));
+  return c;
+}
+
+// One configuration for the process, loaded on first use.
 FcConfig* config() {
-  static FcConfig* c = FcInitLoadConfigAndFonts();
+  static FcConfig* c = load_config();
   return c;
 }
 

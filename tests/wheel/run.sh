@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# The binary wheel, built and tried as a user without any -dev package would (issue 16):
+#  1. pip builds bindings/python (scikit-build-core from the venv, in build-wheel/; with the Release build
+#     done first, ccache hands it that build's objects), and auditwheel repair puts into the
+#     wheel every shared library the module needs beyond the manylinux policy, except
+#     OpenImageIO's ~250 (the JPEG/TIFF/EXR plugin uses the system's OpenImageIO 2.4 when it
+#     is there; PNG never needs it);
+#  2. a bare Debian 12 root made with debootstrap (python3 and python3-venv, no -dev packages,
+#     no fonts) gets a venv, the wheel is installed into it (numpy from a folder, so the
+#     timing is the install's, not the network's), and it renders tests/wheel/scene.scad;
+#  3. its PNG must equal, byte for byte, what the CLI of the Release build writes.
+# Needs root (chroot) and the network (debootstrap, pip). Usage: tests/wheel/run.sh [BUILD]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+BUILD=${1:-build}
+PY=${PYTHON:-$PWD/.venv/bin/python}
+WORK=$PWD/$BUILD/wheel-test
+ROOT=$WORK/debian12
+export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}" CCACHE_BASEDIR="$PWD"
+# The compiler the Release build found (CMake's default, c++), not pip's choice (g++): ccache
+# keys on the compiler's name, and only then hands over the Release build's objects.
+export CC=cc CXX=c++
+export CMAKE_BUILD_PARALLEL_LEVEL="${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}"
+[ "$(id -u)" -eq 0 ] || { echo "tests/wheel/run.sh: needs root for chroot" >&2; exit 1; }
+mkdir -p "$WORK"
+
+echo "-- building the wheel"
+rm -rf "$WORK/raw" "$WORK/dist"
+# --no-build-isolation: the venv's scikit-build-core, and Debian's pybind11 as in the Release
+# build (an isolated build's pybind11 lives in a new temporary folder each time: no cache hit).
+"$PY" -m pip wheel -q --no-deps --no-build-isolation -w "$WORK/raw" ./bindings/python
+"$PY" -m auditwheel repair -w "$WORK/dist" \
+  --exclude libOpenImageIO.so.2.4 --exclude libOpenImageIO_Util.so.2.4 "$WORK"/raw/render3d-*.whl
+WHEEL=$(ls "$WORK"/dist/render3d-*.whl)
+echo "-- wheel: $(basename "$WHEEL"), $(du -k "$WHEEL" | cut -f1) KiB"
+"$PY" -m zipfile -l "$WHEEL" | awk 'NR > 1 && $1 ~ /\.so/ {print "   ", $1}'
+
+if [ ! -x "$ROOT/usr/bin/python3" ]; then
+  echo "-- debootstrap: a minimal Debian 12 with python3 and python3-venv"
+  rm -rf "$ROOT"
+  debootstrap --variant=minbase --include=python3,python3-venv bookworm "$ROOT" http://deb.debian.org/debian >"$WORK/debootstrap.log"
+fi
+if chroot "$ROOT" dpkg-query -W -f '${Package}\n' | grep -- '-dev$'; then
+  echo "the root has -dev packages" >&2; exit 1
+fi
+
+rm -rf "$ROOT/test" && mkdir -p "$ROOT/test/wheels"
+"$PY" -m pip download -q --only-binary=:all: --python-version 3.11 -d "$ROOT/test/wheels" numpy
+cp "$WHEEL" "$ROOT/test/wheels/"
+cp tests/wheel/scene.scad tests/wheel/render_in_root.py "$ROOT/test/"
+chroot "$ROOT" /usr/bin/python3 -m venv /test/venv
+start=$(date +%s%N)
+chroot "$ROOT" /test/venv/bin/pip install -q --no-index --find-links /test/wheels "/test/wheels/$(basename "$WHEEL")"
+echo "-- installed in $(( ($(date +%s%N) - start) / 1000000 )) ms"
+chroot "$ROOT" /usr/bin/env -i PATH=/usr/bin:/bin HOME=/test /test/venv/bin/python /test/render_in_root.py /test/scene.scad /test/wheel.png
+
+"$BUILD/apps/render3d" render tests/wheel/scene.scad -o "$WORK/cli.png" --imgsize 320,240 --aa 2
+cmp "$ROOT/test/wheel.png" "$WORK/cli.png"
+echo "-- the wheel's PNG equals the CLI's"
