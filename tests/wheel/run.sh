@@ -20,6 +20,8 @@ export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}" CCACHE_BASEDIR="$PWD"
 # The compiler the Release build found (CMake's default, c++), not pip's choice (g++): ccache
 # keys on the compiler's name, and only then hands over the Release build's objects.
 export CC=cc CXX=c++
+# auditwheel runs patchelf, which pip put beside the venv's python.
+export PATH="$(dirname "$PY"):$PATH"
 export CMAKE_BUILD_PARALLEL_LEVEL="${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}"
 [ "$(id -u)" -eq 0 ] || { echo "tests/wheel/run.sh: needs root for chroot" >&2; exit 1; }
 mkdir -p "$WORK"
