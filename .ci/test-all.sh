@@ -19,7 +19,13 @@ stage() { echo "== $1 (at ${SECONDS} s)"; }
 # build/python/ (bindings/python/tests.cmake).
 stage "Python venv"
 python3 -m venv .venv
-.venv/bin/pip install -q numpy pytest scikit-build-core auditwheel patchelf
+.venv/bin/pip install -q numpy pytest scikit-build-core auditwheel patchelf wheel
+
+# The wheel test's bare Debian 12 root (tests/wheel/run.sh) is downloaded meanwhile: the
+# network's time, not the CPU's.
+mkdir -p build
+tests/wheel/run.sh build --root-only > build/wheel-root.log 2>&1 &
+ROOT_PID=$!
 
 stage "Release build"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DR3D_REQUIRE_REFERENCE=ON -DR3D_BUILD_PYTHON=ON \
@@ -30,6 +36,7 @@ ctest --test-dir build --output-on-failure -j "$JOBS"
 # The binary wheel (pip + auditwheel), installed and run in a bare Debian 12 root; after the
 # Release build, whose objects it takes from ccache.
 stage "wheel"
+wait "$ROOT_PID" || cat build/wheel-root.log  # run.sh makes the root again if this failed
 tests/wheel/run.sh build
 
 # AddressSanitizer + UBSan and fuzzing from one clang build (docs/testing.md): every file is

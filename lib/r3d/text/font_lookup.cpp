@@ -18,18 +18,34 @@ struct PatternDeleter {
 };
 using Pattern = std::unique_ptr<FcPattern, PatternDeleter>;
 
+// Where the system has no fontconfig file (a bare container): a cache folder (fontconfig
+// complains without one) and no fonts but the bundled ones.
+constexpr const char* kBareConfig =
+    "<fontconfig><cachedir prefix=\"xdg\">fontconfig</cachedir></fontconfig>";
+
+bool has_cache_folder(FcConfig* c) {
+  FcStrList* folders = FcConfigGetCacheDirs(c);
+  const bool any = folders && FcStrListNext(folders);
+  if (folders) FcStrListDone(folders);
+  return any;
+}
+
 // The system's fontconfig configuration, plus the fonts shipped beside the library (the
-// Python wheel's render3d/fonts/, for machines with no fonts installed). Where the system has
-// no configuration file at all (a bare container), an empty one: fontconfig would print its
-// own error and find nothing.
+// Python wheel's render3d/fonts/, for machines with no fonts installed). The system file is
+// parsed quietly into a configuration of our own: FcConfigFilename(nullptr) or
+// FcInitLoadConfigAndFonts() would load fontconfig's default one first and print its errors
+// on a machine without /etc/fonts.
 FcConfig* load_config() {
-  FcChar8* system_file = FcConfigFilename(nullptr);
-  FcConfig* c = system_file ? FcInitLoadConfigAndFonts() : FcConfigCreate();
-  FcStrFree(system_file);
+  FcConfig* c = FcConfigCreate();
+  if (!c) return nullptr;
+  FcConfigParseAndLoad(c, nullptr, FcFalse);  // true even when there is no file
+  if (!has_cache_folder(c))
+    FcConfigParseAndLoadFromMemory(c, reinterpret_cast<const FcChar8*>(kBareConfig), FcFalse);
   std::error_code ec;
   const std::filesystem::path bundled = code_folder() / "fonts";
-  if (c && !code_folder().empty() && std::filesystem::is_directory(bundled, ec))
+  if (!code_folder().empty() && std::filesystem::is_directory(bundled, ec))
     FcConfigAppFontAddDir(c, reinterpret_cast<const FcChar8*>(bundled.c_str()));
+  FcConfigBuildFonts(c);
   return c;
 }
 
