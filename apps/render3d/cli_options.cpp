@@ -108,12 +108,6 @@ r3d::Camera parse_camera(const std::string& text, const std::string& what) {
   return *camera;
 }
 
-r3d::Projection parse_projection(const std::string& text, const std::string& what) {
-  if (text == "perspective" || text == "p") return r3d::Projection::perspective;
-  if (text == "parallel" || text == "o" || text == "ortho") return r3d::Projection::parallel;
-  throw UsageError(what + ": expected perspective or parallel, got '" + text + "'");
-}
-
 int checked_aa(int aa, const std::string& what) {
   if (aa < 1 || aa > 16) throw UsageError(what + ": expected 1..16, got " + std::to_string(aa));
   return aa;
@@ -134,7 +128,7 @@ r3d::RenderOptions render_options(const RenderArgs& a) {
   if (!a.view.empty()) o.view.named_view = r3d::parse_named_view(a.view, "--view");
   o.view.viewall = a.viewall;
   o.view.autocenter = a.autocenter;
-  if (!a.projection.empty()) o.view.projection = parse_projection(a.projection, "--projection");
+  if (!a.projection.empty()) o.view.projection = r3d::parse_projection(a.projection, "--projection");
   if (a.fov) {
     if (!(*a.fov > 0 && *a.fov < 180)) throw UsageError("--fov: expected degrees in (0, 180)");
     o.view.fov = *a.fov;

@@ -59,7 +59,6 @@ r3d::RenderOptions render_options(const RenderArgs& args);
 // editor's JSON carries them too; UsageError naming `what` when malformed.
 std::pair<int, int> parse_imgsize(const std::string& text, const std::string& what);
 r3d::Camera parse_camera(const std::string& text, const std::string& what);
-r3d::Projection parse_projection(const std::string& text, const std::string& what);
 int checked_aa(int aa, const std::string& what);
 // --timeout S: a positive number of seconds (at most 1e6), or nothing.
 std::optional<double> timeout_seconds(const RenderArgs& args);

@@ -52,7 +52,7 @@ json EditorSession::render(const json& request) {
   if (const std::string view = text_field(request, "view"); !view.empty())
     opt.view.named_view = r3d::parse_named_view(view, "view");
   if (const std::string projection = text_field(request, "projection"); !projection.empty())
-    opt.view.projection = cli::parse_projection(projection, "projection");
+    opt.view.projection = r3d::parse_projection(projection, "projection");
   if (const std::string shading = text_field(request, "shading"); !shading.empty())
     r3d::set_shading(opt, r3d::parse_shading(shading, "shading"));
   if (request.contains("aa") && request["aa"].is_number_integer()) opt.aa = cli::checked_aa(request["aa"].get<int>(), "aa");
@@ -122,7 +122,7 @@ json EditorSession::render(const json& request) {
                 {"center", vec(c.center)},
                 {"up", vec(c.up)},
                 {"fov", c.fov},
-                {"projection", c.projection == r3d::Projection::parallel ? "parallel" : "perspective"},
+                {"projection", r3d::projection_name(c.projection)},
                 {"height", c.height_at_center()}};
   };
   answer["camera"] = camera_json(last_.camera);

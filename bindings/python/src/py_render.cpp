@@ -106,10 +106,7 @@ Request make_request(const RenderKeywords& k) {
   o.view.viewall = viewall;
   o.view.autocenter = autocenter;
   if (!projection.is_none()) {
-    const std::string p = py::cast<std::string>(projection);
-    if (p == "perspective" || p == "p") o.view.projection = Projection::perspective;
-    else if (p == "parallel" || p == "o" || p == "ortho") o.view.projection = Projection::parallel;
-    else throw UsageError("projection: expected 'perspective' or 'parallel', got '" + p + "'");
+    o.view.projection = parse_projection(py::cast<std::string>(projection), "projection");
   }
   if (!fov.is_none()) {
     const double f = to_finite(fov, "fov");

@@ -43,13 +43,7 @@ std::string scad_literal(py::handle v, const std::string& name) {
   throw UsageError("defines: cannot write " + name + " = " + std::string(py::repr(v)) + " in the scene language");
 }
 
-const char* projection_name(Projection p) { return p == Projection::parallel ? "parallel" : "perspective"; }
-
-Projection to_projection(const std::string& s) {
-  if (s == "perspective" || s == "p") return Projection::perspective;
-  if (s == "parallel" || s == "o" || s == "ortho") return Projection::parallel;
-  throw UsageError("projection: expected 'perspective' or 'parallel', got '" + s + "'");
-}
+Projection to_projection(const std::string& s) { return parse_projection(s, "projection"); }
 
 double to_fov(py::handle v) {
   const double fov = to_finite(v, "fov");

@@ -2,6 +2,7 @@
 // light(). Colour arguments are OpenSCAD colours everywhere: [r, g, b(, a)] in 0..1 as
 // displayed (sRGB), "name" (CSS/SVG) or "#rgb", "#rgba", "#rrggbb", "#rrggbbaa"; they are
 // converted to the linear colours Material and Light hold.
+#include "r3d/core/error.h"
 #include "r3d/image/color.h"
 #include "r3d/lang/evaluator.h"
 
@@ -119,10 +120,12 @@ csg::NodePtr m_camera(ModuleCall& c) {
   cam.up = vec3_arg(c, a[2], "up", cam.up);
   cam.fov = number_arg(c, a[3], "fov", float(cam.fov));
   if (!a[4].is_undef()) {
-    const std::string p = a[4].is_string() ? a[4].as_string() : std::string();
-    if (p == "perspective" || p == "p") cam.projection = Projection::perspective;
-    else if (p == "parallel" || p == "o" || p == "ortho" || p == "orthogonal") cam.projection = Projection::parallel;
-    else c.fail("camera(): projection must be \"perspective\" or \"parallel\", not " + a[4].to_echo());
+    if (!a[4].is_string()) c.fail("camera(): projection must be a string, not " + a[4].to_echo());
+    try {
+      cam.projection = parse_projection(a[4].as_string(), "camera(): projection");
+    } catch (const UsageError& e) {
+      c.fail(e.what());
+    }
   }
   if (glm::length(cam.center - cam.eye) == 0) c.fail("camera(): eye and center are the same point");
   if (!(cam.fov > 0 && cam.fov < 180)) c.fail("camera(): fov must be between 0 and 180 degrees");

@@ -1,10 +1,32 @@
 #include "r3d/scene/camera.h"
 
+#include "r3d/core/error.h"
+#include "r3d/core/names.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <string>
 
 namespace r3d {
+namespace {
+constexpr std::array<Named<Projection>, 6> kProjections{{{"perspective", Projection::perspective},
+                                                          {"parallel", Projection::parallel},
+                                                          {"p", Projection::perspective, true},
+                                                          {"o", Projection::parallel, true},
+                                                          {"ortho", Projection::parallel, true},
+                                                          {"orthogonal", Projection::parallel, true}}};
+
+}  // namespace
+
+Projection parse_projection(std::string_view name, std::string_view what) {
+  if (const auto p = find_named(kProjections, name)) return *p;
+  throw UsageError(std::string(what) + ": expected " + named_list(kProjections) + ", got '" +
+                   std::string(name) + "'");
+}
+
+const char* projection_name(Projection projection) { return name_of(kProjections, projection); }
+
 
 double Camera::height_at_center() const {
   if (projection == Projection::parallel && view_height > 0) return view_height;

@@ -3,9 +3,17 @@
 
 #include "r3d/math/types.h"
 
+#include <string_view>
+
 namespace r3d {
 
 enum class Projection { perspective, parallel };
+
+// "perspective" or "parallel" (also "p", "o", "ortho", "orthogonal"), for every edge that
+// takes a projection by name (CLI, language, Python, editor); throws UsageError
+// "what: expected 'perspective' or 'parallel', got 'name'" otherwise.
+Projection parse_projection(std::string_view name, std::string_view what);
+const char* projection_name(Projection projection);
 
 struct Camera {
   vec3 eye{1, -1, 1};

@@ -119,3 +119,14 @@ TEST_CASE("shading_name gives back the name a material's shading was set from", 
   CHECK(m.draw == DrawMode::wireframe);
   CHECK_FALSE(smooth_shaded(m));
 }
+
+TEST_CASE("parse_projection takes the names and aliases every edge shares, and names the two", "[scene]") {
+  CHECK(parse_projection("perspective", "p") == Projection::perspective);
+  CHECK(parse_projection("p", "p") == Projection::perspective);
+  for (const char* name : {"parallel", "o", "ortho", "orthogonal"})
+    CHECK(parse_projection(name, "p") == Projection::parallel);
+  CHECK(std::string(projection_name(Projection::parallel)) == "parallel");
+  CHECK(std::string(projection_name(Projection::perspective)) == "perspective");
+  CHECK_THROWS_WITH(parse_projection("fisheye", "--projection"),
+                    "--projection: expected 'perspective' or 'parallel', got 'fisheye'");
+}
