@@ -9,6 +9,7 @@ PACKAGES=(
   libglm-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
   libopenmesh-dev libpng-dev libopenimageio-dev openimageio-tools libopencv-core-dev python3-imath
   catch2 libfmt-dev libcli11-dev nlohmann-json3-dev pybind11-dev
+  libembree-dev
   libpolyclipping-dev libdxflib-dev libfreetype-dev libharfbuzz-dev libfontconfig-dev fonts-liberation2 zlib1g-dev
   clang-14 libclang-rt-14-dev
   povray openscad openscad-mcad

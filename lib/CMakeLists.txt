@@ -1,7 +1,7 @@
 # The render3d library, module by module in the stages' order (docs/pipeline.md: each module
 # after the modules it includes; tests/lint/include_order.py checks the order). Modules with
 # many files list their own sources (and private dependencies) in their sources.cmake.
-set(R3D_MODULES core math image geometry raster scene modeling io shading csg text render drawing export lang load)
+set(R3D_MODULES core math image geometry raster scene modeling io shading raytrace csg text render drawing export lang load)
 set(R3D_core_SOURCES r3d/core/error.cpp r3d/core/diagnostics.cpp r3d/core/progress.cpp r3d/core/thread_pool.cpp
   r3d/core/plugin.cpp r3d/core/code_location.cpp)
 set(R3D_math_SOURCES r3d/math/degree_trig.cpp)
@@ -13,8 +13,9 @@ set(R3D_io_SOURCES r3d/io/atomic_file.cpp r3d/io/image_io.cpp r3d/io/png_io.cpp 
   r3d/io/mesh_io.cpp r3d/io/dxf_io.cpp r3d/io/obj_io.cpp r3d/io/off_io.cpp r3d/io/ply_io.cpp r3d/io/molecule_io.cpp
   r3d/io/dem_io.cpp r3d/io/npz_io.cpp)
 set(R3D_shading_SOURCES r3d/shading/lighting.cpp r3d/shading/lighting_batch.cpp r3d/shading/shadow_map.cpp)
+set(R3D_raytrace_SOURCES r3d/raytrace/ray_tracer.cpp r3d/raytrace/embree_api.cpp)
 set(R3D_render_SOURCES r3d/render/view.cpp r3d/render/renderer.cpp r3d/render/shade_pass.cpp r3d/render/stereo.cpp
-  r3d/render/axes.cpp)
+  r3d/render/axes.cpp r3d/render/ray_pass.cpp)
 set(R3D_drawing_SOURCES r3d/drawing/hidden_lines.cpp r3d/drawing/multiview.cpp r3d/drawing/drawing_writer.cpp)
 set(R3D_export_SOURCES r3d/export/pov_writer.cpp r3d/export/shape_writer.cpp)
 set(R3D_load_SOURCES r3d/load/scene_file.cpp r3d/load/editable_scene.cpp)
@@ -65,6 +66,16 @@ target_link_libraries(render3d PRIVATE ${CMAKE_DL_LIBS})
 r3d_add_plugin(render3d_oiio render3d r3d/io/oiio_plugin.cpp)
 target_include_directories(render3d_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(render3d_oiio PRIVATE OpenImageIO::OpenImageIO)
+# The ray tracer's BVH and ray queries through Embree (raytrace/embree_api.h): Embree and TBB
+# load only for --renderer raytrace. Without Embree the ray tracer says the plugin is missing.
+find_package(embree 3 CONFIG)
+if(embree_FOUND)
+  r3d_add_plugin(render3d_embree render3d r3d/raytrace/embree_plugin.cpp)
+  target_include_directories(render3d_embree PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(render3d_embree PRIVATE embree)
+elseif(R3D_REQUIRE_REFERENCE)
+  message(FATAL_ERROR "Embree 3 (libembree-dev) not found: the ray tracer's reference scenes need it")
+endif()
 
 # The installed package: the public headers and a shared library (cmake/package.cmake).
 include(cmake/package.cmake)

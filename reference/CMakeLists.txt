@@ -17,6 +17,16 @@ foreach(i RANGE ${_last})
       --scenes ${CMAKE_CURRENT_SOURCE_DIR}/scenes/scenes.json --data ${R3D_SHARED_DATA}
       --out ${CMAKE_CURRENT_BINARY_DIR}/pov ${_name})
   set_tests_properties(pov.${_name} PROPERTIES LABELS reference)
+  # Where both renderers apply, the ray tracer against the rasterizer, same thresholds.
+  string(JSON _versus ERROR_VARIABLE _no_versus GET "${_scenes_json}" scenes ${i} versus_raster)
+  if(_versus STREQUAL "ON" AND TARGET render3d_embree)
+    add_test(NAME raytrace.${_name}
+      COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/run_pov_diff.py --versus-raster
+        --render3d $<TARGET_FILE:render3d_cli>
+        --scenes ${CMAKE_CURRENT_SOURCE_DIR}/scenes/scenes.json --data ${R3D_SHARED_DATA}
+        --out ${CMAKE_CURRENT_BINARY_DIR}/pov ${_name})
+    set_tests_properties(raytrace.${_name} PROPERTIES LABELS "reference;raytrace")
+  endif()
 endforeach()
 
 

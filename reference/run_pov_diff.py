@@ -4,6 +4,10 @@
 Renders the scene with render3d, exports it with `render3d export -o x.pov`, renders that with
 POV-Ray, and compares the two with `render3d diff` (silhouette band masked through the id AOV).
 The actual, expected and difference images stay in the output folder for a person to look at.
+
+With --versus-raster the expected image is render3d's rasterizer instead of POV-Ray, and the
+actual one its ray tracer (--renderer raytrace): where both renderers apply they must agree
+as closely as each agrees with POV-Ray (the same thresholds).
 """
 import argparse
 import json
@@ -112,10 +116,8 @@ def shadow_check(a, scene, common, path, out, actual, expected, ids):
     band = spec.get("band", 2)
     pov_ns, actual_ns = os.path.join(out, "scene_noshadow.pov"), os.path.join(out, "actual_noshadow.png")
     expected_ns = os.path.join(out, "expected_noshadow.png")
-    run([a.render3d, "render", path, "-o", actual_ns, "--no-shadows"] + common)
-    run([a.render3d, "export", path, "-o", pov_ns, "--no-shadows"] + common)
-    run([a.povray, f"+I{pov_ns}", f"+O{expected_ns}", f"+W{a.width}", f"+H{a.height}", "-D", "-A", "+UA", "+FN",
-         "File_Gamma=sRGB", "+WT2", "-GA"])
+    run([a.render3d, "render", path, "-o", actual_ns, "--no-shadows"] + common + a.actual_args)
+    render_expected(a, path, pov_ns, expected_ns, common + ["--no-shadows"], a.width, a.height)
     imgs = {}
     for name, p in (("a", actual), ("a_ns", actual_ns), ("e", expected), ("e_ns", expected_ns)):
         w, h, imgs[name] = rgb_of(p)
@@ -169,6 +171,23 @@ def replace_mesh_with_patches(text, newell, steps):
     return text[:start] + "\n".join(out) + "\n" + text[end:]
 
 
+def render_expected(a, path, pov, expected, common, w, h, edit=None):
+    """The expected image: POV-Ray's render of the exported scene (`edit` may change its text),
+    or with --versus-raster render3d's rasterizer."""
+    if a.versus_raster:
+        run([a.render3d, "render", path, "-o", expected, "--renderer", "raster"] + common)
+        return
+    run([a.render3d, "export", path, "-o", pov] + common)
+    if edit:
+        with open(pov) as f:
+            text = f.read()
+        with open(pov, "w") as f:
+            f.write(edit(text))
+    # One ray through each pixel centre (-A), alpha for coverage (+UA), sRGB output pinned.
+    run([a.povray, f"+I{pov}", f"+O{expected}", f"+W{w}", f"+H{h}", "-D", "-A", "+UA", "+FN",
+         "File_Gamma=sRGB", "+WT2", "-GA"])
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--render3d", required=True)
@@ -176,8 +195,11 @@ def main():
     ap.add_argument("--scenes", required=True, help="scenes.json")
     ap.add_argument("--data", required=True, help="the shared data folder")
     ap.add_argument("--out", required=True, help="folder for actual/expected/diff images")
+    ap.add_argument("--versus-raster", action="store_true",
+                    help="compare the ray tracer with the rasterizer instead of render3d with POV-Ray")
     ap.add_argument("scene")
     a = ap.parse_args()
+    a.actual_args = ["--renderer", "raytrace"] if a.versus_raster else []
 
     spec = json.load(open(a.scenes))
     scene = next((s for s in spec["scenes"] if s["name"] == a.scene), None)
@@ -187,7 +209,7 @@ def main():
     path = scene["file"].replace("${DATA}", os.path.abspath(a.data))
     path = os.path.join(here, path)
     w, h = spec["size"]
-    out = os.path.join(a.out, a.scene)
+    out = os.path.join(a.out, ("raster_" if a.versus_raster else "") + a.scene)
     os.makedirs(out, exist_ok=True)
     actual, expected = os.path.join(out, "actual.png"), os.path.join(out, "expected.png")
     ids, pov, diff = os.path.join(out, "id.png"), os.path.join(out, "scene.pov"), os.path.join(out, "diff.png")
@@ -195,19 +217,14 @@ def main():
     common = ["--imgsize", f"{w},{h}", "--background", "transparent"] + [
         s.replace("${DATA}", os.path.abspath(a.data)) for s in scene.get("args", [])]
 
-    run([a.render3d, "render", path, "-o", actual, "--aov", f"id={ids}"] + common)
-    run([a.render3d, "export", path, "-o", pov] + common)
+    run([a.render3d, "render", path, "-o", actual, "--aov", f"id={ids}"] + common + a.actual_args)
+    edit = None
     if "bicubic" in scene:
         # POV-Ray draws the surface from the Bezier control points itself (bicubic_patch)
         # instead of render3d's triangles: an independent evaluation of the patches.
         newell = os.path.join(here, scene["bicubic"].replace("${DATA}", os.path.abspath(a.data)))
-        with open(pov) as f:
-            text = f.read()
-        with open(pov, "w") as f:
-            f.write(replace_mesh_with_patches(text, newell, scene.get("bicubic_steps", 4)))
-    # One ray through each pixel centre (-A), alpha for coverage (+UA), sRGB output pinned.
-    run([a.povray, f"+I{pov}", f"+O{expected}", f"+W{w}", f"+H{h}", "-D", "-A", "+UA", "+FN",
-         "File_Gamma=sRGB", "+WT2", "-GA"])
+        edit = lambda text: replace_mesh_with_patches(text, newell, scene.get("bicubic_steps", 4))
+    render_expected(a, path, pov, expected, common, w, h, edit)
 
     cmd = [a.render3d, "diff", actual, expected, "--json", "--mask-edges", ids,
            "--edge-band", str(scene["edge_band"]), "--threshold", str(scene["threshold"]),

@@ -68,6 +68,11 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, bool image_output) {
   cmd.add_flag("--no-shadows", a.no_shadows, "no shadows, whatever the scene's lights say");
   cmd.add_flag("--axes", a.axes, "draw the coordinate axes (red x, green y, blue z), fitted to the scene");
   cmd.add_flag("--scanline", a.scanline, "scan-line mode: rows are written as they are made, so memory stays bounded whatever the image size (same pixels)");
+  cmd.add_option("--max-depth", a.max_depth, "N: reflected, refracted and see-through rays per path (ray tracing; 0..64, default 16)");
+  // (export takes them too, so that one command line serves both: the POV-Ray scene is ray traced.)
+  cmd.add_option("--renderer", a.renderer, "raster|raytrace: the scanline rasterizer (default) or the Embree ray tracer (exact shadows, reflect, ior, area lights)");
+  cmd.add_option("--ao", a.ao, "N: ambient occlusion with N rays per hit (ray tracing; 0 = off)");
+  cmd.add_option("--ao-distance", a.ao_distance, "D: occluders count within D world units (default: a fifth of the scene's radius)");
   if (image_output) {
     cmd.add_option("--aov", a.aov_spec, "depth=F.exr,id=F.png,normal=F.exr");
     cmd.add_option("--stereo", a.stereo, "anaglyph|side-by-side: a stereo pair (parallel eyes, off-axis frustums)");
@@ -124,6 +129,13 @@ r3d::RenderOptions render_options(const RenderArgs& a) {
   std::tie(o.width, o.height) = parse_imgsize(a.imgsize, "--imgsize");
   o.aa = checked_aa(a.aa, "--aa");
   o.threads = a.threads;
+  o.renderer = r3d::parse_renderer(a.renderer, "--renderer");
+  if (a.max_depth < 0 || a.max_depth > 64) throw UsageError("--max-depth: expected 0..64, got " + std::to_string(a.max_depth));
+  o.max_depth = a.max_depth;
+  if (a.ao < 0 || a.ao > 1024) throw UsageError("--ao: expected 0..1024 rays, got " + std::to_string(a.ao));
+  o.ao_samples = a.ao;
+  if (!(a.ao_distance >= 0) || !std::isfinite(a.ao_distance)) throw UsageError("--ao-distance: expected a distance >= 0");
+  o.ao_distance = a.ao_distance;
   if (a.shadows && a.no_shadows) throw UsageError("--shadows and --no-shadows contradict each other");
   if (a.shadows) o.shadows = true;
   if (a.no_shadows) o.shadows = false;

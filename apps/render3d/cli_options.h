@@ -35,6 +35,10 @@ struct RenderArgs {
   std::optional<double> fov;
   int aa = 1;
   unsigned threads = 0;
+  std::string renderer = "raster";   // --renderer raster|raytrace
+  int max_depth = 16;                // --max-depth N (ray tracing; export: POV-Ray's max_trace_level - 1)
+  int ao = 0;                        // --ao N: ambient occlusion rays per hit (ray tracing)
+  double ao_distance = 0;            // --ao-distance D
   std::vector<std::string> defines;  // -D name=value
 };
 

@@ -4,3 +4,6 @@ target_link_libraries(raster_bench PRIVATE render3d::render3d)
 include(${CMAKE_CURRENT_SOURCE_DIR}/llvmpipe.cmake)
 add_executable(csg_bench csg_bench.cpp)
 target_link_libraries(csg_bench PRIVATE render3d::render3d)
+# The ray tracer's BVH build for 1M triangles (run_raytrace_bench.py runs it).
+add_executable(bvh_bench bvh_bench.cpp)
+target_link_libraries(bvh_bench PRIVATE render3d::render3d)

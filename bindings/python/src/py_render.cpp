@@ -45,6 +45,7 @@ struct RenderKeywords {
   bool scanline;
   py::handle shadows, stereo, eye_separation;
   bool axes;
+  py::handle renderer, max_depth, ao, ao_distance;
 };
 
 // The keywords' names and defaults, in RenderKeywords' order (with_keywords' parameters).
@@ -55,7 +56,8 @@ auto render_keywords() {
       py::arg("aa") = 1, py::arg("background") = n, py::arg("threads") = 0, py::arg("aov") = n, py::kw_only(),
       py::arg("view") = n, py::arg("viewall") = false, py::arg("autocenter") = false, py::arg("projection") = n,
       py::arg("fov") = n, py::arg("scanline") = false, py::arg("shadows") = n, py::arg("stereo") = n,
-      py::arg("eye_separation") = n, py::arg("axes") = false);
+      py::arg("eye_separation") = n, py::arg("axes") = false, py::arg("renderer") = "raster",
+      py::arg("max_depth") = 16, py::arg("ao") = 0, py::arg("ao_distance") = 0.0);
 }
 
 // f(first, keywords, rest...) as the function of (first, each keyword..., rest...) that
@@ -65,17 +67,19 @@ auto with_keywords(F f) {
   return [f](First first, py::handle imgsize, py::handle camera, py::handle shading, py::handle aa,
              py::handle background, py::handle threads, py::handle aov, py::handle view, bool viewall,
              bool autocenter, py::handle projection, py::handle fov, bool scanline, py::handle shadows,
-             py::handle stereo, py::handle eye_separation, bool axes, Rest... rest) {
+             py::handle stereo, py::handle eye_separation, bool axes, py::handle renderer, py::handle max_depth,
+             py::handle ao, py::handle ao_distance, Rest... rest) {
     return f(first,
              RenderKeywords{imgsize, camera, shading, aa, background, threads, aov, view, viewall, autocenter,
-                            projection, fov, scanline, shadows, stereo, eye_separation, axes},
+                            projection, fov, scanline, shadows, stereo, eye_separation, axes, renderer, max_depth,
+                            ao, ao_distance},
              rest...);
   };
 }
 
 Request make_request(const RenderKeywords& k) {
   const auto& [imgsize, camera, shading, aa, background, threads, aov, view, viewall, autocenter, projection, fov,
-               scanline, shadows, stereo, eye_separation, axes] = k;
+               scanline, shadows, stereo, eye_separation, axes, renderer, max_depth, ao, ao_distance] = k;
   Request r;
   RenderOptions& o = r.options;
   if (py::isinstance<py::str>(imgsize) || !py::hasattr(imgsize, "__len__") || py::len(imgsize) != 2)
@@ -86,6 +90,11 @@ Request make_request(const RenderKeywords& k) {
   o.threads = unsigned(to_int(threads, "threads", 0, 1 << 16));
   o.scanline = scanline;
   o.axes = axes;
+  o.renderer = parse_renderer(py::cast<std::string>(renderer), "renderer");
+  o.max_depth = to_int(max_depth, "max_depth", 0, 64);
+  o.ao_samples = to_int(ao, "ao", 0, 1024);
+  o.ao_distance = to_finite(ao_distance, "ao_distance");
+  if (!(o.ao_distance >= 0)) throw UsageError("ao_distance: expected a distance >= 0");
   o.axis_label = text::label_mesh;
   if (!camera.is_none()) {
     if (py::isinstance<Camera>(camera)) {
@@ -203,6 +212,10 @@ stereo: None, 'anaglyph' (red = left eye, cyan = right) or 'side-by-side' (twice
   Parallel eyes with off-axis frustums converging at the camera's centre (docs/pipeline.md).
 axes: draw the coordinate axes (red x, green y, blue z), fitted to the scene, as --axes; a
   scene's axes(length) draws them anyway.
+renderer: 'raster' (default) or 'raytrace' (Embree: exact shadows, Material reflect and ior,
+  area lights); max_depth: secondary rays per path when ray traced (0..64, default 16);
+  ao: ambient occlusion rays per hit (ray traced; 0 = off), ao_distance: their reach in world
+  units (0 = a fifth of the scene's radius).
 shadows: None (as the lights say: a scene's light() casts shadows unless shadows=false, the
   default light none) or True/False for every light, the default light included.
 The colour Image is (H, W, 4) float32 linear RGBA, alpha premultiplied. The GIL is released

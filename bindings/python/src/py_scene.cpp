@@ -65,6 +65,22 @@ double non_negative(py::handle v, const char* what) {
 
 py::tuple color3(const glm::vec4& c) { return py::make_tuple(c.r, c.g, c.b); }
 
+// The ray tracer's parts of a material and light, checked as the language checks them.
+void set_ray_finish(Material& m, float reflect, float ior) {
+  if (!(reflect >= 0 && reflect <= 1)) throw UsageError("Material: reflect must be between 0 and 1");
+  if (!(ior > 0) || !std::isfinite(ior)) throw UsageError("Material: ior must be a positive number (glass: 1.5)");
+  m.reflect = reflect;
+  m.ior = ior;
+}
+
+void set_area(Light& l, double size, int samples) {
+  if (!(size >= 0) || !std::isfinite(size)) throw UsageError("Light: size must be a number >= 0");
+  if (size > 0 && l.kind != Light::Kind::point) throw UsageError("Light: an area light (size > 0) needs position=");
+  if (samples < 1 || samples > 64) throw UsageError("Light: samples must be 1..64 (per side of the square)");
+  l.size = size;
+  l.samples = samples;
+}
+
 void set_material_color(Material& m, py::handle value) {
   const bool has_alpha = !py::isinstance<py::str>(value) && py::hasattr(value, "__len__") && py::len(value) == 4;
   const glm::vec4 c = to_color(value, "color");
@@ -187,7 +203,8 @@ the eye (0: fitted to the scene).)doc")
   py::class_<Light>(m, "Light", R"doc(
 A directional light (direction: towards the light, world space) or a point light (position:
 world units). color is linear RGB; the light adds intensity * (diffuse + specular) terms.)doc")
-      .def(py::init([](py::handle direction, py::handle position, py::handle color, py::handle intensity, bool shadows) {
+      .def(py::init([](py::handle direction, py::handle position, py::handle color, py::handle intensity, bool shadows,
+                       double size, int samples) {
              Light l;
              if (!direction.is_none() && !position.is_none())
                throw UsageError("Light: give direction= or position=, not both");
@@ -201,11 +218,14 @@ world units). color is linear RGB; the light adds intensity * (diffuse + specula
              l.color = vec3(glm::vec3(to_color(color, "color")));
              l.intensity = non_negative(intensity, "intensity");
              l.shadows = shadows;
+             set_area(l, size, samples);
              return l;
            }),
            py::kw_only(), py::arg("direction") = py::none(), py::arg("position") = py::none(),
            py::arg("color") = py::make_tuple(1, 1, 1), py::arg("intensity") = 1.0, py::arg("shadows") = true,
-           "direction=(dx, dy, dz) (towards the light) or position=(x, y, z); neither: directional from +z.")
+           py::arg("size") = 0.0, py::arg("samples") = 1,
+           "direction=(dx, dy, dz) (towards the light) or position=(x, y, z); neither: directional from +z. "
+           "size > 0 (point lights): an area light, a square of that side sampled samples x samples (ray traced).")
       .def_property_readonly("kind", [](const Light& l) { return l.kind == Light::Kind::point ? "point" : "directional"; },
                              "'directional' or 'point'")
       .def_property("direction", [](const Light& l) { return to_tuple(l.direction); },
@@ -217,6 +237,8 @@ world units). color is linear RGB; the light adds intensity * (diffuse + specula
       .def_property("intensity", [](const Light& l) { return l.intensity; },
                     [](Light& l, py::handle v) { l.intensity = non_negative(v, "intensity"); })
       .def_readwrite("shadows", &Light::shadows)
+      .def_property_readonly("size", [](const Light& l) { return l.size; }, "area light side (0: a point)")
+      .def_property_readonly("samples", [](const Light& l) { return l.samples; }, "area light samples per side")
       .def("__repr__", [](const Light& l) {
         return std::string(py::str("Light({}={}, color={}, intensity={}, shadows={})")
                                .format(l.kind == Light::Kind::point ? "position" : "direction",
@@ -229,7 +251,7 @@ Surface appearance, the seed's lighting model (POV-Ray's finish):
 I = ambient*C + sum over lights intensity*(diffuse*C*(N.L) + specular*(N.H)^shininess),
 C = color (linear RGB, 0..1), specular untinted. alpha is the opacity (0..1).)doc")
       .def(py::init([](py::handle color, float ambient, float diffuse, float specular, float shininess,
-                       py::handle alpha, const std::string& shading) {
+                       py::handle alpha, const std::string& shading, float reflect, float ior) {
              Material mat;
              if (!color.is_none()) set_material_color(mat, color);
              if (!alpha.is_none()) mat.color.a = float(to_finite(alpha, "alpha"));
@@ -238,17 +260,24 @@ C = color (linear RGB, 0..1), specular untinted. alpha is the opacity (0..1).)do
              mat.specular = specular;
              mat.shininess = shininess;
              set_shading(mat, parse_shading(shading, "shading"));
+             set_ray_finish(mat, reflect, ior);
              return mat;
            }),
            py::kw_only(), py::arg("color") = py::none(), py::arg("ambient") = 0.1f, py::arg("diffuse") = 0.7f,
            py::arg("specular") = 0.3f, py::arg("shininess") = 32.0f, py::arg("alpha") = py::none(),
-           py::arg("shading") = "phong",
+           py::arg("shading") = "phong", py::arg("reflect") = 0.0f, py::arg("ior") = 1.0f,
            "color: (r, g, b[, a]) linear 0..1 or a colour string ('#f9d72c', 'red'; sRGB as OpenSCAD's color()); "
            "default OpenSCAD's yellow. shading: 'flat', 'gouraud', 'phong', 'wireframe' or 'hidden-line'.")
       .def_property("color", [](const Material& mat) { return color3(mat.color); },
                     [](Material& mat, py::handle v) { set_material_color(mat, v); }, "(r, g, b) linear 0..1")
       .def_property("alpha", [](const Material& mat) { return mat.color.a; },
                     [](Material& mat, py::handle v) { mat.color.a = float(to_finite(v, "alpha")); }, "opacity 0..1")
+      .def_property("reflect", [](const Material& mat) { return mat.reflect; },
+                    [](Material& mat, float v) { set_ray_finish(mat, v, mat.ior); },
+                    "fraction of the mirrored ray added (ray traced; POV-Ray's reflection)")
+      .def_property("ior", [](const Material& mat) { return mat.ior; },
+                    [](Material& mat, float v) { set_ray_finish(mat, mat.reflect, v); },
+                    "index of refraction of a see-through material (ray traced; Fresnel)")
       .def_readwrite("ambient", &Material::ambient)
       .def_readwrite("diffuse", &Material::diffuse)
       .def_readwrite("specular", &Material::specular)

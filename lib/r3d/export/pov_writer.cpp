@@ -11,6 +11,36 @@ namespace {
 
 std::string vec(const vec3& v) { return fmt::format("<{:.10g},{:.10g},{:.10g}>", v.x, v.y, v.z); }
 
+// A see-through material with an index of refraction: the ray tracer refracts through it.
+bool dielectric(const Material& m) { return m.color.a < 1.0f && m.ior != 1.0f; }
+
+// The ray tracer's reflection as POV-Ray's finish (ray_tracer.cpp combines them alike): a
+// constant fraction, or for a dielectric Fresnel's from `reflect` up to 1, conserving energy
+// (what is reflected is not transmitted).
+std::string ray_finish(const Material& m) {
+  if (dielectric(m)) return fmt::format(" reflection {{ {:.9g}, 1 fresnel on }} conserve_energy", m.reflect);
+  if (m.reflect > 0) return fmt::format(" reflection {{ {:.9g} }}", m.reflect);
+  return "";
+}
+
+// POV-Ray's trace depth: one ray per pixel, unless something reflects or refracts (then the
+// ray tracer's depth bound, past which both return black, and POV-Ray's default adc_bailout
+// 1/255, which is the ray tracer's kRayBailout).
+std::string trace_settings(const Scene& scene, const RenderOptions& opt) {
+  bool rays = false;
+  for (const auto& obj : scene.objects)
+    if (obj.mesh && !obj.mesh->triangles.empty()) rays |= obj.material.reflect > 0 || dielectric(obj.material);
+  return rays ? fmt::format("max_trace_level {}", opt.max_depth + 1) : "max_trace_level 1";
+}
+
+std::string area_light(const Light& l, const vec3& target) {
+  if (l.kind != Light::Kind::point || !(l.size > 0) || l.samples < 2) return "";
+  const AreaLightAxes a = area_light_axes(l, target);
+  // Jitter off; adaptive deep enough that POV-Ray tests every grid point (the ray tracer's
+  // subdivision), not only the corners of regions whose corners agree.
+  return fmt::format(" area_light {}, {}, {}, {} adaptive 64", vec(a.axis1), vec(a.axis2), l.samples, l.samples);
+}
+
 void write_object(std::string& out, const Object& obj, const Material& drawn, bool casts_shadows) {
   const auto mesh = shading_mesh(obj, drawn);  // keep it alive while writing
   const Mesh& m = *mesh;
@@ -30,12 +60,15 @@ void write_object(std::string& out, const Object& obj, const Material& drawn, bo
   out += fmt::format("  face_indices {{ {}", m.triangles.size());
   for (const auto& t : m.triangles) out += fmt::format(",\n    <{},{},{}>", t.x, t.y, t.z);
   out += "\n  }\n";
+  // A refracting closed mesh gets an inside (any direction serves POV-Ray's test of a closed mesh).
+  if (dielectric(mat) && !obj.two_sided) out += "  inside_vector <0,0,1>\n";
   out += fmt::format("  pigment {{ rgbt <{:.9g},{:.9g},{:.9g},{:.9g}> }}\n", mat.color.r, mat.color.g,
                      mat.color.b, 1.0f - mat.color.a);
   // The seed's lighting model term by term: ambient Ka*C (ambient_light 1), Lambert diffuse
   // Kd*C*(N.L), untinted specular Ks*(N.H)^n with roughness = 1/n.
-  out += fmt::format("  finish {{ ambient {:.9g} diffuse {:.9g} specular {:.9g} roughness {:.9g} }}\n",
-                     mat.ambient, mat.diffuse, mat.specular, 1.0 / mat.shininess);
+  out += fmt::format("  finish {{ ambient {:.9g} diffuse {:.9g} specular {:.9g} roughness {:.9g}{} }}\n",
+                     mat.ambient, mat.diffuse, mat.specular, 1.0 / mat.shininess, ray_finish(mat));
+  if (dielectric(mat)) out += fmt::format("  interior {{ ior {:.9g} }}\n", mat.ior);
   // Without shadows the objects cast none (rather than `shadowless` lights, which in POV-Ray
   // 3.7 also lose their highlights).
   out += casts_shadows ? "}\n" : "  no_shadow\n}\n";
@@ -51,7 +84,8 @@ std::string pov_scene(const Scene& scene, const RenderOptions& opt) {
   out += "// Written by render3d export: the same triangles, camera, lights and finish as\n";
   out += fmt::format("// `render3d render` at {}x{}. Render with:\n", opt.width, opt.height);
   out += fmt::format("//   povray +I<this file> +O<out.png> +W{} +H{} -D -A +UA +FN\n", opt.width, opt.height);
-  out += "#version 3.7;\nglobal_settings { assumed_gamma 1.0 max_trace_level 1 ambient_light rgb 1 }\n";
+  out += fmt::format("#version 3.7;\nglobal_settings {{ assumed_gamma 1.0 {} ambient_light rgb 1 }}\n",
+                     trace_settings(scene, opt));
   if (opt.transparent) out += "background { rgbt <0,0,0,1> }\n";
   else
     out += fmt::format("background {{ rgbt <{:.9g},{:.9g},{:.9g},{:.9g}> }}\n", opt.background.r,
@@ -106,7 +140,8 @@ std::string pov_scene(const Scene& scene, const RenderOptions& opt) {
       out += fmt::format("light_source {{ {} color rgb {} parallel point_at {}{} }}\n",
                          vec(cam.center + d * far), vec(c), vec(cam.center), shadowless);
     } else {
-      out += fmt::format("light_source {{ {} color rgb {}{} }}\n", vec(l.position), vec(c), shadowless);
+      out += fmt::format("light_source {{ {} color rgb {}{}{} }}\n", vec(l.position), vec(c),
+                         area_light(l, scene.bounds().empty() ? vec3(0) : scene.bounds().center()), shadowless);
     }
   }
   for (const auto& obj : scene.objects) {

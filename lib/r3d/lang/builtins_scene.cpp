@@ -11,6 +11,9 @@
 namespace r3d::lang {
 namespace {
 
+// The ray tracer's bound (raytrace/ray_tracer.h kMaxAreaSamples; lang does not include it).
+constexpr int kMaxLightSamples = 64;
+
 // Parses an OpenSCAD colour value into linear RGBA; false when it is not one.
 bool parse_color_value(const Value& v, glm::vec4& out) {
   if (v.is_vector()) {
@@ -84,7 +87,7 @@ vec3 vec3_arg(ModuleCall& c, const Value& v, const char* name, const vec3& def) 
 }
 
 csg::NodePtr m_material(ModuleCall& c) {
-  auto a = c.bind({"color", "ambient", "diffuse", "specular", "shininess", "alpha", "shading"});
+  auto a = c.bind({"color", "ambient", "diffuse", "specular", "shininess", "alpha", "shading"}, {"reflect", "ior"});
   Material m = c.ev.material();
   if (!a[0].is_undef()) {
     glm::vec4 col;
@@ -101,6 +104,11 @@ csg::NodePtr m_material(ModuleCall& c) {
     if (!l) c.fail("material(): shading must be \"flat\", \"gouraud\" or \"phong\", not " + a[6].to_echo());
     m.lighting = *l;
   }
+  // Ray tracing: a mirrored fraction, and the index of refraction of see-through materials.
+  m.reflect = number_arg(c, a[7], "reflect", m.reflect);
+  if (!(m.reflect >= 0 && m.reflect <= 1)) c.fail("material(): reflect must be between 0 and 1");
+  m.ior = number_arg(c, a[8], "ior", m.ior);
+  if (!(m.ior > 0) || !std::isfinite(m.ior)) c.fail("material(): ior must be a positive number (glass: 1.5)");
   return with_appearance(c, m);
 }
 
@@ -131,7 +139,7 @@ csg::NodePtr m_camera(ModuleCall& c) {
 }
 
 csg::NodePtr m_light(ModuleCall& c) {
-  auto a = c.bind({"direction", "position", "color", "intensity", "shadows"});
+  auto a = c.bind({"direction", "position", "color", "intensity", "shadows"}, {"size", "samples"});
   c.warn_if_children();
   Light l;
   if (!a[0].is_undef() && !a[1].is_undef()) c.fail("light(): give direction= or position=, not both");
@@ -154,6 +162,17 @@ csg::NodePtr m_light(ModuleCall& c) {
   if (!a[4].is_undef()) {
     if (!a[4].is_bool()) c.fail("light(): shadows must be true or false, not " + a[4].to_echo());
     l.shadows = a[4].as_bool();
+  }
+  // An area light (soft shadows when ray traced): a square of side `size`, samples x samples points.
+  l.size = number_arg(c, a[5], "size", 0.0f);
+  if (!(l.size >= 0) || !std::isfinite(l.size)) c.fail("light(): size must be a number >= 0");
+  if (l.size > 0 && l.kind != Light::Kind::point) c.fail("light(): an area light (size > 0) needs position=");
+  if (!a[6].is_undef()) {
+    const double n = number_arg(c, a[6], "samples", 1.0f);
+    if (!(n >= 1 && n <= kMaxLightSamples) || n != std::floor(n))
+      c.fail("light(): samples must be a whole number from 1 to " + std::to_string(kMaxLightSamples) +
+             " (per side of the light's square)");
+    l.samples = int(n);
   }
   c.ev.add_light(l);
   return nullptr;

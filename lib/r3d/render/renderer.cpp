@@ -6,6 +6,7 @@
 
 #include "r3d/render/frame.h"
 #include "r3d/render/axes.h"
+#include "r3d/render/ray_pass.h"
 
 #include "r3d/core/progress.h"
 #include "r3d/core/thread_pool.h"
@@ -207,6 +208,12 @@ std::shared_ptr<const Mesh> shading_mesh(const Object& object, const Material& d
   return object.mesh;
 }
 
+RendererKind parse_renderer(std::string_view name, std::string_view what) {
+  if (name == "raster") return RendererKind::raster;
+  if (name == "raytrace") return RendererKind::raytrace;
+  throw UsageError(std::string(what) + ": expected 'raster' or 'raytrace', got '" + std::string(name) + "'");
+}
+
 RenderResult render(const Scene& scene, const RenderOptions& options) {
   RenderResult result;
   render_into(scene, options, result);
@@ -376,6 +383,17 @@ void render_into(const Scene& scene, const RenderOptions& opt, RenderResult& res
     return;
   }
   const unsigned threads = resolve_threads(opt.threads);
+  if (opt.renderer == RendererKind::raytrace) {
+    std::vector<std::unique_ptr<Object>> extra;
+    const auto tracer = prepare_ray_tracer(scene, opt, threads, result.camera, extra);
+    fit_image(result.color, true, opt.width, opt.height, 4);
+    fit_image(result.depth, opt.want_depth, opt.width, opt.height, 1);
+    fit_image(result.id, opt.want_id, opt.width, opt.height, 1);
+    fit_image(result.normal, opt.want_normal, opt.width, opt.height, 3);
+    Progress progress(opt.progress, std::size_t((opt.height + kRayBandRows - 1) / kRayBandRows), "render", "bands");
+    trace_bands(*tracer, opt, 0, opt.height, result, threads, &progress);
+    return;
+  }
   Frame f;
   prepare_frame(scene, opt, threads, result.camera, f);
   fit_image(result.color, true, opt.width, opt.height, 4);
@@ -394,6 +412,25 @@ void render_into(const Scene& scene, const RenderOptions& opt, RenderResult& res
 
 void render_rows(const Scene& scene, const RenderOptions& opt, const RowSink& sink) {
   const unsigned threads = resolve_threads(opt.threads);
+  if (opt.renderer == RendererKind::raytrace) {
+    // Blocks of rows as the rasterizer's windows: memory bounded by the block, not the frame.
+    std::vector<std::unique_ptr<Object>> extra;
+    RenderResult block;
+    const auto tracer = prepare_ray_tracer(scene, opt, threads, block.camera, extra);
+    const int rows = int(2 * threads) * kBandPixelRows;
+    fit_image(block.color, true, opt.width, rows, 4);
+    fit_image(block.depth, opt.want_depth, opt.width, rows, 1);
+    fit_image(block.id, opt.want_id, opt.width, rows, 1);
+    fit_image(block.normal, opt.want_normal, opt.width, rows, 3);
+    Progress progress(opt.progress, std::size_t((opt.height + rows - 1) / rows), "render", "blocks");
+    for (int first = 0; first < opt.height; first += rows) {
+      const int n = std::min(rows, opt.height - first);
+      trace_bands(*tracer, opt, first, n, block, threads, nullptr);
+      progress.step();
+      sink(first, n, block);
+    }
+    return;
+  }
   Frame f;
   RenderResult block;
   prepare_frame(scene, opt, threads, block.camera, f);

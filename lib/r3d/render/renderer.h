@@ -10,9 +10,13 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace r3d {
+
+// Which renderer draws the image: the scanline rasterizer or the (Embree) ray tracer.
+enum class RendererKind { raster, raytrace };
 
 struct RenderOptions {
   int width = 800, height = 600;  // output pixels
@@ -40,7 +44,17 @@ struct RenderOptions {
   bool want_depth = false;   // distance along the view direction, world units; +inf on background
   bool want_id = false;      // object index + 1; 0 on background
   bool want_normal = false;  // world-space unit shading normal; 0 on background
+  // The ray tracer (renderer = raytrace, docs/pipeline.md "Ray tracing"): it also draws
+  // materials' reflect and ior and area lights, and traces exact shadows (no shadow maps).
+  RendererKind renderer = RendererKind::raster;
+  int max_depth = 16;        // secondary rays per path (reflection, refraction, see-through), 0..64
+  int ao_samples = 0;        // ambient occlusion rays per hit, 0 (off)..1024
+  double ao_distance = 0;    // world units an occluder counts within; 0 = a fifth of the scene's radius
 };
+
+// "raster" or "raytrace" (the CLI's --renderer, Python's renderer=); throws UsageError
+// "what: expected 'raster' or 'raytrace', got 'name'" otherwise.
+RendererKind parse_renderer(std::string_view name, std::string_view what);
 
 struct RenderResult {
   Image color;   // width x height x 4, linear, alpha premultiplied

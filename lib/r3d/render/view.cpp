@@ -187,4 +187,17 @@ std::vector<Light> resolve_lights(const Scene& scene, const Camera& camera) {
   return {light};
 }
 
+AreaLightAxes area_light_axes(const Light& light, const vec3& target) {
+  AreaLightAxes a;
+  if (light.kind != Light::Kind::point || !(light.size > 0)) return a;
+  vec3 d = target - light.position;
+  d = glm::length(d) > 0 ? glm::normalize(d) : vec3(0, 0, -1);
+  // Any side square to d will do; this one keeps axis1 horizontal unless d is vertical.
+  const vec3 helper = std::abs(d.z) > 0.99 ? vec3(0, 1, 0) : vec3(0, 0, 1);
+  const vec3 u = glm::normalize(glm::cross(d, helper));
+  a.axis1 = u * light.size;
+  a.axis2 = glm::normalize(glm::cross(d, u)) * light.size;
+  return a;
+}
+
 }  // namespace r3d

@@ -42,4 +42,12 @@ Camera resolve_camera(const Scene& scene, const ViewOptions& options, double asp
 // light over the viewer's left shoulder, casting no shadows) when it has none.
 std::vector<Light> resolve_lights(const Scene& scene, const Camera& camera);
 
+// An area light's square (a point light with size > 0): its two sides, world units, square to
+// the direction from the light to `target` (the scene's centre); zero for other lights. The
+// ray tracer samples it and the POV-Ray exporter writes it as area_light with these axes.
+struct AreaLightAxes {
+  vec3 axis1{0}, axis2{0};
+};
+AreaLightAxes area_light_axes(const Light& light, const vec3& target);
+
 }  // namespace r3d

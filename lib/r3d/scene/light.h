@@ -13,6 +13,11 @@ struct Light {
   vec3 color{1, 1, 1};
   double intensity = 1.0;
   bool shadows = true;
+  // An area light (point lights, ray tracing): a square of this side, facing the scene's
+  // centre, sampled at samples x samples points spread over it, edges included (soft shadows).
+  // The rasterizer draws it as a point light.
+  double size = 0.0;
+  int samples = 1;
 };
 
 }  // namespace r3d

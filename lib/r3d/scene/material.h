@@ -22,6 +22,11 @@ struct Material {
   float diffuse = 0.7f;
   float specular = 0.3f;
   float shininess = 32.0f;
+  // Ray tracing only (the rasterizer draws the material as if both were unset): the fraction
+  // of the mirrored ray's colour added (POV-Ray's `reflection`), and the index of refraction of
+  // a see-through material (alpha < 1), which then refracts and reflects by Fresnel's law.
+  float reflect = 0.0f;
+  float ior = 1.0f;
   Lighting lighting = Lighting::phong;
   DrawMode draw = DrawMode::surface;
 };

@@ -38,21 +38,27 @@ inline float specular_power(float x, float e) {
   return r;
 }
 
+// One light's diffuse and specular term at p (colour c, lit by `light` unshadowed), zero where
+// the light is behind the surface. n: unit shading normal facing the viewer; v: unit vector
+// towards the eye. The ray tracer weighs it by the light's visibility.
+inline glm::vec3 light_term(const Material& m, const glm::vec3& c, const ShadingLight& light, const glm::vec3& p,
+                            const glm::vec3& n, const glm::vec3& v) {
+  const glm::vec3 l = light.directional ? light.direction : glm::normalize(light.position - p);
+  const float ndotl = glm::dot(n, l);
+  if (ndotl <= 0.0f) return glm::vec3(0.0f);
+  glm::vec3 term = m.diffuse * ndotl * c;
+  const glm::vec3 h = glm::normalize(l + v);
+  const float ndoth = glm::dot(n, h);
+  if (ndoth > 0.0f && m.specular > 0.0f) term += glm::vec3(m.specular * specular_power(ndoth, m.shininess));
+  return light.radiance * term;
+}
+
 // n: unit shading normal facing the viewer; v: unit vector towards the eye; p: the point.
 inline glm::vec3 shade_point(const Material& m, const std::vector<ShadingLight>& lights,
                              const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) {
   const glm::vec3 c(m.color);
   glm::vec3 out = m.ambient * c;
-  for (const auto& light : lights) {
-    const glm::vec3 l = light.directional ? light.direction : glm::normalize(light.position - p);
-    const float ndotl = glm::dot(n, l);
-    if (ndotl <= 0.0f) continue;
-    glm::vec3 term = m.diffuse * ndotl * c;
-    const glm::vec3 h = glm::normalize(l + v);
-    const float ndoth = glm::dot(n, h);
-    if (ndoth > 0.0f && m.specular > 0.0f) term += glm::vec3(m.specular * specular_power(ndoth, m.shininess));
-    out += light.radiance * term;
-  }
+  for (const auto& light : lights) out += light_term(m, c, light, p, n, v);
   return out;
 }
 

@@ -1,0 +1,65 @@
+// The ray queries of the ray tracer live in a plugin, librender3d_embree.so, opened with
+// dlopen on first use: Embree and TBB cost a process start-up time that a rasterized render
+// (or `render3d --version`) should not pay. This header is the contract between the library
+// and the plugin; both are built from this tree together. The plugin only builds Embree's BVH
+// over triangles and answers ray queries: everything else of the ray tracer (cameras,
+// shading, sampling) is the library's, so the plugin knows no render3d type.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace r3d::embree {
+
+// Bumped whenever Api or the types below change: a stale plugin is refused, not called.
+inline constexpr int abi_version = 1;
+
+// World units, single precision (Embree's). A ray covers org + t * dir for t in [tnear, tfar].
+struct Ray {
+  float org[3];
+  float dir[3];
+  float tnear, tfar;
+};
+
+inline constexpr std::uint32_t kNoHit = ~0u;
+
+struct Hit {
+  float t = 0;
+  float u = 0, v = 0;           // barycentrics of the triangle's 2nd and 3rd vertex
+  std::uint32_t mesh = kNoHit;  // index of the mesh in the list given to build; kNoHit: missed
+  std::uint32_t triangle = 0;
+};
+
+// A triangle mesh: positions x, y, z per vertex (with 4 floats of padding after the last, as
+// Embree reads 16 bytes at a time), three vertex indices per triangle. The arrays are
+// shared, not copied: they must outlive the scene built from them.
+struct MeshView {
+  const float* positions = nullptr;
+  std::size_t vertex_count = 0;
+  const std::uint32_t* indices = nullptr;
+  std::size_t triangle_count = 0;
+};
+
+// Functions report failure by returning null with a message in `error`; no exception
+// crosses the plugin boundary. The query functions may be called from many threads at once.
+struct Api {
+  int abi_version;
+  // Builds the BVH over the meshes with `threads` worker threads.
+  void* (*build)(const MeshView* meshes, std::size_t count, unsigned threads, std::string& error);
+  void (*release)(void* scene);
+  // The nearest hit of each ray.
+  void (*intersect)(const void* scene, const Ray* rays, Hit* hits, std::size_t count);
+  // Whether anything lies on each ray (any hit, not the nearest).
+  void (*occluded)(const void* scene, const Ray* rays, bool* blocked, std::size_t count);
+};
+
+// The plugin's file (core/plugin.h says where it is looked for) and its one exported symbol.
+inline constexpr const char* file_name = "librender3d_embree.so";
+inline constexpr const char* entry_point = "r3d_embree_plugin_api";
+using EntryPoint = const Api* (*)();
+
+// The plugin's Api, loaded on first call. Throws IoError "<action>: <why it is not there>".
+const Api& load(const std::string& action);
+
+}  // namespace r3d::embree

@@ -1,0 +1,122 @@
+// The Embree plugin (embree_api.h): a BVH over the ray tracer's triangles and ray queries,
+// nothing else. Built as a module that only the ray tracer loads.
+#include "r3d/raytrace/embree_api.h"
+
+#include <embree3/rtcore.h>
+
+#include <limits>
+#include <memory>
+#include <string>
+
+namespace r3d::embree {
+namespace {
+
+struct Scene {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  ~Scene() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+};
+
+std::string device_error(RTCDevice device, const char* what) {
+  const RTCError code = rtcGetDeviceError(device);
+  return std::string("Embree: ") + what + " failed (error " + std::to_string(int(code)) + ")";
+}
+
+void* build(const MeshView* meshes, std::size_t count, unsigned threads, std::string& error) {
+  auto s = std::make_unique<Scene>();
+  // Embree's own worker threads for the build, as many as the render uses.
+  const std::string config = "threads=" + std::to_string(threads ? threads : 1) + ",set_affinity=0";
+  s->device = rtcNewDevice(config.c_str());
+  if (!s->device) {
+    error = "Embree: cannot create a device (" + std::to_string(int(rtcGetDeviceError(nullptr))) + ")";
+    return nullptr;
+  }
+  s->scene = rtcNewScene(s->device);
+  // Robust: rays through shared edges and vertices never slip between triangles.
+  rtcSetSceneFlags(s->scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(s->scene, RTC_BUILD_QUALITY_MEDIUM);
+  for (std::size_t i = 0; i < count; ++i) {
+    const MeshView& m = meshes[i];
+    RTCGeometry g = rtcNewGeometry(s->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m.positions, 0,
+                               3 * sizeof(float), m.vertex_count);
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.indices, 0,
+                               3 * sizeof(std::uint32_t), m.triangle_count);
+    rtcCommitGeometry(g);
+    // Geometry ids follow the order of attachment in a new scene: mesh i gets id i.
+    rtcAttachGeometryByID(s->scene, g, unsigned(i));
+    rtcReleaseGeometry(g);
+  }
+  rtcCommitScene(s->scene);
+  if (rtcGetDeviceError(s->device) != RTC_ERROR_NONE) {
+    error = device_error(s->device, "building the BVH");
+    return nullptr;
+  }
+  return s.release();
+}
+
+void release(void* scene) { delete static_cast<Scene*>(scene); }
+
+RTCRay to_rtc(const Ray& r) {
+  RTCRay out;
+  out.org_x = r.org[0];
+  out.org_y = r.org[1];
+  out.org_z = r.org[2];
+  out.dir_x = r.dir[0];
+  out.dir_y = r.dir[1];
+  out.dir_z = r.dir[2];
+  out.tnear = r.tnear;
+  out.tfar = r.tfar;
+  out.time = 0;
+  out.mask = ~0u;
+  out.id = 0;
+  out.flags = 0;
+  return out;
+}
+
+void intersect(const void* scene, const Ray* rays, Hit* hits, std::size_t count) {
+  const RTCScene s = static_cast<const Scene*>(scene)->scene;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  for (std::size_t i = 0; i < count; ++i) {
+    RTCRayHit rh;
+    rh.ray = to_rtc(rays[i]);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(s, &context, &rh);
+    Hit& h = hits[i];
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+      h = Hit{};
+      continue;
+    }
+    h.t = rh.ray.tfar;
+    h.u = rh.hit.u;
+    h.v = rh.hit.v;
+    h.mesh = rh.hit.geomID;
+    h.triangle = rh.hit.primID;
+  }
+}
+
+void occluded(const void* scene, const Ray* rays, bool* blocked, std::size_t count) {
+  const RTCScene s = static_cast<const Scene*>(scene)->scene;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  for (std::size_t i = 0; i < count; ++i) {
+    RTCRay r = to_rtc(rays[i]);
+    rtcOccluded1(s, &context, &r);
+    // Embree marks an occluded ray by setting tfar to -inf.
+    blocked[i] = r.tfar < 0 && r.tfar == -std::numeric_limits<float>::infinity();
+  }
+}
+
+const Api api{abi_version, build, release, intersect, occluded};
+
+}  // namespace
+}  // namespace r3d::embree
+
+extern "C" __attribute__((visibility("default"))) const r3d::embree::Api* r3d_embree_plugin_api() {
+  return &r3d::embree::api;
+}

@@ -1,0 +1,372 @@
+// The ray tracer's passes: camera rays through the rasterizer's sample positions, the nearest
+// hit from Embree's BVH, the hit lit by the rasterizer's lighting with each light weighted by
+// its visibility, then reflected and transmitted rays, recursively, as POV-Ray combines them
+// (docs/pipeline.md, "Ray tracing"): so an exported scene renders alike in POV-Ray.
+#include "r3d/raytrace/ray_tracer.h"
+
+#include "r3d/core/error.h"
+#include "r3d/core/thread_pool.h"
+#include "r3d/raytrace/embree_api.h"
+#include "r3d/raytrace/ray_sampling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace r3d {
+
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// A mesh in Embree's layout: float positions (padded) and flat indices.
+struct MeshData {
+  std::vector<float> pos;
+  std::vector<std::uint32_t> idx;
+  glm::vec3 position(std::uint32_t i) const { return {pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]}; }
+};
+
+// Where the shaded point is seen from: the eye for camera rays (as the rasterizer, per point),
+// else the origin of the ray that found it.
+struct Viewer {
+  bool at_point = true;
+  glm::vec3 point{0};
+  glm::vec3 to_viewer{0, 0, 1};  // unit, when not at a point (parallel views)
+  glm::vec3 view(const glm::vec3& p) const { return at_point ? glm::normalize(point - p) : to_viewer; }
+};
+
+struct TraceRay {
+  glm::vec3 org, dir;  // dir unit
+  float tnear = 0, tfar = kInf;
+};
+
+// The hit's surface: what shading needs.
+struct Surface {
+  std::uint32_t object = 0;
+  uvec3 tri{0};
+  glm::vec3 bary{0};
+  glm::vec3 p{0};
+  glm::vec3 outward{0};  // unit geometric normal as the triangle is wound (outside of a closed mesh)
+  glm::vec3 face{0};     // unit geometric normal facing the ray's origin
+  glm::vec3 n{0};        // unit shading normal facing the ray's origin
+  float t = 0;
+};
+
+}  // namespace
+
+struct RayTracer::Impl {
+  TraceSetup s;
+  const embree::Api* api = nullptr;
+  void* scene = nullptr;
+  std::vector<MeshData> meshes;
+  // Some object is see-through (alpha < 1) or casts no shadows: shadow rays go surface by surface.
+  bool see_through = false;
+  float eps = 1e-5f;         // world units: secondary rays start this far off the surface
+  float ao_distance = 1;
+  mat4 clip_to_world{1.0};
+
+  embree::Hit intersect(const TraceRay& r) const {
+    const embree::Ray q{{r.org.x, r.org.y, r.org.z}, {r.dir.x, r.dir.y, r.dir.z}, r.tnear, r.tfar};
+    embree::Hit h;
+    api->intersect(scene, &q, &h, 1);
+    return h;
+  }
+
+  bool occluded(const TraceRay& r) const {
+    const embree::Ray q{{r.org.x, r.org.y, r.org.z}, {r.dir.x, r.dir.y, r.dir.z}, r.tnear, r.tfar};
+    bool blocked = false;
+    api->occluded(scene, &q, &blocked, 1);
+    return blocked;
+  }
+
+  Surface surface(const TraceRay& r, const embree::Hit& h) const;
+  float transmittance(TraceRay r) const;
+  float light_visibility(const TraceLight& l, const Surface& sf) const;
+  float ambient_visibility(const Surface& sf, std::uint32_t sx, std::uint32_t sy) const;
+  glm::vec3 shade(const Surface& sf, const Material& m, const Viewer& viewer, bool ao, std::uint32_t sx,
+                  std::uint32_t sy) const;
+  glm::vec4 trace(const TraceRay& r, const Viewer& viewer, int depth, float weight, std::uint32_t sx,
+                  std::uint32_t sy, Surface* first) const;
+};
+
+Surface RayTracer::Impl::surface(const TraceRay& r, const embree::Hit& h) const {
+  Surface sf;
+  sf.object = h.mesh;
+  sf.t = h.t;
+  const TraceObject& o = s.objects[h.mesh];
+  const MeshData& md = meshes[h.mesh];
+  sf.tri = uvec3(md.idx[3 * h.triangle], md.idx[3 * h.triangle + 1], md.idx[3 * h.triangle + 2]);
+  sf.bary = glm::vec3(1.0f - h.u - h.v, h.u, h.v);
+  const glm::vec3 p0 = md.position(sf.tri.x), p1 = md.position(sf.tri.y), p2 = md.position(sf.tri.z);
+  // Interpolated as the rasterizer interpolates, not org + t * dir.
+  sf.p = sf.bary.x * p0 + sf.bary.y * p1 + sf.bary.z * p2;
+  const glm::vec3 nn = glm::cross(p1 - p0, p2 - p0);
+  const float len = glm::length(nn);
+  sf.outward = len > 0 ? nn / len : -r.dir;
+  const float side = glm::dot(sf.outward, r.dir) > 0 ? -1.0f : 1.0f;
+  sf.face = side * sf.outward;
+  sf.n = sf.face;
+  if (smooth_shaded(o.material) && o.mesh->has_normals()) {
+    const auto& nr = o.mesh->normals;
+    const glm::vec3 sn = sf.bary.x * glm::vec3(nr[sf.tri.x]) + sf.bary.y * glm::vec3(nr[sf.tri.y]) +
+                         sf.bary.z * glm::vec3(nr[sf.tri.z]);
+    const float sl = glm::length(sn);
+    if (sl > 0) sf.n = side * sn / sl;
+  }
+  return sf;
+}
+
+// The light that passes along r: 0 behind an opaque surface, else the product of (1 - alpha)
+// over the see-through surfaces crossed (POV-Ray's transmit; rays are not bent).
+float RayTracer::Impl::transmittance(TraceRay r) const {
+  if (!see_through) return occluded(r) ? 0.0f : 1.0f;
+  float t = 1.0f;
+  for (int crossed = 0; crossed < 4096; ++crossed) {
+    const embree::Hit h = intersect(r);
+    if (h.mesh == embree::kNoHit) return t;
+    const TraceObject& o = s.objects[h.mesh];
+    const float a = o.casts_shadows ? o.material.color.a : 0.0f;
+    if (a >= 1.0f) return 0.0f;
+    t *= 1.0f - a;
+    if (t <= 0.0f) return 0.0f;
+    r.tnear = h.t + eps;
+  }
+  return t;
+}
+
+// Starts a secondary ray off the surface, on the side it leaves to.
+TraceRay ray_from(const Surface& sf, const glm::vec3& dir, float eps, float tfar = kInf) {
+  const glm::vec3 off = glm::dot(dir, sf.outward) >= 0 ? sf.outward : -sf.outward;
+  return TraceRay{sf.p + eps * off, dir, 0.0f, tfar};
+}
+
+float RayTracer::Impl::light_visibility(const TraceLight& l, const Surface& sf) const {
+  if (!l.light.shadows) return 1.0f;
+  if (l.light.directional) return transmittance(ray_from(sf, l.light.direction, eps));
+  auto toward = [&](const glm::vec3& q) {
+    const glm::vec3 d = q - sf.p;
+    const float dist = glm::length(d);
+    if (!(dist > 2 * eps)) return 1.0f;
+    return transmittance(ray_from(sf, d / dist, eps, dist - 2 * eps));
+  };
+  const int n = l.samples;
+  if (n <= 1 || (l.axis1 == glm::vec3(0) && l.axis2 == glm::vec3(0))) return toward(l.light.position);
+  // POV-Ray's area light with jitter off and full subdivision: the grid's region is split in
+  // four (shared middle lines) down to single cells, and each level averages its four parts;
+  // a cell is the mean of its corners. Every grid point is traced at most once.
+  thread_local std::vector<float> grid;
+  grid.assign(std::size_t(n) * n, -1.0f);
+  auto at = [&](int u, int v) {
+    float& g = grid[std::size_t(u) * n + v];
+    if (g < 0) {
+      const float fu = float(u) / float(n - 1) - 0.5f, fv = float(v) / float(n - 1) - 0.5f;
+      g = toward(l.light.position + fu * l.axis1 + fv * l.axis2);
+    }
+    return g;
+  };
+  auto region = [&](auto&& self, int u1, int v1, int u2, int v2) -> float {
+    if (u2 - u1 > 1 || v2 - v1 > 1) {
+      const int ul = (u1 + u2) / 2, uh = (u1 + u2 + 1) / 2, vl = (v1 + v2) / 2, vh = (v1 + v2 + 1) / 2;
+      return 0.25f * (self(self, u1, v1, ul, vl) + self(self, uh, v1, u2, vl) + self(self, u1, vh, ul, v2) +
+                      self(self, uh, vh, u2, v2));
+    }
+    return 0.25f * (at(u1, v1) + at(u2, v1) + at(u1, v2) + at(u2, v2));
+  };
+  return region(region, 0, 0, n - 1, n - 1);
+}
+
+// The fraction of the hemisphere above the point open to the sky within ao_distance,
+// cosine-weighted: the ambient term's weight with ambient occlusion on.
+float RayTracer::Impl::ambient_visibility(const Surface& sf, std::uint32_t sx, std::uint32_t sy) const {
+  const std::uint32_t h = detail::hash2(sx, sy);
+  const glm::vec2 shift(detail::unit_float(h), detail::unit_float(detail::hash2(h, 0x51ED270Bu)));
+  int open = 0;
+  for (int k = 0; k < s.ao_samples; ++k) {
+    const glm::vec3 d = detail::hemisphere_direction(sf.n, k, s.ao_samples, shift);
+    if (glm::dot(d, sf.face) <= 0) continue;  // under the geometric surface: blocked by it
+    if (transmittance(ray_from(sf, d, eps, ao_distance)) > 0.0f) ++open;
+  }
+  return float(open) / float(s.ao_samples);
+}
+
+// The surface's own colour at the hit: the rasterizer's lighting model with each light weighed
+// by its visibility. A see-through surface is lit with its colour times alpha (so ambient and
+// diffuse are weighted by the opacity, highlights not: POV-Ray's transmit).
+glm::vec3 RayTracer::Impl::shade(const Surface& sf, const Material& m, const Viewer& viewer, bool ao,
+                                 std::uint32_t sx, std::uint32_t sy) const {
+  const glm::vec3 c = glm::vec3(m.color) * m.color.a;
+  const float ambient = ao && s.ao_samples > 0 ? ambient_visibility(sf, sx, sy) : 1.0f;
+  if (m.lighting == Lighting::gouraud && smooth_shaded(m) && s.objects[sf.object].mesh->has_normals()) {
+    // Gouraud: each light's term lit at the vertices (their own normals, as the rasterizer's
+    // vertex stage) and interpolated, then weighed by the light's visibility at the point.
+    const auto& nr = s.objects[sf.object].mesh->normals;
+    const MeshData& md = meshes[sf.object];
+    glm::vec3 vp[3], vn[3], vv[3];
+    for (int i = 0; i < 3; ++i) {
+      vp[i] = md.position(sf.tri[i]);
+      vn[i] = glm::vec3(nr[sf.tri[i]]);
+      vv[i] = viewer.view(vp[i]);
+    }
+    glm::vec3 out = ambient * m.ambient * c;
+    for (const TraceLight& l : s.lights) {
+      glm::vec3 term(0);
+      for (int i = 0; i < 3; ++i) term += sf.bary[i] * light_term(m, c, l.light, vp[i], vn[i], vv[i]);
+      if (term == glm::vec3(0)) continue;
+      out += light_visibility(l, sf) * term;
+    }
+    return out;
+  }
+  const glm::vec3 v = viewer.view(sf.p);
+  glm::vec3 out = ambient * m.ambient * c;
+  for (const TraceLight& l : s.lights) {
+    const glm::vec3 term = light_term(m, c, l.light, sf.p, sf.n, v);
+    if (term == glm::vec3(0)) continue;  // the light does not reach this side: no shadow ray
+    out += light_visibility(l, sf) * term;
+  }
+  return out;
+}
+
+// The mirrored direction about the shading normal, kept on the viewer's side of the geometric
+// surface (POV-Ray's fix for interpolated normals: mirrored about the face normal when the
+// shading normal would send it inside).
+glm::vec3 reflected(const glm::vec3& d, const Surface& sf) {
+  glm::vec3 r = d - 2.0f * glm::dot(d, sf.n) * sf.n;
+  const float below = glm::dot(r, sf.face);
+  if (below < 0) {
+    if (glm::dot(r, sf.n) < 0) r = d - 2.0f * glm::dot(d, sf.face) * sf.face;
+    else r -= 2.0f * below * sf.face;
+  }
+  return glm::normalize(r);
+}
+
+// Fresnel's reflectance for unpolarised light at a surface with relative index `rel` (the
+// far side's over the near side's), `c` the cosine of the angle of incidence, as POV-Ray
+// evaluates it; 1 past the critical angle.
+float fresnel(float c, float rel) {
+  const float sq = rel * rel + c * c - 1.0f;
+  if (sq <= 0.0f) return 1.0f;
+  const float g = std::sqrt(sq);
+  const float a = (g - c) / (g + c), b = (c * (g + c) - 1.0f) / (c * (g - c) + 1.0f);
+  return std::clamp(0.5f * a * a * (1.0f + b * b), 0.0f, 1.0f);
+}
+
+// The colour along r (premultiplied; alpha is the coverage seen through see-through surfaces).
+// `first`, when given, gets the nearest surface (for the AOVs).
+glm::vec4 RayTracer::Impl::trace(const TraceRay& r, const Viewer& viewer, int depth, float weight, std::uint32_t sx,
+                                 std::uint32_t sy, Surface* first) const {
+  const embree::Hit h = intersect(r);
+  if (h.mesh == embree::kNoHit) return s.background;
+  const Surface sf = surface(r, h);
+  if (first) *first = sf;
+  const Material& m = s.objects[sf.object].material;
+  glm::vec4 out(shade(sf, m, viewer, depth == 0, sx, sy), 1.0f);
+  const float a = m.color.a;
+  float reflect = std::clamp(m.reflect, 0.0f, 1.0f);
+  float transmit = 1.0f - std::clamp(a, 0.0f, 1.0f);
+  glm::vec3 through = r.dir;
+  if (transmit > 0 && m.ior != 1.0f) {
+    // A dielectric (POV-Ray: reflection { reflect, 1 fresnel on } conserve_energy, interior
+    // { ior }): the reflected fraction rises from `reflect` to 1 by Fresnel's law, and what
+    // is reflected is not transmitted. Entering where the ray meets the outside of the mesh.
+    const bool entering = glm::dot(r.dir, sf.outward) < 0;
+    const float eta = entering ? 1.0f / m.ior : m.ior;  // near side's index over far side's
+    const float c = -glm::dot(r.dir, sf.n);
+    const float f = fresnel(c, 1.0f / eta);
+    reflect = f + (1.0f - f) * reflect;
+    transmit *= 1.0f - reflect;
+    const float k = 1.0f + eta * eta * (c * c - 1.0f);  // Heckbert's refraction
+    if (k < 0.0f) transmit = 0.0f;
+    else through = glm::normalize(eta * r.dir + (eta * c - std::sqrt(k)) * sf.n);
+  }
+  // What a secondary ray finds is seen from this hit (straight on, from where this ray was).
+  const Viewer from_hit{true, sf.p, {}};
+  if (transmit > 0) {
+    glm::vec4 behind(0, 0, 0, 1);  // past the depth bound or the bailout: black, as POV-Ray
+    if (depth < s.max_depth && weight * transmit >= kRayBailout) {
+      const Viewer& next = through == r.dir ? viewer : from_hit;
+      behind = trace(ray_from(sf, through, eps), next, depth + 1, weight * transmit, sx, sy, nullptr);
+    }
+    out += glm::vec4(transmit * glm::vec3(behind), 0.0f);
+    out.a = 1.0f - transmit * (1.0f - behind.a);
+  }
+  if (reflect > 0 && depth < s.max_depth && weight * reflect >= kRayBailout) {
+    const glm::vec4 seen = trace(ray_from(sf, reflected(r.dir, sf), eps), from_hit, depth + 1, weight * reflect, sx,
+                                 sy, nullptr);
+    out += glm::vec4(reflect * glm::vec3(seen), 0.0f);
+  }
+  return out;
+}
+
+RayTracer::RayTracer(TraceSetup setup) : impl_(std::make_unique<Impl>()) {
+  Impl& I = *impl_;
+  I.s = std::move(setup);
+  I.api = &embree::load("cannot ray trace");
+  Bounds bounds;
+  std::vector<embree::MeshView> views;
+  I.meshes.resize(I.s.objects.size());
+  for (std::size_t k = 0; k < I.s.objects.size(); ++k) {
+    const Mesh& m = *I.s.objects[k].mesh;
+    MeshData& md = I.meshes[k];
+    md.pos.resize(3 * m.positions.size() + 4, 0.0f);  // Embree's padding
+    for (std::size_t i = 0; i < m.positions.size(); ++i)
+      for (int c = 0; c < 3; ++c) md.pos[3 * i + c] = float(m.positions[i][c]);
+    md.idx.resize(3 * m.triangles.size());
+    for (std::size_t t = 0; t < m.triangles.size(); ++t)
+      for (int c = 0; c < 3; ++c) md.idx[3 * t + c] = m.triangles[t][c];
+    views.push_back({md.pos.data(), m.positions.size(), md.idx.data(), m.triangles.size()});
+    bounds.add(m.bounds());
+    if (I.s.objects[k].material.color.a < 1.0f || !I.s.objects[k].casts_shadows) I.see_through = true;
+  }
+  const float radius = bounds.empty() ? 1.0f : float(std::max(bounds.radius(), 1e-6));
+  // Well above float rounding of positions (about 1e-7 of the scene's size), well below a pixel.
+  I.eps = 1e-5f * std::max(radius, float(glm::length(glm::max(glm::abs(bounds.min), glm::abs(bounds.max)))));
+  I.ao_distance = I.s.ao_distance > 0 ? I.s.ao_distance : 0.2f * radius;
+  I.clip_to_world = glm::inverse(I.s.world_to_clip);
+  std::string error;
+  I.scene = I.api->build(views.data(), views.size(), I.s.threads, error);
+  if (!I.scene) throw IoError("cannot ray trace: " + error);
+}
+
+RayTracer::~RayTracer() {
+  if (impl_ && impl_->scene) impl_->api->release(impl_->scene);
+}
+
+void RayTracer::trace_row(int row, int out_row, const TraceImages& out) const {
+  const Impl& I = *impl_;
+  const int aa = I.s.aa, centre = aa / 2;
+  const int sw = I.s.width * aa, sh = I.s.height * aa;
+  const float inv = 1.0f / float(aa * aa);
+  for (int px = 0; px < I.s.width; ++px) {
+    glm::vec4 sum(0);
+    for (int sy = 0; sy < aa; ++sy)
+      for (int sxi = 0; sxi < aa; ++sxi) {
+        const int col = px * aa + sxi, srow = row * aa + sy;
+        // The rasterizer's sample centre in normalised device coordinates.
+        const double nx = (col + 0.5) / sw * 2.0 - 1.0, ny = 1.0 - (srow + 0.5) / sh * 2.0;
+        const vec4 a = I.clip_to_world * vec4(nx, ny, 0.0, 1.0), b = I.clip_to_world * vec4(nx, ny, 1.0, 1.0);
+        const vec3 near = vec3(a) / a.w, far = vec3(b) / b.w;
+        const vec3 d = far - near;
+        const double len = glm::length(d);
+        TraceRay r{glm::vec3(near), glm::vec3(d / len), 0.0f, float(len)};
+        const Viewer viewer{I.s.perspective, I.s.eye, -I.s.forward};
+        const bool aov = sy == centre && sxi == centre && (out.depth || out.id || out.normal);
+        Surface first;
+        first.object = embree::kNoHit;
+        sum += I.trace(r, viewer, 0, 1.0f, std::uint32_t(col), std::uint32_t(srow), aov ? &first : nullptr);
+        if (!aov) continue;
+        const bool hit = first.object != embree::kNoHit;
+        if (out.depth) out.depth->at(px, out_row, 0) = hit ? glm::dot(first.p - I.s.eye, I.s.forward) : kInf;
+        if (out.id) out.id->at(px, out_row, 0) = hit ? float(first.object + 1) : 0.0f;
+        if (out.normal)
+          for (int k = 0; k < 3; ++k) out.normal->at(px, out_row, k) = hit ? first.n[k] : 0.0f;
+      }
+    float* rgba = out.color->pixel(px, out_row);
+    for (int k = 0; k < 4; ++k) rgba[k] = aa > 1 ? sum[k] * inv : sum[k];
+  }
+}
+
+void RayTracer::trace_rows(int first, int count, const TraceImages& out, unsigned threads) const {
+  parallel_for(std::size_t(count), threads, [&](std::size_t i) { trace_row(first + int(i), int(i), out); });
+}
+
+}  // namespace r3d

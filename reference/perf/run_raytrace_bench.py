@@ -1,0 +1,62 @@
+#!/usr/bin/env python3
+"""The ray tracer against POV-Ray 3.7, side by side in one run, 2 threads each, whole
+processes at 1920x1080: the three ray-traced reference scenes (mirror ball, glass ball,
+soft-shadowed teapot), render3d --renderer raytrace from the .scad file against povray from
+the scene `render3d export` writes (the same triangles, lights, finishes and trace depth;
+POV-Ray's time includes parsing the mesh2 text, as a user's run does). Then the BVH build for
+1M triangles (bvh_bench). Prints a Markdown table.
+
+    python3 reference/perf/run_raytrace_bench.py build [runs]
+"""
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCENES = os.path.join(HERE, "..", "scenes")
+NAMES = ("mirror_ball", "glass_ball", "soft_shadow_teapot")
+
+
+def timed(cmd):
+    t0 = time.perf_counter()
+    subprocess.run(cmd, check=True, capture_output=True)
+    return time.perf_counter() - t0
+
+
+def main():
+    build = sys.argv[1] if len(sys.argv) > 1 else "build"
+    runs = int(sys.argv[2]) if len(sys.argv) > 2 else 3
+    r3d = os.path.join(build, "apps", "render3d", "render3d")
+    size = ["--imgsize", "1920,1080", "--threads", "2", "--renderer", "raytrace", "-q"]
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in NAMES:
+            scad = os.path.join(SCENES, name + ".scad")
+            pov, png = os.path.join(tmp, name + ".pov"), os.path.join(tmp, name + ".png")
+            subprocess.run([r3d, "export", scad, "-o", pov] + size, check=True)
+            ours, theirs = [], []
+            # Alternate the two so that a change in machine load hits both alike.
+            for _ in range(runs):
+                ours.append(timed([r3d, scad, "-o", png] + size))
+                theirs.append(timed(["povray", f"+I{pov}", f"+O{png}", "+W1920", "+H1080", "-D", "-A", "+FN",
+                                     "+WT2", "-GA"]))
+            rows.append((name, sorted(ours)[runs // 2], sorted(theirs)[runs // 2]))
+    bvh = subprocess.run([os.path.join(build, "reference", "perf", "bvh_bench")], check=True, capture_output=True,
+                         text=True).stdout.split()
+    cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")),
+               platform.processor())
+    print(f"1920x1080, one ray per pixel, 2 threads each, whole process, median of {runs}; {cpu}, {os.cpu_count()} cores")
+    print()
+    print("| scene | POV-Ray 3.7 s | render3d s | POV-Ray / render3d |")
+    print("|---|---|---|---|")
+    for name, ours, theirs in rows:
+        print(f"| {name} | {theirs:.2f} | {ours:.2f} | {theirs / ours:.1f}x |")
+    print()
+    print(f"BVH build, {bvh[2].lstrip('(')} triangles, 2 threads: {bvh[1]} ms (median of 7)")
+
+
+if __name__ == "__main__":
+    main()
