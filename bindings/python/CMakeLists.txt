@@ -49,6 +49,10 @@ install(TARGETS _render3d LIBRARY DESTINATION ${R3D_PYTHON_INSTALL_DIR} COMPONEN
 # The wheel keeps it but not OpenImageIO's ~250 libraries (tests/wheel/build_wheel.sh): it
 # loads where the system has OpenImageIO 2.4 (Debian's libopenimageio2.4); PNG never needs it.
 install(TARGETS render3d_oiio LIBRARY DESTINATION ${R3D_PYTHON_INSTALL_DIR} COMPONENT python)
+# The ray tracer's Embree plugin likewise (it loads where the system has Embree 3 and TBB).
+if(TARGET render3d_embree)
+  install(TARGETS render3d_embree LIBRARY DESTINATION ${R3D_PYTHON_INSTALL_DIR} COMPONENT python)
+endif()
 # The wheel's fonts, for machines with none installed (text/font_lookup.cpp looks in fonts/
 # beside the module): the Liberation fonts (SIL Open Font License) of the build machine, the
 # same files the CLI's fontconfig finds there, so text() draws the same pixels.

@@ -199,8 +199,11 @@ class Light:
         color: _Color = (1, 1, 1),
         intensity: float = 1.0,
         shadows: bool = True,
+        size: float = 0.0,
+        samples: int = 1,
     ) -> None:
-        """direction: towards the light (directional); position: world units (point light)."""
+        """direction: towards the light (directional); position: world units (point light);
+        size > 0: an area light of that side, samples x samples points (ray traced)."""
     @property
     def kind(self) -> Literal["directional", "point"]: ...
     direction: Tuple[float, float, float]
@@ -208,6 +211,10 @@ class Light:
     color: Tuple[float, float, float]
     intensity: float
     shadows: bool
+    @property
+    def size(self) -> float: ...
+    @property
+    def samples(self) -> int: ...
 
 class Material:
     def __init__(
@@ -220,8 +227,11 @@ class Material:
         shininess: float = 32.0,
         alpha: Optional[float] = None,
         shading: _ShadingName = "phong",
+        reflect: float = 0.0,
+        ior: float = 1.0,
     ) -> None:
-        """I = ambient*C + sum intensity*(diffuse*C*(N.L) + specular*(N.H)^shininess)."""
+        """I = ambient*C + sum intensity*(diffuse*C*(N.L) + specular*(N.H)^shininess);
+        reflect and ior: ray traced (renderer="raytrace") only."""
     color: Tuple[float, float, float]
     alpha: float
     ambient: float
@@ -229,6 +239,8 @@ class Material:
     specular: float
     shininess: float
     shading: str
+    reflect: float
+    ior: float
 
 class Object:
     """A view of one object of a scene."""
@@ -332,6 +344,10 @@ class _RenderKeywords(TypedDict, total=False):
     stereo: Optional[Literal["anaglyph", "side-by-side"]]
     eye_separation: Optional[float]
     axes: bool
+    renderer: Literal["raster", "raytrace"]
+    max_depth: int
+    ao: int
+    ao_distance: float
 
 class _RenderFileKeywords(_RenderKeywords, total=False):
     defines: _Defines
