@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace r3d::embree {
 namespace {
@@ -100,16 +101,27 @@ void intersect(const void* scene, const Ray* rays, Hit* hits, std::size_t count)
   }
 }
 
+// Embree marks an occluded ray by setting tfar to -inf.
+bool marked_occluded(const RTCRay& r) { return r.tfar == -std::numeric_limits<float>::infinity(); }
+
 void occluded(const void* scene, const Ray* rays, bool* blocked, std::size_t count) {
   const RTCScene s = static_cast<const Scene*>(scene)->scene;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  for (std::size_t i = 0; i < count; ++i) {
-    RTCRay r = to_rtc(rays[i]);
+  if (count == 1) {
+    RTCRay r = to_rtc(rays[0]);
     rtcOccluded1(s, &context, &r);
-    // Embree marks an occluded ray by setting tfar to -inf.
-    blocked[i] = r.tfar < 0 && r.tfar == -std::numeric_limits<float>::infinity();
+    blocked[0] = marked_occluded(r);
+    return;
   }
+  // Many rays at once are an area light's: from one point to a small square, so coherent,
+  // which Embree's stream traversal turns into packets.
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  thread_local std::vector<RTCRay> stream;
+  stream.resize(count);
+  for (std::size_t i = 0; i < count; ++i) stream[i] = to_rtc(rays[i]);
+  rtcOccluded1M(s, &context, stream.data(), unsigned(count), sizeof(RTCRay));
+  for (std::size_t i = 0; i < count; ++i) blocked[i] = marked_occluded(stream[i]);
 }
 
 const Api api{abi_version, build, release, intersect, occluded};

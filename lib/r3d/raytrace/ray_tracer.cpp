@@ -153,17 +153,37 @@ float RayTracer::Impl::light_visibility(const TraceLight& l, const Surface& sf) 
   if (n <= 1 || (l.axis1 == glm::vec3(0) && l.axis2 == glm::vec3(0))) return toward(l.light.position);
   // POV-Ray's area light with jitter off and full subdivision: the grid's region is split in
   // four (shared middle lines) down to single cells, and each level averages its four parts;
-  // a cell is the mean of its corners. Every grid point is traced at most once.
+  // a cell is the mean of its corners. Every grid point is some cell's corner, so all are
+  // traced first, once each: opaque scenes in one batch of coherent rays.
   thread_local std::vector<float> grid;
-  grid.assign(std::size_t(n) * n, -1.0f);
-  auto at = [&](int u, int v) {
-    float& g = grid[std::size_t(u) * n + v];
-    if (g < 0) {
+  thread_local std::vector<embree::Ray> rays;
+  thread_local std::vector<bool> near;
+  grid.assign(std::size_t(n) * n, 1.0f);
+  rays.resize(grid.size());
+  near.assign(grid.size(), false);
+  for (int u = 0; u < n; ++u)
+    for (int v = 0; v < n; ++v) {
+      const std::size_t k = std::size_t(u) * n + v;
       const float fu = float(u) / float(n - 1) - 0.5f, fv = float(v) / float(n - 1) - 0.5f;
-      g = toward(l.light.position + fu * l.axis1 + fv * l.axis2);
+      const glm::vec3 q = l.light.position + fu * l.axis1 + fv * l.axis2;
+      if (see_through) {
+        grid[k] = toward(q);
+        continue;
+      }
+      const glm::vec3 d = q - sf.p;
+      const float dist = glm::length(d);
+      near[k] = !(dist > 2 * eps);
+      const TraceRay r = ray_from(sf, near[k] ? glm::vec3(0, 0, 1) : d / dist, eps, dist - 2 * eps);
+      rays[k] = {{r.org.x, r.org.y, r.org.z}, {r.dir.x, r.dir.y, r.dir.z}, r.tnear, near[k] ? 0.0f : r.tfar};
     }
-    return g;
-  };
+  if (!see_through) {
+    thread_local std::vector<char> blocked;
+    blocked.resize(grid.size());
+    static_assert(sizeof(bool) == sizeof(char));
+    api->occluded(scene, rays.data(), reinterpret_cast<bool*>(blocked.data()), rays.size());
+    for (std::size_t k = 0; k < grid.size(); ++k) grid[k] = near[k] || !blocked[k] ? 1.0f : 0.0f;
+  }
+  auto at = [&](int u, int v) { return grid[std::size_t(u) * n + v]; };
   auto region = [&](auto&& self, int u1, int v1, int u2, int v2) -> float {
     if (u2 - u1 > 1 || v2 - v1 > 1) {
       const int ul = (u1 + u2) / 2, uh = (u1 + u2 + 1) / 2, vl = (v1 + v2) / 2, vh = (v1 + v2 + 1) / 2;
@@ -336,14 +356,23 @@ void RayTracer::trace_row(int row, int out_row, const TraceImages& out) const {
   const int aa = I.s.aa, centre = aa / 2;
   const int sw = I.s.width * aa, sh = I.s.height * aa;
   const float inv = 1.0f / float(aa * aa);
+  // The near and far points of the sample rays, unprojected: homogeneous points linear in the
+  // sample's x, so per sample row a base and a step (x = 0 and the first column of the matrix).
+  std::vector<vec4> near0(aa), far0(aa);
+  const vec4 step_x = I.clip_to_world[0];
+  for (int sy = 0; sy < aa; ++sy) {
+    const double ny = 1.0 - (row * aa + sy + 0.5) / sh * 2.0;
+    near0[sy] = I.clip_to_world * vec4(0.0, ny, 0.0, 1.0);
+    far0[sy] = I.clip_to_world * vec4(0.0, ny, 1.0, 1.0);
+  }
   for (int px = 0; px < I.s.width; ++px) {
     glm::vec4 sum(0);
     for (int sy = 0; sy < aa; ++sy)
       for (int sxi = 0; sxi < aa; ++sxi) {
         const int col = px * aa + sxi, srow = row * aa + sy;
         // The rasterizer's sample centre in normalised device coordinates.
-        const double nx = (col + 0.5) / sw * 2.0 - 1.0, ny = 1.0 - (srow + 0.5) / sh * 2.0;
-        const vec4 a = I.clip_to_world * vec4(nx, ny, 0.0, 1.0), b = I.clip_to_world * vec4(nx, ny, 1.0, 1.0);
+        const double nx = (col + 0.5) / sw * 2.0 - 1.0;
+        const vec4 a = near0[sy] + nx * step_x, b = far0[sy] + nx * step_x;
         const vec3 near = vec3(a) / a.w, far = vec3(b) / b.w;
         const vec3 d = far - near;
         const double len = glm::length(d);
