@@ -1,9 +1,10 @@
 // The ray tracer's BVH build (Embree, through the plugin) for a 1M-triangle sphere, 2 threads:
-// prints "bvh_1m <median_ms>" over several builds (the first, which loads the plugin, apart).
+// prints "bvh_1m <median wall ms> <triangles> <median CPU ms>" over seven builds.
 #include "r3d/raytrace/ray_tracer.h"
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -41,13 +42,20 @@ int main() {
   setup.threads = 2;
   setup.objects.push_back({std::make_shared<const Mesh>(uv_sphere(1000, 500)), Material{}, true});
   using Clock = std::chrono::steady_clock;
-  std::vector<double> ms;
+  std::vector<double> ms, cpu_ms;
   for (int run = 0; run < 8; ++run) {
     const auto t0 = Clock::now();
+    const std::clock_t c0 = std::clock();
     RayTracer tracer(setup);  // converts to floats and builds the BVH
     ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    cpu_ms.push_back(1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC);
   }
+  // The first build also loads the plugin (Embree, TBB): left out.
   ms.erase(ms.begin());
+  cpu_ms.erase(cpu_ms.begin());
   std::sort(ms.begin(), ms.end());
-  std::printf("bvh_1m %.1f (%zu triangles)\n", ms[ms.size() / 2], setup.objects[0].mesh->triangles.size());
+  std::sort(cpu_ms.begin(), cpu_ms.end());
+  // CPU time (both threads together) tells a loaded machine's result apart from the build's cost.
+  std::printf("bvh_1m %.1f %zu %.1f\n", ms[ms.size() / 2], setup.objects[0].mesh->triangles.size(),
+              cpu_ms[cpu_ms.size() / 2]);
 }

@@ -10,6 +10,7 @@ POV-Ray's time includes parsing the mesh2 text, as a user's run does). Then the 
 """
 import os
 import platform
+import resource
 import subprocess
 import sys
 import tempfile
@@ -21,9 +22,13 @@ NAMES = ("mirror_ball", "glass_ball", "soft_shadow_teapot")
 
 
 def timed(cmd):
+    """Wall and CPU (user + sys of the finished child) seconds of one whole process."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     subprocess.run(cmd, check=True, capture_output=True)
-    return time.perf_counter() - t0
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
 def main():
@@ -43,19 +48,24 @@ def main():
                 ours.append(timed([r3d, scad, "-o", png] + size))
                 theirs.append(timed(["povray", f"+I{pov}", f"+O{png}", "+W1920", "+H1080", "-D", "-A", "+FN",
                                      "+WT2", "-GA"]))
-            rows.append((name, sorted(ours)[runs // 2], sorted(theirs)[runs // 2]))
+            med = lambda xs, k: sorted(x[k] for x in xs)[runs // 2]
+            rows.append((name, med(ours, 0), med(theirs, 0), med(ours, 1), med(theirs, 1)))
     bvh = subprocess.run([os.path.join(build, "reference", "perf", "bvh_bench")], check=True, capture_output=True,
                          text=True).stdout.split()
     cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")),
                platform.processor())
-    print(f"1920x1080, one ray per pixel, 2 threads each, whole process, median of {runs}; {cpu}, {os.cpu_count()} cores")
+    load = open("/proc/loadavg").read().split()[0]
+    print(f"1920x1080, one ray per pixel, 2 threads each, whole process, median of {runs}; {cpu}, "
+          f"{os.cpu_count()} cores, load average {load} at the end")
     print()
-    print("| scene | POV-Ray 3.7 s | render3d s | POV-Ray / render3d |")
-    print("|---|---|---|---|")
-    for name, ours, theirs in rows:
-        print(f"| {name} | {theirs:.2f} | {ours:.2f} | {theirs / ours:.1f}x |")
+    print("| scene | POV-Ray 3.7 wall s | render3d wall s | ratio | POV-Ray CPU s | render3d CPU s | ratio |")
+    print("|---|---|---|---|---|---|---|")
+    for name, ours, theirs, ours_cpu, theirs_cpu in rows:
+        print(f"| {name} | {theirs:.2f} | {ours:.2f} | {theirs / ours:.1f}x | {theirs_cpu:.2f} | {ours_cpu:.2f} | "
+              f"{theirs_cpu / ours_cpu:.1f}x |")
     print()
-    print(f"BVH build, {bvh[2].lstrip('(')} triangles, 2 threads: {bvh[1]} ms (median of 7)")
+    print(f"BVH build (float copy and Embree build), {int(bvh[2]):,} triangles, 2 threads: {bvh[1]} ms wall, "
+          f"{bvh[3]} ms CPU (both threads; median of 7)")
 
 
 if __name__ == "__main__":

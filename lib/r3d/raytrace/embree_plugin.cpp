@@ -78,27 +78,34 @@ RTCRay to_rtc(const Ray& r) {
   return out;
 }
 
+Hit to_hit(const RTCRayHit& rh) {
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return Hit{};
+  return Hit{rh.ray.tfar, rh.hit.u, rh.hit.v, rh.hit.geomID, rh.hit.primID};
+}
+
 void intersect(const void* scene, const Ray* rays, Hit* hits, std::size_t count) {
   const RTCScene s = static_cast<const Scene*>(scene)->scene;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  for (std::size_t i = 0; i < count; ++i) {
-    RTCRayHit rh;
-    rh.ray = to_rtc(rays[i]);
+  auto setup = [](const Ray& r, RTCRayHit& rh) {
+    rh.ray = to_rtc(r);
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  };
+  if (count == 1) {
+    RTCRayHit rh;
+    setup(rays[0], rh);
     rtcIntersect1(s, &context, &rh);
-    Hit& h = hits[i];
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
-      h = Hit{};
-      continue;
-    }
-    h.t = rh.ray.tfar;
-    h.u = rh.hit.u;
-    h.v = rh.hit.v;
-    h.mesh = rh.hit.geomID;
-    h.triangle = rh.hit.primID;
+    hits[0] = to_hit(rh);
+    return;
   }
+  // Many rays at once are a row of camera rays: coherent, traced as packets.
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  thread_local std::vector<RTCRayHit> stream;
+  stream.resize(count);
+  for (std::size_t i = 0; i < count; ++i) setup(rays[i], stream[i]);
+  rtcIntersect1M(s, &context, stream.data(), unsigned(count), sizeof(RTCRayHit));
+  for (std::size_t i = 0; i < count; ++i) hits[i] = to_hit(stream[i]);
 }
 
 // Embree marks an occluded ray by setting tfar to -inf.

@@ -85,8 +85,9 @@ struct RayTracer::Impl {
   float ambient_visibility(const Surface& sf, std::uint32_t sx, std::uint32_t sy) const;
   glm::vec3 shade(const Surface& sf, const Material& m, const Viewer& viewer, bool ao, std::uint32_t sx,
                   std::uint32_t sy) const;
+  // `known`: the ray's nearest hit when already found (camera rays, a row at a time).
   glm::vec4 trace(const TraceRay& r, const Viewer& viewer, int depth, float weight, std::uint32_t sx,
-                  std::uint32_t sy, Surface* first) const;
+                  std::uint32_t sy, Surface* first, const embree::Hit* known = nullptr) const;
 };
 
 Surface RayTracer::Impl::surface(const TraceRay& r, const embree::Hit& h) const {
@@ -273,8 +274,8 @@ float fresnel(float c, float rel) {
 // The colour along r (premultiplied; alpha is the coverage seen through see-through surfaces).
 // `first`, when given, gets the nearest surface (for the AOVs).
 glm::vec4 RayTracer::Impl::trace(const TraceRay& r, const Viewer& viewer, int depth, float weight, std::uint32_t sx,
-                                 std::uint32_t sy, Surface* first) const {
-  const embree::Hit h = intersect(r);
+                                 std::uint32_t sy, Surface* first, const embree::Hit* known) const {
+  const embree::Hit h = known ? *known : intersect(r);
   if (h.mesh == embree::kNoHit) return s.background;
   const Surface sf = surface(r, h);
   if (first) *first = sf;
@@ -365,29 +366,46 @@ void RayTracer::trace_row(int row, int out_row, const TraceImages& out) const {
     near0[sy] = I.clip_to_world * vec4(0.0, ny, 0.0, 1.0);
     far0[sy] = I.clip_to_world * vec4(0.0, ny, 1.0, 1.0);
   }
+  // The camera rays of the row's samples, found together (coherent rays, Embree's packets).
+  thread_local std::vector<TraceRay> rays;
+  thread_local std::vector<embree::Ray> queries;
+  thread_local std::vector<embree::Hit> hits;
+  const std::size_t n = std::size_t(sw) * aa;
+  rays.resize(n);
+  queries.resize(n);
+  hits.resize(n);
+  for (int sy = 0; sy < aa; ++sy)
+    for (int col = 0; col < sw; ++col) {
+      // The rasterizer's sample centre in normalised device coordinates.
+      const double nx = (col + 0.5) / sw * 2.0 - 1.0;
+      const vec4 a = near0[sy] + nx * step_x, b = far0[sy] + nx * step_x;
+      const vec3 near = vec3(a) / a.w, far = vec3(b) / b.w;
+      const vec3 d = far - near;
+      const double len = glm::length(d);
+      const std::size_t k = std::size_t(sy) * sw + col;
+      rays[k] = TraceRay{glm::vec3(near), glm::vec3(d / len), 0.0f, float(len)};
+      const TraceRay& r = rays[k];
+      queries[k] = {{r.org.x, r.org.y, r.org.z}, {r.dir.x, r.dir.y, r.dir.z}, r.tnear, r.tfar};
+    }
+  I.api->intersect(I.scene, queries.data(), hits.data(), n);
+  const Viewer viewer{I.s.perspective, I.s.eye, -I.s.forward};
   for (int px = 0; px < I.s.width; ++px) {
     glm::vec4 sum(0);
     for (int sy = 0; sy < aa; ++sy)
       for (int sxi = 0; sxi < aa; ++sxi) {
         const int col = px * aa + sxi, srow = row * aa + sy;
-        // The rasterizer's sample centre in normalised device coordinates.
-        const double nx = (col + 0.5) / sw * 2.0 - 1.0;
-        const vec4 a = near0[sy] + nx * step_x, b = far0[sy] + nx * step_x;
-        const vec3 near = vec3(a) / a.w, far = vec3(b) / b.w;
-        const vec3 d = far - near;
-        const double len = glm::length(d);
-        TraceRay r{glm::vec3(near), glm::vec3(d / len), 0.0f, float(len)};
-        const Viewer viewer{I.s.perspective, I.s.eye, -I.s.forward};
+        const std::size_t k = std::size_t(sy) * sw + col;
         const bool aov = sy == centre && sxi == centre && (out.depth || out.id || out.normal);
         Surface first;
         first.object = embree::kNoHit;
-        sum += I.trace(r, viewer, 0, 1.0f, std::uint32_t(col), std::uint32_t(srow), aov ? &first : nullptr);
+        sum += I.trace(rays[k], viewer, 0, 1.0f, std::uint32_t(col), std::uint32_t(srow), aov ? &first : nullptr,
+                       &hits[k]);
         if (!aov) continue;
         const bool hit = first.object != embree::kNoHit;
         if (out.depth) out.depth->at(px, out_row, 0) = hit ? glm::dot(first.p - I.s.eye, I.s.forward) : kInf;
         if (out.id) out.id->at(px, out_row, 0) = hit ? float(first.object + 1) : 0.0f;
         if (out.normal)
-          for (int k = 0; k < 3; ++k) out.normal->at(px, out_row, k) = hit ? first.n[k] : 0.0f;
+          for (int k3 = 0; k3 < 3; ++k3) out.normal->at(px, out_row, k3) = hit ? first.n[k3] : 0.0f;
       }
     float* rgba = out.color->pixel(px, out_row);
     for (int k = 0; k < 4; ++k) rgba[k] = aa > 1 ? sum[k] * inv : sum[k];
