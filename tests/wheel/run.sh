@@ -31,8 +31,11 @@ rm -rf "$WORK/raw" "$WORK/dist"
 # --no-build-isolation: the venv's scikit-build-core, and Debian's pybind11 as in the Release
 # build (an isolated build's pybind11 lives in a new temporary folder each time: no cache hit).
 "$PY" -m pip wheel -q --no-deps --no-build-isolation -w "$WORK/raw" ./bindings/python
+# The plugins' big libraries stay out of the wheel (OpenImageIO; Embree and TBB for the ray
+# tracer): each plugin loads where the system has them, and says so where it does not.
 "$PY" -m auditwheel repair -w "$WORK/dist" \
-  --exclude libOpenImageIO.so.2.4 --exclude libOpenImageIO_Util.so.2.4 "$WORK"/raw/render3d-*.whl
+  --exclude libOpenImageIO.so.2.4 --exclude libOpenImageIO_Util.so.2.4 \
+  --exclude libembree3.so.3 --exclude libtbb.so.12 "$WORK"/raw/render3d-*.whl
 WHEEL=$(ls "$WORK"/dist/render3d-*.whl)
 echo "-- wheel: $(basename "$WHEEL"), $(du -k "$WHEEL" | cut -f1) KiB"
 "$PY" -m zipfile -l "$WHEEL" | awk 'NR > 1 && $1 ~ /\.so/ {print "   ", $1}'
