@@ -97,6 +97,24 @@ class RayTrace(unittest.TestCase):
             self.assertEqual(p.returncode, 2, f"{args}: {p.stderr}")
             self.assertFalse(os.path.exists(out))
 
+    def test_export_writes_povray_ray_features(self):
+        def export(name, *args):
+            out = os.path.join(self.dir, name + ".pov")
+            p = run("export", os.path.join(SCENES, name + ".scad"), "-o", out, *args)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            with open(out) as f:
+                return f.read()
+        glass = export("glass_ball", "--max-depth", "5")
+        self.assertIn("max_trace_level 6", glass)  # the depth bound + the camera ray
+        self.assertIn("interior { ior 1.5 }", glass)
+        self.assertIn("reflection { 0, 1 fresnel on } conserve_energy", glass)
+        self.assertIn("inside_vector", glass)
+        self.assertIn("reflection { 0.8", export("mirror_ball"))
+        soft = export("soft_shadow_teapot")
+        self.assertIn("area_light", soft)
+        self.assertIn(", 9, 9 adaptive", soft)
+        self.assertIn("max_trace_level 1 ", soft)  # nothing reflects: one ray per pixel
+
     def test_line_drawings_need_the_rasterizer(self):
         p = run(os.path.join(SCENES, "cube.off"), "-o", os.path.join(self.dir, "x.png"), "--renderer", "raytrace",
                 "--shading", "wireframe")
