@@ -26,6 +26,13 @@ foreach(i RANGE ${_last})
         --scenes ${CMAKE_CURRENT_SOURCE_DIR}/scenes/scenes.json --data ${R3D_SHARED_DATA}
         --out ${CMAKE_CURRENT_BINARY_DIR}/pov ${_name})
     set_tests_properties(raytrace.${_name} PROPERTIES LABELS "reference;raytrace")
+    # And the ray tracer against POV-Ray itself, with the same thresholds.
+    r3d_add_tool_test(NAME pov_rt.${_name} TOOL POVRAY_EXECUTABLE PROGRAM povray
+      COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/run_pov_diff.py --raytrace
+        --render3d $<TARGET_FILE:render3d_cli> --povray ${POVRAY_EXECUTABLE}
+        --scenes ${CMAKE_CURRENT_SOURCE_DIR}/scenes/scenes.json --data ${R3D_SHARED_DATA}
+        --out ${CMAKE_CURRENT_BINARY_DIR}/pov ${_name})
+    set_tests_properties(pov_rt.${_name} PROPERTIES LABELS "reference;raytrace")
   endif()
 endforeach()
 

@@ -7,7 +7,8 @@ The actual, expected and difference images stay in the output folder for a perso
 
 With --versus-raster the expected image is render3d's rasterizer instead of POV-Ray, and the
 actual one its ray tracer (--renderer raytrace): where both renderers apply they must agree
-as closely as each agrees with POV-Ray (the same thresholds).
+as closely as each agrees with POV-Ray (the same thresholds). With --raytrace the ray tracer
+is checked against POV-Ray itself.
 """
 import argparse
 import json
@@ -197,9 +198,10 @@ def main():
     ap.add_argument("--out", required=True, help="folder for actual/expected/diff images")
     ap.add_argument("--versus-raster", action="store_true",
                     help="compare the ray tracer with the rasterizer instead of render3d with POV-Ray")
+    ap.add_argument("--raytrace", action="store_true", help="render3d's ray tracer against POV-Ray")
     ap.add_argument("scene")
     a = ap.parse_args()
-    a.actual_args = ["--renderer", "raytrace"] if a.versus_raster else []
+    a.actual_args = ["--renderer", "raytrace"] if a.versus_raster or a.raytrace else []
 
     spec = json.load(open(a.scenes))
     scene = next((s for s in spec["scenes"] if s["name"] == a.scene), None)
@@ -209,7 +211,7 @@ def main():
     path = scene["file"].replace("${DATA}", os.path.abspath(a.data))
     path = os.path.join(here, path)
     w, h = spec["size"]
-    out = os.path.join(a.out, ("raster_" if a.versus_raster else "") + a.scene)
+    out = os.path.join(a.out, ("raster_" if a.versus_raster else "rt_" if a.raytrace else "") + a.scene)
     os.makedirs(out, exist_ok=True)
     actual, expected = os.path.join(out, "actual.png"), os.path.join(out, "expected.png")
     ids, pov, diff = os.path.join(out, "id.png"), os.path.join(out, "scene.pov"), os.path.join(out, "diff.png")
