@@ -51,6 +51,7 @@ add_executable(r3d_unit_tests
   unit/raster/clip_test.cpp
   unit/raster/lines_test.cpp
   unit/raster/rasterizer_test.cpp
+  unit/raytrace/ray_tracer_test.cpp
   unit/render/renderer_geometry_test.cpp
   unit/render/renderer_lighting_test.cpp
   unit/render/renderer_test.cpp
@@ -96,6 +97,7 @@ if(TARGET render3d_cli)
   r3d_add_cli_test(cli.molecule_terrain molecule_terrain_test.py)
   r3d_add_cli_test(cli.modeling modeling_test.py)
   r3d_add_cli_test(cli.startup startup_test.py)
+  r3d_add_cli_test(cli.raytrace raytrace_test.py)
 endif()
 
 # The library's house rules (tests/lint).
