@@ -207,6 +207,40 @@ class Cli(unittest.TestCase):
                               a[2] * (b[0] * c[1] - b[1] * c[0])) / 6
                 self.assertAlmostEqual(total, volume, places=5)
 
+    def test_rotated_cubes_export_clean(self):
+        # The old design's own CSG example warned "rounding the exact result to double precision
+        # left 54 intersecting or degenerate triangles": its rotated cube's edges pass within an
+        # ulp of the other's, and the slivers between them must collapse cleanly when rounded.
+        # Each boolean exports with --werror, every edge once each way, and the volumes agree:
+        # difference + intersection = the cube, union = two cubes - intersection.
+        volume = {}
+        for op in ("difference", "intersection", "union"):
+            with self.subTest(op=op):
+                path, obj = self.out(op + ".scad"), self.out(op + ".obj")
+                with open(path, "w") as f:
+                    f.write(f"{op}() {{ cube(4, center = true); rotate([30, 30, 0]) cube(4, center = true); }}\n")
+                p = run("export", path, "-o", obj, "--werror")
+                self.assertEqual((p.returncode, p.stderr), (0, ""))
+                points, faces = [], []
+                for line in open(obj):
+                    w = line.split()
+                    if w and w[0] == "v":
+                        points.append(tuple(float(x) for x in w[1:4]))
+                    elif w and w[0] == "f":
+                        faces.append([points[int(x.split("/")[0]) - 1] for x in w[1:4]])
+                edges = {}
+                total = 0.0
+                for a, b, c in faces:
+                    self.assertTrue(a != b and b != c and a != c)
+                    for e in ((a, b), (b, c), (c, a)):
+                        edges[e] = edges.get(e, 0) + 1
+                    total += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                              a[2] * (b[0] * c[1] - b[1] * c[0])) / 6
+                self.assertTrue(all(n == 1 and edges.get((e[1], e[0])) == 1 for e, n in edges.items()))
+                volume[op] = total
+        self.assertAlmostEqual(volume["difference"] + volume["intersection"], 64, places=9)
+        self.assertAlmostEqual(volume["union"] + volume["intersection"], 128, places=9)
+
     def test_2d_export_dxf_and_svg(self):
         scad = self.out("ring.scad")
         open(scad, "w").write("difference() { square(10, center=true); square(4, center=true); }\n")

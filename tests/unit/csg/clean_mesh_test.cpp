@@ -162,6 +162,38 @@ TEST_CASE("clean meshes: rounding features finer than doubles", "[csg][clean]") 
   CHECK(t.bad_edges == 0);
 }
 
+// The exact volume of `a op b`, each a scene evaluated to its one world-space leaf mesh.
+double exact_volume(const std::string& a, const std::string& b, cgal::BoolOp op) {
+  auto solid = [](const std::string& src) {
+    const Evaluated e = evaluate_scad(src);
+    REQUIRE(e.parts.size() == 1);
+    return cgal::from_mesh(e.all, 0, {}).solid;
+  };
+  return cgal::volume(cgal::boolean(solid(a), solid(b), op, false, {}));
+}
+
+TEST_CASE("clean meshes: booleans of rotated cubes round without a warning", "[csg][clean]") {
+  // The old design's own example: the rotated cube's edges pass within an ulp of the other
+  // cube's edges, so the exact result has slivers 1e-16 wide; rounded as they were they left
+  // 24 zero-area triangles and crossing ones ("54 intersecting or degenerate triangles").
+  const std::string cube = "cube(4, center = true);";
+  const std::pair<const char*, cgal::BoolOp> ops[] = {{"difference", cgal::BoolOp::difference},
+                                                       {"intersection", cgal::BoolOp::intersection},
+                                                       {"union", cgal::BoolOp::union_op}};
+  for (const char* angles : {"[30, 30, 0]", "[45, 45, 0]", "[30, 0, 30]", "[0, 45, 45]", "[10, 20, 30]", "[60, 60, 60]"})
+    for (const auto& [name, op] : ops) {
+      const std::string rotated = std::string("rotate(") + angles + ") " + cube;
+      INFO(name << " with the cube rotated by " << angles);
+      Diagnostics d;
+      auto r = lang::evaluate_source(std::string(name) + "() { " + cube + " " + rotated + " }", "test.scad", {}, d);
+      Mesh all;
+      for (const auto& p : evaluate(r.root, d)) all.append(p.mesh);
+      CHECK(d.warnings() == 0);
+      check_clean(all);
+      CHECK(signed_volume(all) == Approx(exact_volume(cube, rotated, op)).epsilon(1e-12));
+    }
+}
+
 TEST_CASE("projection(cut = true) of a boolean result is sliced exactly", "[csg][clean]") {
   // example021's section at z = 5 of the rotated solid: 844.4975 in OpenSCAD (its STL rounded
   // to 6 digits); slicing the rounded mesh lost 26 of it where straight pieces were walked off.
