@@ -14,6 +14,7 @@
 
 #include <array>
 #include <map>
+#include <random>
 #include <string>
 
 #include "test_meshes.h"
@@ -192,6 +193,50 @@ TEST_CASE("clean meshes: booleans of rotated cubes round without a warning", "[c
       check_clean(all);
       CHECK(signed_volume(all) == Approx(exact_volume(cube, rotated, op)).epsilon(1e-12));
     }
+}
+
+TEST_CASE("clean meshes: booleans of a cube and the cube turned at random", "[csg][clean]") {
+  // Angles in steps of 15 degrees put the turned cube's edges and corners within an ulp of the
+  // other's (the degenerate cases rounding has to repair); a few turns are arbitrary. Each
+  // result must come out without a warning, pass CGAL's own checks (closed, outward, no
+  // self-intersection: from_mesh), have no zero-area or crossing triangle, and
+  // enclose the volume of the exact Nef polyhedron's boolean.
+  std::mt19937 random(19);
+  std::uniform_int_distribution<int> step(0, 23);
+  std::uniform_real_distribution<double> any(0, 360);
+  const std::string cube = "cube(4, center = true);";
+  const std::pair<const char*, cgal::BoolOp> ops[] = {{"difference", cgal::BoolOp::difference},
+                                                       {"intersection", cgal::BoolOp::intersection},
+                                                       {"union", cgal::BoolOp::union_op}};
+  const char* offsets[] = {"[0, 0, 0]", "[1, 0, 0]", "[0.5, 0.5, 0.5]"};
+  for (int turn = 0; turn < 40; ++turn) {
+    std::array<double, 3> a;
+    for (double& x : a) x = turn % 8 == 7 ? any(random) : 15.0 * step(random);
+    const std::string rotated = "translate(" + std::string(offsets[turn % 3]) + ") rotate([" + std::to_string(a[0]) +
+                                ", " + std::to_string(a[1]) + ", " + std::to_string(a[2]) + "]) " + cube;
+    for (const auto& [name, op] : ops) {
+      INFO(name << "() { " << cube << " " << rotated << " }");
+      Diagnostics d;
+      auto r = lang::evaluate_source(std::string(name) + "() { " + cube + " " + rotated + " }", "test.scad", {}, d);
+      Mesh all;
+      for (const auto& p : evaluate(r.root, d)) all.append(p.mesh);
+      CHECK(d.warnings() == 0);
+      const auto nef = [&](const std::string& src) { return cgal::from_mesh(evaluate_scad(src).all, 0, {}).solid; };
+      const double expected = cgal::volume(cgal::boolean(nef(cube), nef(rotated), op, true, {}));
+      if (expected == 0) {
+        CHECK(all.triangles.empty());
+        continue;
+      }
+      // Every edge once each way, no zero-area or crossing triangle. Where rounding put two
+      // exact vertices on one point, the surface may touch itself there (a pinch: one vertex
+      // per fan, at that point), which CGAL's check accepts as a solid too.
+      check_clean(all);
+      cgal::FromMeshResult checked;
+      REQUIRE_NOTHROW(checked = cgal::from_mesh(all, 0, {}));
+      CHECK_FALSE(checked.reoriented);
+      CHECK(signed_volume(all) == Approx(expected).epsilon(1e-12));
+    }
+  }
 }
 
 TEST_CASE("projection(cut = true) of a boolean result is sliced exactly", "[csg][clean]") {

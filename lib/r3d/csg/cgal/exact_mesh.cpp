@@ -516,14 +516,23 @@ Rounded to_meshes(const ExactMesh& solid, bool check_self_intersections) {
     CGAL::exact(pts[i]);  // tightens the double approximation to the nearest doubles
     rounded[i] = vec3(CGAL::to_double(pts[i].x()), CGAL::to_double(pts[i].y()), CGAL::to_double(pts[i].z()));
   }
-  // Features finer than doubles resolve collapse into clean triangles (the manifold form only:
-  // a non-manifold solid has no halfedge structure to repair on; its welded soup stays).
-  if (solid.impl()->manifold) repair_rounded(rounded, tris);
+  // Features finer than doubles resolve (slivers, vertices an ulp apart) are snapped into clean
+  // triangles (the manifold form only: a non-manifold solid has no halfedge structure to
+  // repair on; its welded soup stays).
+  auto crossings = [&] {
+    if (!check_self_intersections) return std::size_t(0);
+    Mesh all;
+    all.positions = rounded;
+    all.triangles.reserve(tris.size());
+    for (const auto& t : tris) all.triangles.push_back({t.v[0], t.v[1], t.v[2]});
+    return count_self_intersections(all);
+  };
+  out.self_intersections = crossings();
+  if (solid.impl()->manifold && repair_rounded(rounded, tris, out.self_intersections > 0))
+    out.self_intersections = crossings();
   // One mesh per material, in order of first appearance (deterministic).
   std::map<int, std::size_t> part_of;
   std::vector<std::vector<std::uint32_t>> local;  // per part: global vertex -> local + 1
-  Mesh all;
-  all.positions = rounded;
   for (const auto& t : tris) {
     auto [it, added] = part_of.emplace(t.material, out.parts.size());
     if (added) {
@@ -542,9 +551,7 @@ Rounded to_meshes(const ExactMesh& solid, bool check_self_intersections) {
       tri[k] = slot - 1;
     }
     part.mesh.triangles.push_back(tri);
-    all.triangles.push_back({t.v[0], t.v[1], t.v[2]});
   }
-  if (check_self_intersections) out.self_intersections = count_self_intersections(all);
   return out;
 }
 

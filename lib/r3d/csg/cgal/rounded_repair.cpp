@@ -388,8 +388,8 @@ bool snap(std::vector<vec3>& points, std::vector<SoupTriangle>& triangles, const
 
 }  // namespace
 
-bool repair_rounded(std::vector<vec3>& points, std::vector<SoupTriangle>& triangles) {
-  if (!has_degeneracies(points, triangles)) return true;  // nothing to do
+bool repair_rounded(std::vector<vec3>& points, std::vector<SoupTriangle>& triangles, bool crossing) {
+  if (!crossing && !has_degeneracies(points, triangles)) return false;  // nothing to do
   try {
     // Exactly first; then within 2^-40 and 2^-30 of the size (1e-12, 1e-9 relative).
     double size = 0;
