@@ -216,18 +216,17 @@ class Cli(unittest.TestCase):
         volume = {}
         for op in ("difference", "intersection", "union"):
             with self.subTest(op=op):
-                path, obj = self.out(op + ".scad"), self.out(op + ".obj")
+                # OFF keeps the doubles (OBJ and STL are written in single precision).
+                path, off = self.out(op + ".scad"), self.out(op + ".off")
                 with open(path, "w") as f:
                     f.write(f"{op}() {{ cube(4, center = true); rotate([30, 30, 0]) cube(4, center = true); }}\n")
-                p = run("export", path, "-o", obj, "--werror")
+                p = run("export", path, "-o", off, "--werror")
                 self.assertEqual((p.returncode, p.stderr), (0, ""))
-                points, faces = [], []
-                for line in open(obj):
-                    w = line.split()
-                    if w and w[0] == "v":
-                        points.append(tuple(float(x) for x in w[1:4]))
-                    elif w and w[0] == "f":
-                        faces.append([points[int(x.split("/")[0]) - 1] for x in w[1:4]])
+                words = open(off).read().split()
+                nv, nf = int(words[1]), int(words[2])
+                points = [tuple(float(x) for x in words[4 + 3 * i:7 + 3 * i]) for i in range(nv)]
+                at = 4 + 3 * nv
+                faces = [[points[int(x)] for x in words[at + 4 * i + 1:at + 4 * i + 4]] for i in range(nf)]
                 edges = {}
                 total = 0.0
                 for a, b, c in faces:
