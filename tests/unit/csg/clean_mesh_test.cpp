@@ -14,6 +14,7 @@
 
 #include <array>
 #include <map>
+#include <random>
 #include <string>
 
 #include "test_meshes.h"
@@ -160,6 +161,82 @@ TEST_CASE("clean meshes: rounding features finer than doubles", "[csg][clean]") 
   const Topology t = topology(r.all);
   CHECK(t.degenerate == 0);
   CHECK(t.bad_edges == 0);
+}
+
+// The exact volume of `a op b`, each a scene evaluated to its one world-space leaf mesh.
+double exact_volume(const std::string& a, const std::string& b, cgal::BoolOp op) {
+  auto solid = [](const std::string& src) {
+    const Evaluated e = evaluate_scad(src);
+    REQUIRE(e.parts.size() == 1);
+    return cgal::from_mesh(e.all, 0, {}).solid;
+  };
+  return cgal::volume(cgal::boolean(solid(a), solid(b), op, false, {}));
+}
+
+TEST_CASE("clean meshes: booleans of rotated cubes round without a warning", "[csg][clean]") {
+  // The old design's own example: the rotated cube's edges pass within an ulp of the other
+  // cube's edges, so the exact result has slivers 1e-16 wide; rounded as they were they left
+  // 24 zero-area triangles and crossing ones ("54 intersecting or degenerate triangles").
+  const std::string cube = "cube(4, center = true);";
+  const std::pair<const char*, cgal::BoolOp> ops[] = {{"difference", cgal::BoolOp::difference},
+                                                       {"intersection", cgal::BoolOp::intersection},
+                                                       {"union", cgal::BoolOp::union_op}};
+  for (const char* angles : {"[30, 30, 0]", "[45, 45, 0]", "[30, 0, 30]", "[0, 45, 45]", "[10, 20, 30]", "[60, 60, 60]"})
+    for (const auto& [name, op] : ops) {
+      const std::string rotated = std::string("rotate(") + angles + ") " + cube;
+      INFO(name << " with the cube rotated by " << angles);
+      Diagnostics d;
+      auto r = lang::evaluate_source(std::string(name) + "() { " + cube + " " + rotated + " }", "test.scad", {}, d);
+      Mesh all;
+      for (const auto& p : evaluate(r.root, d)) all.append(p.mesh);
+      CHECK(d.warnings() == 0);
+      check_clean(all);
+      CHECK(signed_volume(all) == Approx(exact_volume(cube, rotated, op)).epsilon(1e-12));
+    }
+}
+
+TEST_CASE("clean meshes: booleans of a cube and the cube turned at random", "[csg][clean]") {
+  // Angles in steps of 15 degrees put the turned cube's edges and corners within an ulp of the
+  // other's (the degenerate cases rounding has to repair); a few turns are arbitrary. Each
+  // result must come out without a warning, pass CGAL's own checks (closed, outward, no
+  // self-intersection: from_mesh), have no zero-area or crossing triangle, and
+  // enclose the volume of the exact Nef polyhedron's boolean.
+  std::mt19937 random(19);
+  std::uniform_int_distribution<int> step(0, 23);
+  std::uniform_real_distribution<double> any(0, 360);
+  const std::string cube = "cube(4, center = true);";
+  const std::pair<const char*, cgal::BoolOp> ops[] = {{"difference", cgal::BoolOp::difference},
+                                                       {"intersection", cgal::BoolOp::intersection},
+                                                       {"union", cgal::BoolOp::union_op}};
+  const char* offsets[] = {"[0, 0, 0]", "[1, 0, 0]", "[0.5, 0.5, 0.5]"};
+  for (int turn = 0; turn < 40; ++turn) {
+    std::array<double, 3> a;
+    for (double& x : a) x = turn % 8 == 7 ? any(random) : 15.0 * step(random);
+    const std::string rotated = "translate(" + std::string(offsets[turn % 3]) + ") rotate([" + std::to_string(a[0]) +
+                                ", " + std::to_string(a[1]) + ", " + std::to_string(a[2]) + "]) " + cube;
+    for (const auto& [name, op] : ops) {
+      INFO(name << "() { " << cube << " " << rotated << " }");
+      Diagnostics d;
+      auto r = lang::evaluate_source(std::string(name) + "() { " + cube + " " + rotated + " }", "test.scad", {}, d);
+      Mesh all;
+      for (const auto& p : evaluate(r.root, d)) all.append(p.mesh);
+      CHECK(d.warnings() == 0);
+      const auto nef = [&](const std::string& src) { return cgal::from_mesh(evaluate_scad(src).all, 0, {}).solid; };
+      const double expected = cgal::volume(cgal::boolean(nef(cube), nef(rotated), op, true, {}));
+      if (expected == 0) {
+        CHECK(all.triangles.empty());
+        continue;
+      }
+      // Every edge once each way, no zero-area or crossing triangle. Where rounding put two
+      // exact vertices on one point, the surface may touch itself there (a pinch: one vertex
+      // per fan, at that point), which CGAL's check accepts as a solid too.
+      check_clean(all);
+      cgal::FromMeshResult checked;
+      REQUIRE_NOTHROW(checked = cgal::from_mesh(all, 0, {}));
+      CHECK_FALSE(checked.reoriented);
+      CHECK(signed_volume(all) == Approx(expected).epsilon(1e-12));
+    }
+  }
 }
 
 TEST_CASE("projection(cut = true) of a boolean result is sliced exactly", "[csg][clean]") {
