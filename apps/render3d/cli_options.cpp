@@ -1,6 +1,7 @@
 #include "cli_options.h"
 
 #include "r3d/image/color.h"
+#include "r3d/io/atomic_file.h"
 #include "r3d/text/text_mesh.h"
 
 #include <CLI/CLI.hpp>
@@ -41,6 +42,8 @@ void add_scene_options(CLI::App& cmd, RenderArgs& a, const std::string& output_h
   cmd.add_option("scene", a.scene, "scene (.scad .r3d) or mesh file (.stl .obj .off .ply)")->required();
   cmd.add_option("-D", a.defines, "name=value: set a variable of the scene, as OpenSCAD's -D")->allow_extra_args(false);
   cmd.add_option("-o,--output", a.output, output_help)->required();
+  // (-D '$t=...' comes after the scene's own assignments, too late for them: OpenSCAD's too.)
+  cmd.add_option("--t", a.time, "T: $t, the animation time (frames of N: T = i/N)");
   cmd.add_option("--threads", a.threads, "worker threads (0 = all); the output is the same");
   cmd.add_flag("-q,--quiet", a.quiet, "print no warnings");
   cmd.add_option("--diagnostics", a.diagnostics,
@@ -48,6 +51,29 @@ void add_scene_options(CLI::App& cmd, RenderArgs& a, const std::string& output_h
       ->check(CLI::IsMember({"text", "json"}));
   cmd.add_flag("--werror", a.werror, "treat warnings as errors: exit 1 and write nothing");
   cmd.add_option("--timeout", a.timeout, "S: stop after S seconds (exit 1, nothing written)");
+  cmd.add_option("-d,--deps", a.deps_file, "F: write the files the scene read as a make rule (as OpenSCAD's -d)");
+}
+
+namespace {
+
+// A file name in a make rule: spaces and '#' escaped, '$' doubled.
+std::string make_word(const std::string& path) {
+  std::string out;
+  for (const char c : path) {
+    if (c == ' ' || c == '#' || c == '\\') out += '\\';
+    if (c == '$') out += '$';
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_deps_file(const RenderArgs& args, const std::vector<std::string>& files) {
+  if (args.deps_file.empty()) return;
+  std::string text = make_word(args.output) + ":";
+  for (const auto& f : files) text += " \\\n  " + make_word(f);
+  r3d::write_text_atomically(args.deps_file, text + "\n");
 }
 
 void add_render_options(CLI::App& cmd, RenderArgs& a, bool image_output) {

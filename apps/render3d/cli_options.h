@@ -36,6 +36,8 @@ struct RenderArgs {
   int aa = 1;
   unsigned threads = 0;
   std::vector<std::string> defines;  // -D name=value
+  double time = 0;                   // --t T: $t
+  std::string deps_file;             // -d F: the files the scene read, as a make rule
 };
 
 struct DiffArgs {
@@ -67,6 +69,9 @@ std::optional<double> timeout_seconds(const RenderArgs& args);
 std::optional<r3d::StereoOptions> stereo_options(const RenderArgs& args);
 // --aov depth=F.exr,id=F.png,normal=F.exr
 AovPaths parse_aov(const std::string& spec);
+// -d F (as OpenSCAD's): "OUTPUT: FILE ..." for make, FILE each file the scene read
+// (written atomically, after the output).
+void write_deps_file(const RenderArgs& args, const std::vector<std::string>& files);
 // --color and --light.
 void apply_scene_overrides(const RenderArgs& args, r3d::Scene& scene);
 // Warnings and notes on stderr in the --diagnostics form (none with --quiet). With --werror

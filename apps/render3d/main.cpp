@@ -2,6 +2,7 @@
 #include "cli_options.h"
 #include "stop_watcher.h"
 #include "views_options.h"
+#include "batch/batch_command.h"
 #include "editor/editor_command.h"
 
 #include "r3d/core/error.h"
@@ -51,6 +52,7 @@ struct OutputGuard {
 LoadResult load(const std::string& path, const cli::RenderArgs& args, bool geometry = true) {
   LoadOptions options;
   options.eval.defines = args.defines;
+  options.eval.time = args.time;
   options.geometry = geometry;
   // Echo lines as they come, as OpenSCAD prints them (on stderr).
   if (geometry) options.eval.on_echo = [](const std::string& line) { std::cerr << line << "\n"; };
@@ -84,6 +86,7 @@ int run_render(const cli::RenderArgs& args) {
   OutputGuard guard;
   if (stereo) {
     write_image(render_stereo(loaded.scene, opt, *stereo).color, args.output);
+    cli::write_deps_file(args, loaded.files);
     guard.committed = true;
     return 0;
   }
@@ -105,6 +108,7 @@ int run_render(const cli::RenderArgs& args) {
     for (auto& [writer, member] : writers) writer->finish();
     for (const auto& p : paths)
       if (!p.empty()) guard.add(p);
+    cli::write_deps_file(args, loaded.files);
     guard.committed = true;
     return 0;
   }
@@ -118,6 +122,8 @@ int run_render(const cli::RenderArgs& args) {
   write_aov(aov.id, result.id, true);
   write_aov(aov.normal, result.normal, true);
   write_image(result.color, args.output);
+  guard.add(args.output);
+  cli::write_deps_file(args, loaded.files);
   guard.committed = true;
   return 0;
 }
@@ -133,6 +139,7 @@ int run_export(const cli::RenderArgs& args) {
     std::string text;
     for (const std::string& line : loaded.echo) text += line + "\n";
     write_text_atomically(args.output, text);
+    cli::write_deps_file(args, loaded.files);
     return 0;
   }
   const LoadResult loaded = load(args.scene, args);
@@ -159,6 +166,7 @@ int run_export(const cli::RenderArgs& args) {
     for (const auto& o : loaded.scene.objects) all.append(*o.mesh);
     write_mesh(all, args.output);
   }
+  cli::write_deps_file(args, loaded.files);
   return 0;
 }
 
@@ -178,6 +186,7 @@ int run_views(const cli::ViewsArgs& args) {
   if (const std::size_t n = cli::print_diagnostics(at_scene, args.common))
     throw Error(std::to_string(n) + (n == 1 ? " warning treated as an error" : " warnings treated as errors") + " (--werror)");
   write_drawing(drawing, args.common.output, args.dpi);
+  cli::write_deps_file(args.common, loaded.files);
   return 0;
 }
 
@@ -206,7 +215,7 @@ int main(int argc, char** argv) {
   cli::block_stop_signals();  // before any thread starts, so that every thread inherits it
   // `render` may be omitted: `render3d model.stl -o out.png`.
   std::vector<std::string> words(argv + 1, argv + argc);
-  const std::vector<std::string> commands{"render", "export", "diff", "views", "edit"};
+  const std::vector<std::string> commands{"render", "export", "diff", "views", "batch", "edit"};
   if (!words.empty() && words[0][0] != '-' &&
       std::find(commands.begin(), commands.end(), words[0]) == commands.end())
     words.insert(words.begin(), "render");
@@ -225,6 +234,9 @@ int main(int argc, char** argv) {
   cli::ViewsArgs views_args;
   auto* views_cmd = app.add_subcommand("views", "three-view drawing (front, top, right; optional isometric) as SVG or PNG");
   cli::add_views_options(*views_cmd, views_args);
+  cli::batch::BatchArgs batch_args;
+  auto* batch_cmd = app.add_subcommand("batch", "many renders from a job list (JSON lines) or an animation's frames, on a pool of processes");
+  cli::batch::add_batch_options(*batch_cmd, batch_args);
   editor::EditArgs edit_args;
   auto* edit_cmd = app.add_subcommand("edit", "the interactive editor: a web page on 127.0.0.1");
   editor::add_edit_options(*edit_cmd, edit_args);
@@ -253,7 +265,7 @@ int main(int argc, char** argv) {
     ~KeepOutputs() { r3d::keep_output_files(); }
   } keep_outputs;
   try {
-    if (!edit_cmd->parsed())  // the editor takes the signals itself
+    if (!edit_cmd->parsed())  // the editor takes the signals itself (a batch has no --timeout)
       cli::start_stop_watcher(cli::timeout_seconds(render_cmd->parsed() ? render_args
                                                    : export_cmd->parsed() ? export_args
                                                                           : views_args.common),
@@ -263,6 +275,10 @@ int main(int argc, char** argv) {
     if (diff_cmd->parsed()) return run_diff(diff_args);
     if (views_cmd->parsed()) return run_views(views_args);
     if (edit_cmd->parsed()) return editor::run_edit(edit_args);
+    if (batch_cmd->parsed()) {
+      batch_args.render_options = batch_cmd->remaining();
+      return cli::batch::run_batch(batch_args);
+    }
     std::cerr << "render3d: error: this command is not available yet\n";
     return 2;
   } catch (const Error& e) {

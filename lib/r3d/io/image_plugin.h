@@ -11,7 +11,7 @@
 namespace r3d::image_plugin {
 
 // Bumped whenever Api or the types below change: a stale plugin is refused, not called.
-inline constexpr int abi_version = 1;
+inline constexpr int abi_version = 2;
 
 enum class PixelType { uint8, uint16, float32, other };
 
@@ -50,6 +50,10 @@ struct Api {
   bool (*read)(const std::string& path, ReadResult& out, std::string& error);
   // The size the file's header announces, without decoding the pixels.
   bool (*read_size)(const std::string& path, int& width, int& height, std::string& error);
+  // Image files of one size (`frames`, in order) as one animation in a multi-image format
+  // (GIF), `fps` frames a second, looping; `file` is a temporary name as for open_writer.
+  bool (*write_animation)(const std::vector<std::string>& frames, const std::string& format_path,
+                          const std::string& file, double fps, std::string& error);
 };
 
 // The plugin's file (core/plugin.h says where it is looked for) and its one exported symbol.

@@ -4,6 +4,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cmath>
 #include <exception>
 
 namespace {
@@ -105,7 +106,48 @@ bool read_size(const std::string& path, int& width, int& height, std::string& er
   return false;
 }
 
-const Api api{abi_version, &open_writer, &read, &read_size};
+bool write_animation(const std::vector<std::string>& frames, const std::string& format_path, const std::string& file,
+                     double fps, std::string& error) try {
+  auto out = OIIO::ImageOutput::create(format_path);
+  if (!out) {
+    error = OIIO::geterror();
+    return false;
+  }
+  if (!out->supports("multiimage") || !out->supports("appendsubimage")) {
+    error = std::string(out->format_name()) + " files hold one image, not an animation";
+    return false;
+  }
+  std::vector<unsigned char> pixels;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    auto in = OIIO::ImageInput::open(frames[i]);
+    if (!in) {
+      error = OIIO::geterror();
+      return false;
+    }
+    OIIO::ImageSpec spec(in->spec().width, in->spec().height, in->spec().nchannels, OIIO::TypeDesc::UINT8);
+    spec.alpha_channel = in->spec().alpha_channel;
+    const int rate[2] = {int(std::lround(fps * 100)), 100};
+    spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
+    spec.attribute("oiio:Movie", 1);
+    spec.attribute("oiio:LoopCount", 0);  // forever
+    pixels.resize(std::size_t(spec.width) * spec.height * spec.nchannels);
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data())) {
+      error = in->geterror();
+      return false;
+    }
+    if (!out->open(file, spec, i == 0 ? OIIO::ImageOutput::Create : OIIO::ImageOutput::AppendSubimage) ||
+        !out->write_image(OIIO::TypeDesc::UINT8, pixels.data())) {
+      error = out->geterror();
+      return false;
+    }
+  }
+  return out->close() || (error = out->geterror(), false);
+} catch (const std::exception& e) {
+  error = e.what();
+  return false;
+}
+
+const Api api{abi_version, &open_writer, &read, &read_size, &write_animation};
 
 }  // namespace
 

@@ -54,7 +54,7 @@ csg::NodePtr m_molecule(ModuleCall& c) {
   const Resolution res = c.resolution();
   if (res.fn > 0) o.sphere_fragments = o.cylinder_fragments = std::max(6, int(std::min(res.fn, 200.0)));
 
-  const std::string path = data_file_path(a[0].as_string(), c.loc());
+  const std::string path = data_file_path(c.ev, a[0].as_string(), c.loc());
   Molecule mol;
   std::vector<MoleculePart> parts;
   try {

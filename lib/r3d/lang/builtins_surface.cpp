@@ -164,18 +164,21 @@ Mesh surface_mesh(const Grid& g, bool center) {
 
 }  // namespace
 
-std::string data_file_path(const std::string& name, const SourceLoc& from) {
+std::string data_file_path(Evaluator& ev, const std::string& name, const SourceLoc& from) {
   namespace fs = std::filesystem;
   const fs::path p(name);
-  if (p.is_absolute() || from.file.empty()) return p.lexically_normal().string();
-  return (fs::path(from.file).parent_path() / p).lexically_normal().string();
+  const std::string path = p.is_absolute() || from.file.empty()
+                               ? p.lexically_normal().string()
+                               : (fs::path(from.file).parent_path() / p).lexically_normal().string();
+  ev.note_file(path);
+  return path;
 }
 
 csg::NodePtr m_surface(ModuleCall& c) {
   auto a = c.bind({"file", "center", "invert", "convexity"});
   c.warn_if_children();
   if (!a[0].is_string()) c.fail("surface() needs file = \"name.dat\" or an image file");
-  const std::string path = data_file_path(a[0].as_string(), c.loc());
+  const std::string path = data_file_path(c.ev, a[0].as_string(), c.loc());
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) c.fail("cannot open the surface file '" + path + "'");
   const bool center = a[1].is_bool() && a[1].as_bool();

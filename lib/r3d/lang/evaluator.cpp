@@ -7,6 +7,7 @@
 
 #include <pthread.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -219,7 +220,13 @@ std::shared_ptr<const Program> Evaluator::load_file(const std::string& path, con
     throw ParseError(e.message(), e.loc(), std::move(notes));
   }
   files_.emplace(path, prog);
+  note_file(path);
   return prog;
+}
+
+void Evaluator::note_file(const std::string& path) {
+  if (std::find(result_.files.begin(), result_.files.end(), path) == result_.files.end())
+    result_.files.push_back(path);
 }
 
 const Library* Evaluator::load_library(const Stmt& st) {

@@ -161,6 +161,8 @@ class Evaluator {
   void set_camera(const Camera& c, const SourceLoc& loc);
   void add_light(const Light& l) { result_.lights.push_back(l); }
   void set_axes(double length) { result_.axes = length; }
+  // A file the scene reads (EvalResult::files), listed once.
+  void note_file(const std::string& path);
   const std::vector<std::string>& module_stack() const { return module_names_; }
   Diagnostics& diagnostics() { return diag_; }
   // Primitives with the same parameters share one mesh (a scene of 1000 equal spheres holds

@@ -61,7 +61,9 @@ EvalResult evaluate_file(const std::string& path, const EvalOptions& options, Di
   if (!in) throw IoError("cannot read '" + path + "'", SourceLoc{path});
   std::stringstream ss;
   ss << in.rdbuf();
-  return evaluate_source(ss.str(), path, options, diagnostics);
+  EvalResult result = evaluate_source(ss.str(), path, options, diagnostics);
+  result.files.insert(result.files.begin(), path);
+  return result;
 }
 
 }  // namespace r3d::lang

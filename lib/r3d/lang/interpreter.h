@@ -72,6 +72,10 @@ struct EvalResult {
   // root's parts by top-level statement, in order (statements that made nothing are left out;
   // with a '!' modifier, that one subtree).
   std::vector<TopLevelNode> top_level;
+  // Every file the evaluation read, first read first: the main file (evaluate_file), include
+  // and use files, and the data files of import(), surface() and the like (`render3d -d`,
+  // batches' up-to-date check). Fonts are not listed.
+  std::vector<std::string> files;
 };
 
 // Throws IoError when the file cannot be read, ParseError for a syntax error, EvalError for

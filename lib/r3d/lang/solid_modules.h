@@ -10,8 +10,8 @@
 namespace r3d::lang {
 
 // A data file named in a scene: relative names are taken from the folder of the file that
-// names it (as OpenSCAD's import() and surface() do).
-std::string data_file_path(const std::string& name, const SourceLoc& from);
+// names it (as OpenSCAD's import() and surface() do). Noted as read (EvalResult::files).
+std::string data_file_path(Evaluator& ev, const std::string& name, const SourceLoc& from);
 
 // linear_extrude(file=...) and rotate_extrude(file=...), deprecated in OpenSCAD but accepted
 // with its warning: the DXF drawing (layer, origin, scale as import() takes them) is the shape.

@@ -20,6 +20,7 @@ LoadResult load_mesh_file(const std::string& path, Diagnostics& diagnostics) {
                      SourceLoc{path, 0, 0});
   Object& obj = r.scene.add(std::move(mesh), Material{}, std::filesystem::path(path).stem().string());
   obj.loc = SourceLoc{path, 0, 0};
+  r.files = {path};
   return r;
 }
 
@@ -27,6 +28,7 @@ LoadResult load_language_file(const std::string& path, const LoadOptions& option
   lang::EvalResult eval = lang::evaluate_file(path, options.eval, diagnostics);
   LoadResult r;
   r.echo = std::move(eval.echo);
+  r.files = std::move(eval.files);
   r.scene.camera = eval.camera;
   r.scene.lights = std::move(eval.lights);
   r.scene.axes = eval.axes;

@@ -26,6 +26,8 @@ struct LoadResult {
   bool two_dimensional = false;
   SourceLoc top_level;  // where that top level was made
   Polygon2d shape;      // that top level's clean shape (for DXF/SVG export)
+  // The files read: the mesh file, or a scene file and what it read (lang::EvalResult::files).
+  std::vector<std::string> files;
 
   bool empty() const { return scene.objects.empty() && shape.empty(); }
 };
