@@ -96,6 +96,7 @@ if(TARGET render3d_cli)
   r3d_add_cli_test(cli.molecule_terrain molecule_terrain_test.py)
   r3d_add_cli_test(cli.modeling modeling_test.py)
   r3d_add_cli_test(cli.startup startup_test.py)
+  r3d_add_cli_test(cli.batch batch_test.py)
 endif()
 
 # The library's house rules (tests/lint).

@@ -29,7 +29,7 @@ if(NOT DEFINED SKBUILD_PROJECT_NAME)
   set(R3D_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/render3d)
   set(R3D_PYTHON_PACKAGE_DIR ${R3D_PYTHON_PACKAGE_DIR} PARENT_SCOPE)  # for tests.cmake
   set_target_properties(_render3d PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${R3D_PYTHON_PACKAGE_DIR})
-  foreach(f __init__.py _render3d.pyi py.typed)
+  foreach(f __init__.py batch.py _render3d.pyi py.typed)
     configure_file(${CMAKE_CURRENT_SOURCE_DIR}/render3d/${f} ${R3D_PYTHON_PACKAGE_DIR}/${f} COPYONLY)
   endforeach()
   # The standard library where the wheel has it (a link: edits show without a rebuild).

@@ -50,6 +50,9 @@ from ._render3d import (
     write_views,
 )
 
+# render3d.batch.render_many: many renders on local processes or a Dask cluster.
+from . import batch  # noqa: E402  (after the module it uses)
+
 __all__ = [
     "Camera",
     "CompareResult",

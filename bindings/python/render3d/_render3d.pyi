@@ -267,9 +267,11 @@ def load_scene(
     library_paths: Optional[Sequence[_PathLike]] = None,
     t: float = 0.0,
     echo: _Echo = None,
+    files: Optional[list[str]] = None,
 ) -> Scene:
     """.scad/.r3d scenes and mesh files. defines: {name: value} or ['name=expr'] (-D);
-    t: $t; echo: None prints ECHO lines, a callable gets each, False drops them."""
+    t: $t; echo: None prints ECHO lines, a callable gets each, False drops them; files: a list
+    the files the scene read are appended to (as render3d -d lists them)."""
 
 # ---- CSG ------------------------------------------------------------------------------------
 
@@ -338,6 +340,7 @@ class _RenderFileKeywords(_RenderKeywords, total=False):
     library_paths: Optional[Sequence[_PathLike]]
     t: float
     echo: _Echo
+    files: Optional[list[str]]
 
 # aov=None -> Image; one name -> its array; a list of names -> a dict.
 @overload

@@ -53,9 +53,11 @@ py::bytes scene_png(const Scene& scene);
 
 // load_scene / render_file: r3d::load_scene_file with LoadOptions from keywords (defines: a
 // dict of Python values or "name=value" strings; library_paths; t = $t). Diagnostics become
-// SceneWarnings; echo lines go to `echo` (None: print, a callable, or False: dropped).
+// SceneWarnings; echo lines go to `echo` (None: print, a callable, or False: dropped). When
+// `files` is a list, the files the scene read are appended to it (LoadResult::files).
 LoadOptions load_options(py::handle defines, py::handle library_paths, double t);
-Scene load_scene_checked(const std::string& path, const LoadOptions& options, py::handle echo);
+Scene load_scene_checked(const std::string& path, const LoadOptions& options, py::handle echo,
+                         py::handle files = py::none());
 
 // Issues a Python warning of category render3d.SceneWarning.
 void warn(const std::string& message);

@@ -223,7 +223,7 @@ void declare_render(py::module_& m) {
   // pybind11 keeps the pointer: the texts live as long as the module.
   static const std::string render_doc = std::string("Renders a Scene (r3d::render).\n") + kOptionsDoc;
   static const std::string render_file_doc =
-      std::string("Loads a scene or mesh file (load_scene: defines, library_paths, t, echo) and renders it,\n"
+      std::string("Loads a scene or mesh file (load_scene: defines, library_paths, t, echo, files) and renders it,\n"
                   "as `render3d FILE -o OUT` does.\n") + kOptionsDoc;
   std::apply([&](auto... keywords) {
     m.def("render",
@@ -232,16 +232,16 @@ void declare_render(py::module_& m) {
           }),
           py::arg("scene"), keywords..., render_doc.c_str());
     m.def("render_file",
-          with_keywords<py::handle, py::handle, py::handle, double, py::handle>(
+          with_keywords<py::handle, py::handle, py::handle, double, py::handle, py::handle>(
               [](py::handle path, const RenderKeywords& k, py::handle defines, py::handle library_paths, double t,
-                 py::handle echo) {
+                 py::handle echo, py::handle files) {
                 const std::string p = to_path(path);
                 const Request r = make_request(k);
-                Scene scene = load_scene_checked(p, load_options(defines, library_paths, t), echo);
+                Scene scene = load_scene_checked(p, load_options(defines, library_paths, t), echo, files);
                 return run(std::move(scene), r, p);
               }),
           py::arg("path"), keywords..., py::arg("defines") = py::none(), py::arg("library_paths") = py::none(),
-          py::arg("t") = 0.0, py::arg("echo") = py::none(), render_file_doc.c_str());
+          py::arg("t") = 0.0, py::arg("echo") = py::none(), py::arg("files") = py::none(), render_file_doc.c_str());
   }, render_keywords());
 }
 

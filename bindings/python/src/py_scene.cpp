@@ -98,7 +98,9 @@ LoadOptions load_options(py::handle defines, py::handle library_paths, double t)
   return o;
 }
 
-Scene load_scene_checked(const std::string& path, const LoadOptions& options, py::handle echo) {
+Scene load_scene_checked(const std::string& path, const LoadOptions& options, py::handle echo, py::handle files) {
+  if (!files.is_none() && !py::isinstance<py::list>(files))
+    throw UsageError("files: expected a list (the files the scene reads are appended to it)");
   Diagnostics diagnostics;
   LoadResult r;
   auto report = [&] {
@@ -118,6 +120,8 @@ Scene load_scene_checked(const std::string& path, const LoadOptions& options, py
   } else if (!(py::isinstance<py::bool_>(echo) && !py::cast<bool>(echo))) {
     for (const auto& line : r.echo) echo(line);
   }
+  if (!files.is_none())
+    for (const auto& f : r.files) files.attr("append")(py::str(f));
   return std::move(r.scene);
 }
 
@@ -328,12 +332,13 @@ material) with a Material (default OpenSCAD's yellow). Returns the (last) Object
       .def("_repr_png_", [](const Scene& s) { return scene_png(s); },
            "PNG bytes of the scene rendered at 480 x 360 pixels with its own camera and lights, for Jupyter.");
 
-  m.def("load_scene", [](py::handle path, py::handle defines, py::handle library_paths, double t, py::handle echo) {
+  m.def("load_scene", [](py::handle path, py::handle defines, py::handle library_paths, double t, py::handle echo,
+                         py::handle files) {
           const std::string p = to_path(path);
-          return std::make_shared<Scene>(load_scene_checked(p, load_options(defines, library_paths, t), echo));
+          return std::make_shared<Scene>(load_scene_checked(p, load_options(defines, library_paths, t), echo, files));
         },
         py::arg("path"), py::kw_only(), py::arg("defines") = py::none(), py::arg("library_paths") = py::none(),
-        py::arg("t") = 0.0, py::arg("echo") = py::none(), R"doc(
+        py::arg("t") = 0.0, py::arg("echo") = py::none(), py::arg("files") = py::none(), R"doc(
 Loads a scene file (r3d::load_scene_file): .scad/.r3d scenes (evaluated, CSG evaluated exactly,
 the GIL released) and mesh files (.stl .obj .off .ply, one object).
 
@@ -341,6 +346,8 @@ defines: OpenSCAD's -D overrides, a dict {name: value} of Python values (numbers
 strings, lists, None = undef) or a list of 'name=expression' strings.
 library_paths: folders searched by include <f> / use <f>. t: $t.
 echo: None prints the ECHO lines, a callable receives each, False drops them.
+files: a list to which the files the scene read are appended (the scene, include/use files,
+import() and surface() data), as `render3d -d` lists them (render3d.batch's up-to-date check).
 Warnings go to the warnings module (SceneWarning). Raises IoError (missing or unreadable),
 ParseError / EvalError (with file, line, column and notes) or GeometryError.)doc");
 }
