@@ -19,7 +19,8 @@ stage() { echo "== $1 (at ${SECONDS} s)"; }
 # build/python/ (bindings/python/tests.cmake).
 stage "Python venv"
 python3 -m venv .venv
-.venv/bin/pip install -q numpy pytest scikit-build-core auditwheel patchelf
+# dask[distributed]: render3d.batch's tests run a LocalCluster (tests/python/test_batch.py).
+.venv/bin/pip install -q numpy pytest scikit-build-core auditwheel patchelf "dask[distributed]"
 
 stage "Release build"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DR3D_REQUIRE_REFERENCE=ON -DR3D_BUILD_PYTHON=ON \

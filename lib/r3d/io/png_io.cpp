@@ -221,7 +221,9 @@ bool read_png(const std::string& path, ReadResult& out, std::string& error) {
 }  // namespace
 
 const image_plugin::Api& png_api() {
-  static const image_plugin::Api api{image_plugin::abi_version, &open_png_writer, &read_png, &read_png_size};
+  // No write_animation: animated PNGs are assembled by io/animation_io.cpp from the frames' data.
+  static const image_plugin::Api api{image_plugin::abi_version, &open_png_writer, &read_png, &read_png_size,
+                                     nullptr};
   return api;
 }
 
