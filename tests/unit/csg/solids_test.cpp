@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "test_meshes.h"
 
 using namespace r3d;
@@ -48,6 +50,35 @@ TEST_CASE("solids: the convex hull of points is closed, outward and exact", "[cs
   // Fewer than four points, or all in a plane: no volume, no mesh.
   CHECK(csg::convex_hull({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}).triangles.empty());
   CHECK(csg::convex_hull({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 3, 0}}).triangles.empty());
+}
+
+TEST_CASE("solids: the hull of the same points is the same mesh, whatever their order", "[csg][solids]") {
+  // Two spheres apart: the band between them is parallelograms (four coplanar points each),
+  // which CGAL splits into triangles differently as its path changes. Points on the cube's
+  // edges and faces are not extreme and must not become vertices.
+  std::vector<vec3> pts;
+  Resolution res;
+  res.fn = 16;
+  for (const vec3 centre : {vec3(0, 0, 0), vec3(10, 4, 3)})
+    for (const vec3& p : make_sphere(2, res).positions) pts.push_back(p + centre);
+  for (int i = 0; i <= 4; ++i) pts.emplace_back(-3 + i * 0.5, -3, -3);  // on an edge of a box
+  for (int i = 0; i < 8; ++i) pts.emplace_back(i & 1 ? 1 : -3, i & 2 ? 1 : -3, i & 4 ? 1 : -3);
+  pts.emplace_back(-1, -1, -3);  // in a face of that box
+  const Mesh first = csg::convex_hull(pts);
+  CHECK(csg::is_convex(first));
+  for (const auto& p : first.positions) CHECK(!(p.y == -3 && p.z == -3 && p.x > -3 && p.x < 1));
+  CHECK(std::find(first.positions.begin(), first.positions.end(), vec3(-1, -1, -3)) == first.positions.end());
+  std::uint64_t state = 12345;  // a fixed shuffle (std::shuffle's order is the library's)
+  for (int round = 0; round < 5; ++round) {
+    for (std::size_t i = pts.size() - 1; i > 0; --i) {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      std::swap(pts[i], pts[(state >> 33) % (i + 1)]);
+    }
+    const Mesh again = csg::convex_hull(pts);
+    CHECK(again.positions == first.positions);
+    REQUIRE(again.triangles.size() == first.triangles.size());
+    for (std::size_t i = 0; i < first.triangles.size(); ++i) CHECK(again.triangles[i] == first.triangles[i]);
+  }
 }
 
 TEST_CASE("solids: 2D convex hull", "[csg][solids]") {

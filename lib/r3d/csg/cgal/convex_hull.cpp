@@ -3,10 +3,14 @@
 #include "r3d/csg/solids.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Projection_traits_xy_3.h>
+#include <CGAL/Projection_traits_xz_3.h>
+#include <CGAL/Projection_traits_yz_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_2.h>
 #include <CGAL/convex_hull_3.h>
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <map>
@@ -50,6 +54,80 @@ std::vector<std::uint32_t> weld_ids(const Mesh& m, std::vector<P3>* unique = nul
   return id;
 }
 
+// The extreme points of one planar facet, in order around it (either way round): the 2D hull
+// in the axis plane the facet is least tilted to (exact predicates; collinear points left out).
+std::vector<P3> facet_ring(const std::vector<P3>& pts, const K::Vector_3& normal) {
+  const double ax = std::abs(normal.x()), ay = std::abs(normal.y()), az = std::abs(normal.z());
+  std::vector<P3> ring;
+  if (az >= ax && az >= ay)
+    CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(ring), CGAL::Projection_traits_xy_3<K>());
+  else if (ay >= ax)
+    CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(ring), CGAL::Projection_traits_xz_3<K>());
+  else
+    CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(ring), CGAL::Projection_traits_yz_3<K>());
+  return ring;
+}
+
+// CGAL's hull splits a facet of four or more coplanar points (the parallelograms between two
+// translated spheres) into triangles in an order that depends on where its memory landed: the
+// same points gave different meshes in one process (a Python session, a batch worker). So the
+// hull is rebuilt from what is unique about it: its facets (CGAL's coplanar neighbours, joined),
+// each a convex polygon of extreme points fanned from its smallest point; vertices sorted.
+Mesh canonical_hull(const CGAL::Surface_mesh<P3>& sm) {
+  std::vector<std::size_t> parent(sm.number_of_faces() + sm.number_of_removed_faces());  // by face index
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  const auto find = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (auto e : sm.edges()) {
+    const auto h = sm.halfedge(e), o = sm.opposite(h);
+    if (sm.is_border(h) || sm.is_border(o)) continue;
+    const P3& a = sm.point(sm.source(h));
+    const P3& b = sm.point(sm.target(h));
+    const P3& c = sm.point(sm.target(sm.next(h)));
+    const P3& d = sm.point(sm.target(sm.next(o)));
+    if (CGAL::coplanar(a, b, c, d)) parent[find(sm.face(h).idx())] = find(sm.face(o).idx());
+  }
+  std::map<std::size_t, std::vector<P3>> facets;  // by root: its triangles' corners
+  std::map<std::size_t, K::Vector_3> normals;      // an outward normal of each
+  for (auto f : sm.faces()) {
+    const std::size_t i = f.idx();
+    const auto h = sm.halfedge(f);
+    const P3 &a = sm.point(sm.source(h)), &b = sm.point(sm.target(h)), &c = sm.point(sm.target(sm.next(h)));
+    facets[find(i)].insert(facets[find(i)].end(), {a, b, c});
+    normals.emplace(find(i), CGAL::cross_product(b - a, c - a));
+  }
+  std::vector<std::vector<P3>> rings;
+  std::map<std::array<double, 3>, std::uint32_t> index;  // sorted: the vertices' order
+  for (auto& [root, pts] : facets) {
+    std::sort(pts.begin(), pts.end());
+    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+    std::vector<P3> ring = facet_ring(pts, normals[root]);
+    const auto first = std::min_element(ring.begin(), ring.end());
+    std::rotate(ring.begin(), first, ring.end());
+    // Counter-clockwise from outside: the ring's (Newell) normal along the outward one.
+    K::Vector_3 n(0, 0, 0);
+    for (std::size_t k = 0; k < ring.size(); ++k)
+      n = n + CGAL::cross_product(ring[k] - CGAL::ORIGIN, ring[(k + 1) % ring.size()] - CGAL::ORIGIN);
+    if (n * normals[root] < 0) std::reverse(ring.begin() + 1, ring.end());
+    for (const P3& p : ring) index.emplace(std::array<double, 3>{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0}, 0);
+    rings.push_back(std::move(ring));
+  }
+  Mesh out;
+  for (auto& [p, id] : index) {
+    id = static_cast<std::uint32_t>(out.positions.size());
+    out.positions.emplace_back(p[0], p[1], p[2]);
+  }
+  const auto id = [&](const P3& p) { return index.at({p.x() + 0.0, p.y() + 0.0, p.z() + 0.0}); };
+  for (const auto& ring : rings)
+    for (std::size_t k = 1; k + 1 < ring.size(); ++k) out.triangles.push_back({id(ring[0]), id(ring[k]), id(ring[k + 1])});
+  std::sort(out.triangles.begin(), out.triangles.end(), [](const auto& a, const auto& b) {
+    return std::array<std::uint32_t, 3>{a.x, a.y, a.z} < std::array<std::uint32_t, 3>{b.x, b.y, b.z};
+  });
+  return out;
+}
+
 }  // namespace
 
 Mesh convex_hull(const std::vector<vec3>& points) {
@@ -57,22 +135,10 @@ Mesh convex_hull(const std::vector<vec3>& points) {
   pts.reserve(points.size());
   for (const auto& p : points)
     if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) pts.emplace_back(p.x, p.y, p.z);
-  Mesh out;
-  if (!spans_volume(pts)) return out;
+  if (!spans_volume(pts)) return {};
   CGAL::Surface_mesh<P3> sm;
   CGAL::convex_hull_3(pts.begin(), pts.end(), sm);
-  std::vector<std::uint32_t> index(sm.number_of_vertices() + sm.number_of_removed_vertices(), 0);
-  for (auto v : sm.vertices()) {
-    index[v.idx()] = static_cast<std::uint32_t>(out.positions.size());
-    const P3& p = sm.point(v);
-    out.positions.emplace_back(p.x(), p.y(), p.z());
-  }
-  for (auto f : sm.faces()) {
-    std::vector<std::uint32_t> ring;
-    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) ring.push_back(index[v.idx()]);
-    for (std::size_t k = 1; k + 1 < ring.size(); ++k) out.triangles.push_back({ring[0], ring[k], ring[k + 1]});
-  }
-  return out;
+  return canonical_hull(sm);
 }
 
 Outline2d convex_hull_2d(const std::vector<vec2>& points) {
