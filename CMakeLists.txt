@@ -101,6 +101,12 @@ if(R3D_BUILD_APPS)
     DEPENDS render3d_cli
     COMMENT "Drawing docs/drawings.md's views into docs/images"
     VERBATIM)
+  # docs/batch.md's pictures: thumbnails of the OpenSCAD examples and an animation, by batches.
+  add_custom_target(batch_pictures
+    COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/docs/batch.py --render3d $<TARGET_FILE:render3d_cli>
+    DEPENDS render3d_cli
+    COMMENT "Rendering docs/batch.md's pictures into docs/images"
+    VERBATIM)
 endif()
 if(R3D_BUILD_TESTS)
   enable_testing()

@@ -86,6 +86,8 @@ if(TARGET render3d_cli)
     --render3d $<TARGET_FILE:render3d_cli> --out ${PROJECT_BINARY_DIR}/gallery --markdown "")
   add_test(NAME drawings COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/docs/drawings.py
     --render3d $<TARGET_FILE:render3d_cli> --out ${PROJECT_BINARY_DIR}/drawings --markdown "")
+  add_test(NAME batch_pictures COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/docs/batch.py
+    --render3d $<TARGET_FILE:render3d_cli> --out ${PROJECT_BINARY_DIR}/batch_pictures --data ${R3D_TEST_DATA_DIR} --quick)
   function(r3d_add_cli_test name script)
     add_test(NAME ${name} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}
       $<TARGET_FILE:render3d_cli>)
