@@ -222,6 +222,12 @@ class Batch(unittest.TestCase):
         r = run("batch", aov, "-o", self.path("out"))
         self.assertEqual(r.returncode, 1)
         self.assertIn('"aov" cannot be set in a batch', r.stderr)
+        escape = self.jobs([{"scene": "gear.scad", "output": "../escape.png"},
+                            {"scene": "gear.scad", "output": self.path("abs.png")}], "escape.jsonl")
+        r = run("batch", escape, "-o", self.path("out"))
+        self.assertEqual(r.returncode, 1)
+        self.assertEqual(r.stderr.count("is outside the output folder"), 2, r.stderr)
+        self.assertFalse(os.path.exists(self.path("escape.png")) or os.path.exists(self.path("abs.png")))
 
     def test_deps_file(self):
         deps = self.path("gear.d")

@@ -84,14 +84,14 @@ def test_examples_on_dask_equal_the_cli(cluster, examples, cli, tmp_path):
         assert [json.loads(line)["output"] for line in f] == [j["output"] for j in jobs]
 
 
-def kill_one_worker_when_started(client, out, done):
-    """SIGKILL one worker process once the first frame is back (the batch is under way)."""
-    pids = list(client.run(os.getpid).values())
+def kill_one_worker_when_started(pid, out, done, killed):
+    """SIGKILL the worker process `pid` once the first frame is back (the batch under way)."""
     while not done.is_set():
         if (out / "results.jsonl").exists() and (out / "results.jsonl").stat().st_size > 0:
-            os.kill(pids[0], signal.SIGKILL)
+            os.kill(pid, signal.SIGKILL)
+            killed.append(pid)
             return
-        time.sleep(0.05)
+        time.sleep(0.02)
 
 
 def test_animation_frames_on_dask_survive_a_killed_worker(cluster, cli, tmp_path):
@@ -107,19 +107,22 @@ def test_animation_frames_on_dask_survive_a_killed_worker(cluster, cli, tmp_path
             for i in range(FRAMES)]
     out = tmp_path / "dask"
     out.mkdir()
-    done = threading.Event()
-    killer = threading.Thread(target=kill_one_worker_when_started, args=(client, out, done))
+    pids = sorted(client.run(os.getpid).values())
+    done, killed = threading.Event(), []
+    killer = threading.Thread(target=kill_one_worker_when_started, args=(pids[0], out, done, killed))
     killer.start()
     try:
         records = render3d.batch.render_many(jobs, client, out_dir=out)
     finally:
         done.set()
         killer.join()
+    assert killed, "the batch ended before a worker could be killed"
     assert all(rec["ok"] for rec in records), [r["diagnostics"] for r in records if not r["ok"]]
     frames = [(out / j["output"]).read_bytes() for j in jobs]
     assert frames == [(tmp_path / "cli" / j["output"]).read_bytes() for j in jobs]
     assert len(set(frames)) > FRAMES // 2  # $t moves the arm
     client.wait_for_workers(2, timeout=60)  # the nanny restarted the killed one
+    assert pids[0] not in client.run(os.getpid).values()
 
 
 def test_local_processes_and_rerun(cli, tmp_path):
@@ -155,6 +158,11 @@ def test_local_processes_and_rerun(cli, tmp_path):
     # The CLI resumes what Python did (and the other way round): the same records and hashes.
     r = subprocess.run([str(cli), "batch", str(listing), "-o", str(out)], capture_output=True, text=True)
     assert "2 up to date" in r.stderr, r.stderr
+    # An output outside out_dir is refused.
+    outside = render3d.batch.render_many([{"scene": "gear.scad", "output": "../escape.png"}],
+                                         out_dir=tmp_path / "outside", base_dir=tmp_path)
+    assert "outside the output folder" in outside[0]["diagnostics"][0]["message"]
+    assert not (tmp_path / "escape.png").exists()
 
 
 def test_files_keyword_lists_what_the_scene_read(scad, tmp_path):

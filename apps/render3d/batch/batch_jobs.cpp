@@ -94,6 +94,10 @@ Job make_job(const json& j, const std::string& job_dir, const std::string& out_d
   if (const auto out = j.find("output"); out != j.end()) {
     if (!out->is_string() || out->get<std::string>().empty()) throw LineError{"\"output\": expected a file name"};
     job.output = out->get<std::string>();
+    // Inside OUT: a job list from elsewhere must not write over other files.
+    const fs::path o = fs::path(job.output).lexically_normal();
+    if (o.is_absolute() || o.empty() || *o.begin() == "..")
+      throw LineError{"\"output\": '" + job.output + "' is outside the output folder (give a path relative to it)"};
   } else {
     job.output = scene_path.stem().string() + ".png";
   }

@@ -116,17 +116,25 @@ def _from_error(e):
 
 
 def _default_threads(pool):
-    """Threads for one render: the cores shared out among the renders running at once."""
-    cores = os.cpu_count() or 1
-    running = pool
-    if running is None:
+    """Threads for one render: the machine's cores shared out among the renders it runs at
+    once (pool: a number, or {host: number} for a cluster's machines)."""
+    if isinstance(pool, dict):
         try:
             from distributed import get_worker
-            worker = get_worker()
-            running = getattr(getattr(worker, "state", worker), "nthreads", None)
+            host = get_worker().address.rsplit(":", 1)[0]
+            pool = pool.get(host)
         except (ImportError, ValueError):
-            running = None
-    return max(1, cores // max(1, running or 1))
+            pool = None
+    return max(1, (os.cpu_count() or 1) // max(1, pool or 1))
+
+
+def _renders_by_host(client):
+    """{worker host: renders it runs at once}: the threads of all its worker processes."""
+    out = {}
+    for address, worker in client.scheduler_info().get("workers", {}).items():
+        host = address.rsplit(":", 1)[0]
+        out[host] = out.get(host, 0) + int(worker.get("nthreads", 1))
+    return out
 
 
 def _run_task(task):
@@ -278,6 +286,9 @@ def _completed_dask(tasks, client):
     allowed-failures); only a task that keeps killing workers fails."""
     from distributed import as_completed
 
+    pool = _renders_by_host(client)
+    for task in tasks:
+        task["pool"] = pool
     futures = client.map(_run_task, tasks, pure=False)
     index = {f.key: t["index"] for f, t in zip(futures, tasks)}
     for future in as_completed(futures):
@@ -325,6 +336,8 @@ def render_many(jobs, client=None, *, out_dir=None, base_dir=None, workers=None,
                 output = record["output"] = os.path.splitext(os.path.basename(scene))[0] + ".png"
             if not isinstance(output, str) or not output:
                 raise _JobError('"output": expected a file name')
+            if os.path.isabs(output) or os.path.normpath(output).split(os.sep)[0] == "..":
+                raise _JobError(f'"output": \'{output}\' is outside the output folder (give a path relative to it)')
             if output in outputs:
                 raise _JobError(f"jobs {outputs[output] + 1} and {i + 1} both write '{output}'")
             outputs[output] = i
