@@ -19,7 +19,8 @@ stage() { echo "== $1 (at ${SECONDS} s)"; }
 # build/python/ (bindings/python/tests.cmake).
 stage "Python venv"
 python3 -m venv .venv
-.venv/bin/pip install -q numpy pytest scikit-build-core auditwheel patchelf wheel
+# dask[distributed]: render3d.batch's tests run a LocalCluster (tests/python/test_batch.py).
+.venv/bin/pip install -q numpy pytest scikit-build-core auditwheel patchelf wheel "dask[distributed]"
 
 # The wheel test's bare Debian 12 root (tests/wheel/run.sh) is downloaded meanwhile: the
 # network's time, not the CPU's.
