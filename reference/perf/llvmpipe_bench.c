@@ -13,7 +13,8 @@
  * Index order is given in make_sphere() / make_grid() below.
  *
  * Usage: llvmpipe_bench [--frames N] [--dump DIR] [scene...]
- * Prints "<scene> <median_ms>" per scene on stdout.
+ * Prints "<scene> <median_ms> <median_cpu_ms>" per scene on stdout: wall time per frame, and
+ * the process's CPU time per frame (all threads, llvmpipe's included).
  */
 #define _POSIX_C_SOURCE 200809L
 #define GL_GLEXT_PROTOTYPES 1
@@ -297,6 +298,19 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
+static double cpu_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+static double median(double *t, int n)
+{
+    qsort(t, n, sizeof(double), cmp_double);
+    return n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
+}
+
 /* GL rows are bottom-up; PPM rows are top-down. */
 static void dump_ppm(const char *dir, const char *name)
 {
@@ -318,7 +332,7 @@ static void dump_ppm(const char *dir, const char *name)
     free(row);
 }
 
-static double run_scene(const char *name, int frames, const char *dump_dir)
+static double run_scene(const char *name, int frames, const char *dump_dir, double *cpu_median)
 {
     Mesh m;
     if (!strcmp(name, "sphere_1k")) make_sphere(&m, 32, 16);
@@ -343,18 +357,22 @@ static double run_scene(const char *name, int frames, const char *dump_dir)
     free(m.vtx);
     free(m.idx);
 
-    double *t = xmalloc(frames * sizeof(double));
+    double *t = xmalloc(frames * sizeof(double)), *cpu = xmalloc(frames * sizeof(double));
     for (int f = 0; f < WARMUP + frames; f++) {
-        double t0 = now_ms();
+        double c0 = cpu_ms(), t0 = now_ms();
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, 0);
         glFinish();
-        if (f >= WARMUP) t[f - WARMUP] = now_ms() - t0;
+        if (f >= WARMUP) {
+            t[f - WARMUP] = now_ms() - t0;
+            cpu[f - WARMUP] = cpu_ms() - c0;
+        }
     }
     if (glGetError() != GL_NO_ERROR) die("GL error while rendering");
-    qsort(t, frames, sizeof(double), cmp_double);
-    double med = frames % 2 ? t[frames / 2] : 0.5 * (t[frames / 2 - 1] + t[frames / 2]);
+    double med = median(t, frames);
+    *cpu_median = median(cpu, frames);
     free(t);
+    free(cpu);
 
     if (dump_dir) dump_ppm(dump_dir, name);
     glDeleteBuffers(2, buf);
@@ -408,8 +426,9 @@ int main(int argc, char **argv)
     glClearDepth(1.0);
 
     for (int i = 0; i < ns; i++) {
-        double ms = run_scene(scenes[i], frames, dump_dir);
-        printf("%s %.2f\n", scenes[i], ms);
+        double cpu;
+        double ms = run_scene(scenes[i], frames, dump_dir, &cpu);
+        printf("%s %.2f %.2f\n", scenes[i], ms, cpu);
         fflush(stdout);
     }
     return 0;

@@ -1,11 +1,14 @@
 // render3d's side of the rasterization benchmark: the same four scenes as llvmpipe_bench.c
 // (identical vertices and triangles, camera, light and Blinn-Phong finish), rendered by
-// r3d::render at 1920x1080 with back-face culling and depth test. Prints "<scene> <median_ms>".
+// r3d::render at 1920x1080 with back-face culling and depth test. Prints
+// "<scene> <median_ms> <median_cpu_ms>": wall time per frame, and the process's CPU time per
+// frame (all threads), which a shared machine's load disturbs less than the wall time.
 #include "r3d/io/image_io.h"
 #include "r3d/render/renderer.h"
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -54,6 +57,17 @@ Mesh grid(int nx, int nz) {
       m.triangles.emplace_back(v00, v11, v01);
     }
   return m;
+}
+
+double cpu_ms() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
 Scene make_scene(const std::string& name) {
@@ -105,17 +119,18 @@ int main(int argc, char** argv) {
   opt.background = {0, 0, 0, 1};
   for (const auto& name : scenes) {
     const Scene scene = make_scene(name);
-    std::vector<double> ms;
+    std::vector<double> ms, cpu;
     RenderResult r;
     for (int f = 0; f < 3 + frames; ++f) {
+      const double c0 = cpu_ms();
       const auto t0 = std::chrono::steady_clock::now();
       render_into(scene, opt, r);  // the frame buffer is reused, as the GL side reuses its FBO
       const auto t1 = std::chrono::steady_clock::now();
-      if (f >= 3) ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+      if (f < 3) continue;
+      ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+      cpu.push_back(cpu_ms() - c0);
     }
-    std::sort(ms.begin(), ms.end());
-    const double median = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
-    std::printf("%s %.2f\n", name.c_str(), median);
+    std::printf("%s %.2f %.2f\n", name.c_str(), median(ms), median(cpu));
     std::fflush(stdout);
     if (!dump.empty()) write_image(r.color, dump + "/" + name + ".png");
   }

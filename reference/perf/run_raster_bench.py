@@ -1,38 +1,70 @@
 #!/usr/bin/env python3
 """Runs the rasterization benchmark side by side: Mesa llvmpipe (llvmpipe_bench) and render3d
 (raster_bench), the same four scenes, 2 threads each, in one run; prints a Markdown table of the
-medians and the ratios render3d / llvmpipe.
+medians and the ratios render3d / llvmpipe, of wall time and of CPU time (all threads) per
+frame, then the 1 -> 2 thread scaling of both on sphere_1m.
 
-    python3 reference/perf/run_raster_bench.py build/reference/perf
+    python3 reference/perf/run_raster_bench.py build/reference/perf [frames] [rounds]
+
+The CPU column is the steadier one on a shared machine (the load stretches wall times), but
+only the wall time shows how well the second thread is used.
 """
 import os
 import platform
+import statistics
 import subprocess
 import sys
 
+SCENES = ("sphere_1k", "sphere_100k", "sphere_1m", "grid_1m")
+TRIANGLES = {"sphere_1k": "960", "sphere_100k": "99,224", "sphere_1m": "999,000", "grid_1m": "1,000,000"}
+
 
 def medians(cmd, env=None):
+    """{scene: (wall_ms, cpu_ms)} from a benchmark's "<scene> <ms> <cpu_ms>" lines."""
     out = subprocess.run(cmd, capture_output=True, text=True, check=True, env=env).stdout
-    return {name: float(ms) for name, ms in (line.split() for line in out.splitlines() if line.strip())}
+    return {f[0]: (float(f[1]), float(f[2])) for f in (line.split() for line in out.splitlines() if line.strip())}
 
 
 def main():
     bindir = sys.argv[1] if len(sys.argv) > 1 else "build/reference/perf"
     frames = sys.argv[2] if len(sys.argv) > 2 else "15"
-    env = dict(os.environ, LP_NUM_THREADS="2")
-    # Alternate the two renderers so that a change in machine load hits both alike.
-    gl, r3d = {}, {}
-    for scene in ("sphere_1k", "sphere_100k", "sphere_1m", "grid_1m"):
-        gl.update(medians([os.path.join(bindir, "llvmpipe_bench"), "--frames", frames, scene], env))
-        r3d.update(medians([os.path.join(bindir, "raster_bench"), "--frames", frames, "--threads", "2", scene]))
+    rounds = int(sys.argv[3]) if len(sys.argv) > 3 else 1
+    gl_exe, r3d_exe = os.path.join(bindir, "llvmpipe_bench"), os.path.join(bindir, "raster_bench")
+
+    def gl(threads, scene):
+        return medians([gl_exe, "--frames", frames, scene], dict(os.environ, LP_NUM_THREADS=str(threads)))[scene]
+
+    def r3d(threads, scene):
+        return medians([r3d_exe, "--frames", frames, "--threads", str(threads), scene])[scene]
+
+    # Alternate the two renderers so that a change in machine load hits both alike; with
+    # several rounds, the median of the rounds' medians.
+    runs = {}
+    for _ in range(rounds):
+        for scene in SCENES:
+            runs.setdefault(("gl", scene), []).append(gl(2, scene))
+            runs.setdefault(("r3d", scene), []).append(r3d(2, scene))
+        for threads in (1, 2):
+            runs.setdefault(("gl", threads), []).append(gl(threads, "sphere_1m"))
+            runs.setdefault(("r3d", threads), []).append(r3d(threads, "sphere_1m"))
+    m = {k: (statistics.median(v[0] for v in vs), statistics.median(v[1] for v in vs)) for k, vs in runs.items()}
+
     cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), platform.processor())
-    print(f"1920x1080, per-pixel Blinn-Phong, depth test, back-face culling, 2 threads; {cpu}, {os.cpu_count()} cores")
+    load = os.getloadavg()[0]
+    print(f"1920x1080, per-pixel Blinn-Phong, depth test, back-face culling, 2 threads; {cpu}, "
+          f"{os.cpu_count()} cores, load average {load:.1f}; {rounds} round(s) of {frames} frames")
     print()
-    print("| scene | triangles | llvmpipe ms | render3d ms | render3d / llvmpipe |")
-    print("|---|---|---|---|---|")
-    tris = {"sphere_1k": "960", "sphere_100k": "99,224", "sphere_1m": "999,000", "grid_1m": "1,000,000"}
-    for s in gl:
-        print(f"| {s} | {tris[s]} | {gl[s]:.1f} | {r3d[s]:.1f} | {r3d[s] / gl[s]:.2f} |")
+    print("| scene | triangles | llvmpipe ms | render3d ms | render3d / llvmpipe | llvmpipe CPU ms | render3d CPU ms | CPU ratio |")
+    print("|---|---|---|---|---|---|---|---|")
+    for s in SCENES:
+        (gw, gc), (rw, rc) = m[("gl", s)], m[("r3d", s)]
+        print(f"| {s} | {TRIANGLES[s]} | {gw:.1f} | {rw:.1f} | {rw / gw:.2f} | {gc:.1f} | {rc:.1f} | {rc / gc:.2f} |")
+    print()
+    print("| sphere_1m | 1 thread ms | 2 threads ms | 1 -> 2 scaling |")
+    print("|---|---|---|---|")
+    for name, key in (("llvmpipe", "gl"), ("render3d", "r3d")):
+        one, two = m[(key, 1)][0], m[(key, 2)][0]
+        print(f"| {name} | {one:.1f} | {two:.1f} | {one / two:.2f}x |")
 
 
 if __name__ == "__main__":

@@ -1,4 +1,4 @@
-// A fixed pool of worker threads running index-parallel loops.
+// A pool of worker threads, started on first use and kept, running index-parallel loops.
 // Results never depend on the number of threads: work is split into items whose outputs are
 // independent, and each item is computed the same way whichever thread takes it.
 #pragma once
@@ -12,7 +12,8 @@ namespace r3d {
 unsigned resolve_threads(unsigned requested);
 
 // Calls fn(i) for every i in [0, count) on up to `threads` threads (0 = all), and returns when
-// all calls are done. The first exception thrown by fn is rethrown here.
+// all calls are done. The first exception thrown by fn is rethrown here. A loop started inside
+// another one, or while another caller's loop runs, gets threads of its own.
 void parallel_for(std::size_t count, unsigned threads, const std::function<void(std::size_t)>& fn);
 
 }  // namespace r3d

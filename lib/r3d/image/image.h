@@ -1,21 +1,12 @@
 // An image of linear float pixels, row 0 at the top.
 #pragma once
 
+#include "r3d/core/uninit_vector.h"
+
 #include <cstddef>
-#include <memory>
 #include <vector>
 
 namespace r3d {
-
-// Leaves new elements uninitialised (for buffers that are written in full right away).
-template <class T>
-struct DefaultInitAllocator : std::allocator<T> {
-  template <class U> struct rebind { using other = DefaultInitAllocator<U>; };
-  DefaultInitAllocator() = default;
-  template <class U> DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
-  template <class U> void construct(U* p) noexcept { ::new (static_cast<void*>(p)) U; }
-  template <class U, class... A> void construct(U* p, A&&... a) { ::new (static_cast<void*>(p)) U(std::forward<A>(a)...); }
-};
 
 class Image {
  public:
@@ -42,7 +33,7 @@ class Image {
 
  private:
   int width_ = 0, height_ = 0, channels_ = 0;
-  std::vector<float, DefaultInitAllocator<float>> pixels_;
+  UninitVector<float> pixels_;  // written in full right after sizing
 };
 
 }  // namespace r3d

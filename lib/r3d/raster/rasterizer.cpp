@@ -1,5 +1,7 @@
 #include "r3d/raster/rasterizer.h"
 
+#include "r3d/core/simd_clones.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -18,6 +20,22 @@ std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return -floor_div(-a, b)
 
 // Rounds half away from zero, like lround, without a library call.
 std::int32_t round_fixed(double v) { return std::int32_t(v + (v >= 0 ? 0.5 : -0.5)); }
+
+// Writes the triangle's key into columns [lo, hi] of a row where it is nearer. Every sample
+// is stored (the old key where that is nearer) so that the loop vectorizes; the depth is the
+// same double expression per sample as in the narrow path. Unsigned keys are compared as
+// signed ones with the top bit flipped, which AVX2 has an instruction for.
+R3D_CLONES void fill_span(VisKey* __restrict keys, int lo, int hi, double zrow, float dzdx,
+                          std::uint32_t prim) noexcept {
+  constexpr VisKey flip = VisKey(1) << 63;
+  for (int col = lo; col <= hi; ++col) {
+    float z = float(zrow + double(dzdx) * (double(col) + 0.5));
+    z = z < 0.0f ? 0.0f : (1.0f < z ? 1.0f : z);  // std::clamp's comparisons, NaN kept alike
+    const VisKey key = make_key(z, prim);
+    const VisKey old = keys[col];
+    keys[col] = std::int64_t(key ^ flip) < std::int64_t(old ^ flip) ? key : old;
+  }
+}
 
 }  // namespace
 
@@ -128,13 +146,7 @@ void rasterize(const ScreenTriangle& t, const VisBand& band) noexcept {
       else if (step < 0) hi = std::min(hi, floor_div(base, -step));
       else if (base < 0) { lo = 1; hi = 0; }
     }
-    if (lo > hi) continue;
-    for (std::int64_t col = lo; col <= hi; ++col) {
-      float z = float(zrow + double(t.dzdx) * (double(col) + 0.5));
-      z = std::clamp(z, 0.0f, 1.0f);
-      const VisKey key = make_key(z, t.prim);
-      if (key < keys[col]) keys[col] = key;
-    }
+    if (lo <= hi) fill_span(keys, int(lo), int(hi), zrow, t.dzdx, t.prim);
   }
 }
 

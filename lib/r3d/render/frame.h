@@ -1,6 +1,7 @@
 // The renderer's per-frame working data (internal to lib/r3d/render).
 #pragma once
 
+#include "r3d/core/uninit_vector.h"
 #include "r3d/raster/lines.h"
 #include "r3d/raster/rasterizer.h"
 #include "r3d/render/renderer.h"
@@ -25,11 +26,13 @@ struct PreparedObject {
   CullMode cull = CullMode::back;
   bool casts_shadows = true;
   std::uint32_t first_prim = 0;
-  std::vector<glm::vec4> clip;      // per vertex, clip space
-  std::vector<std::uint8_t> outcode;   // per vertex, planes it is outside of (raster/clip.h)
-  std::vector<ScreenVertex> screen;    // per vertex, projected (valid where outcode is 0)
-  std::vector<glm::vec3> pos;       // per vertex, world space
-  std::vector<glm::vec3> nrm;       // per vertex, world space (phong, gouraud)
+  // Per-vertex arrays are filled in parallel by the vertex stage, so they are sized without
+  // being zeroed first.
+  UninitVector<glm::vec4> clip;      // per vertex, clip space
+  UninitVector<std::uint8_t> outcode;   // per vertex, planes it is outside of (raster/clip.h)
+  UninitVector<ScreenVertex> screen;    // per vertex, projected (valid where outcode is 0)
+  UninitVector<glm::vec3> pos;       // per vertex, world space
+  UninitVector<glm::vec3> nrm;       // per vertex, world space (phong, gouraud)
   std::vector<glm::vec3> lit;       // per vertex colour (gouraud): ambient and unshadowed lights
   std::vector<std::vector<glm::vec3>> lit_shadowed;  // per shadowed light (Frame::shadowed), per vertex
   std::vector<std::uint8_t> edges;  // per triangle feature-edge bits (hidden-line, wireframe)

@@ -109,6 +109,7 @@ int shadow_map_size(const RenderOptions& opt, int width, int height) {
 // triangles as the view (wireframes, which show no faces, cast nothing).
 void shadow_pass(Frame& f, const RenderOptions& opt, unsigned threads) {
   if (opt.draw && *opt.draw != DrawMode::surface) return;
+  if (std::none_of(f.lights.begin(), f.lights.end(), [](const ShadingLight& l) { return l.shadows; })) return;
   std::vector<const Mesh*> casters;
   Bounds bounds;
   for (const auto& p : f.objects) {
@@ -222,7 +223,8 @@ void prepare_frame(const Scene& scene, const RenderOptions& opt, unsigned thread
   if (std::int64_t(opt.width) * opt.aa > (1 << 16) || std::int64_t(opt.height) * opt.aa > (1 << 16))
     throw UsageError("image too large: at most 65536 samples per side");
   const double aspect = double(opt.width) / opt.height;
-  const double axes = scene.axes > 0 ? scene.axes : opt.axes ? default_axes_length(scene.bounds()) : 0.0;
+  const Bounds bounds = scene.bounds(threads);
+  const double axes = scene.axes > 0 ? scene.axes : opt.axes ? default_axes_length(bounds) : 0.0;
   ViewOptions view = opt.view;
   if (axes > 0)
     for (int i = 0; i < 3; ++i) {
@@ -231,7 +233,7 @@ void prepare_frame(const Scene& scene, const RenderOptions& opt, unsigned thread
       view.also_in_depth.add(end);
       view.also_in_depth.add(-end);
     }
-  cam = resolve_camera(scene, view, aspect);
+  cam = resolve_camera(scene, bounds, view, aspect);
   f.aa = opt.aa;
   f.width = opt.width * opt.aa;
   f.height = opt.height * opt.aa;

@@ -22,9 +22,22 @@ struct TriangleCache {
   glm::vec4 clip[3]{};
   // Homogeneous barycentrics: e_i = dot((sx, sy, 1), edge[i]), normalised by their sum.
   glm::vec3 edge[3]{};
-  glm::vec3 face{0};  // unit face normal turned towards the viewer
-  float side = 1;     // -1 when the viewer sees the triangle's back
+  glm::vec3 cross{0};  // the face normal, unnormalised, as the vertices turn
+  float side = 1;      // -1 when the viewer sees the triangle's back
+  bool has_face = false;
+  glm::vec3 face{0};   // unit face normal turned towards the viewer, once face_normal ran
 };
+
+// Only flat shading and degenerate samples need the unit face normal, so it is computed when
+// first asked for rather than for every triangle loaded.
+const glm::vec3& face_normal(const Frame& f, TriangleCache& c) {
+  if (!c.has_face) {
+    const float len = glm::length(c.cross);
+    c.face = len > 0 ? c.side * c.cross / len : -f.forward;
+    c.has_face = true;
+  }
+  return c.face;
+}
 
 void load_triangle(const Frame& f, std::uint32_t prim, TriangleCache& c) {
   c.prim = prim;
@@ -43,12 +56,11 @@ void load_triangle(const Frame& f, std::uint32_t prim, TriangleCache& c) {
   c.edge[1] = glm::cross(vc, va);
   c.edge[2] = glm::cross(va, vb);
   const glm::vec3 &p0 = c.obj->pos[c.tri.x], &p1 = c.obj->pos[c.tri.y], &p2 = c.obj->pos[c.tri.z];
-  const glm::vec3 n = glm::cross(p1 - p0, p2 - p0);
+  c.cross = glm::cross(p1 - p0, p2 - p0);
   // The plane's side facing the eye is the same at every point of the triangle.
   const glm::vec3 to_eye = f.perspective ? f.eye - p0 : -f.forward;
-  c.side = glm::dot(n, to_eye) < 0 ? -1.0f : 1.0f;
-  const float len = glm::length(n);
-  c.face = len > 0 ? c.side * n / len : -f.forward;
+  c.side = glm::dot(c.cross, to_eye) < 0 ? -1.0f : 1.0f;
+  c.has_face = false;
 }
 
 // Distance in samples from sample (px, py) to the nearest feature edge of the triangle, from
@@ -131,7 +143,6 @@ int batch_run(const Frame& f, TriangleCache& tc, const VisKey* keys, int col, fl
   LightingBatch& bt = s.batch;
   float *px = bt.px.data() + i0, *py = bt.py.data() + i0, *pz = bt.pz.data() + i0, *pw = bt.pw.data() + i0;
   float *nx = bt.nx.data() + i0, *ny = bt.ny.data() + i0, *nz = bt.nz.data() + i0;
-  const glm::vec3 face = tc.face;
   const float side = tc.side;
   for (int j = 0; j < n; ++j) {
     const float step = float(j);
@@ -150,6 +161,7 @@ int batch_run(const Frame& f, TriangleCache& tc, const VisKey* keys, int col, fl
       nz[j] = sgn * (nb.z + step * ns.z);
     }
   } else {
+    const glm::vec3 face = face_normal(f, tc);
     std::fill_n(nx, n, face.x);
     std::fill_n(ny, n, face.y);
     std::fill_n(nz, n, face.z);
@@ -210,12 +222,14 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
     const bool smooth = !o.nrm.empty() && m.lighting != Lighting::flat;
     const glm::vec3 b = sum != 0.0f ? e / sum : glm::vec3(1.0f / 3);
     const glm::vec3 p = b.x * o.pos[t.x] + b.y * o.pos[t.y] + b.z * o.pos[t.z];
-    glm::vec3 n = tc.face;
+    glm::vec3 n;
+    float len = 0;
     if (smooth) {
       const glm::vec3 s = b.x * o.nrm[t.x] + b.y * o.nrm[t.y] + b.z * o.nrm[t.z];
-      const float len = glm::length(s);
+      len = glm::length(s);
       if (len > 0) n = tc.side * s / len;
     }
+    if (!(len > 0)) n = face_normal(f, tc);
     if (aovs.depth) aovs.depth[col] = glm::dot(p - f.eye, f.forward);
     if (aovs.id) aovs.id[col] = float(tc.obj_index + 1);
     if (aovs.normal) aovs.normal[col] = n;

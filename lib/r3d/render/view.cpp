@@ -138,7 +138,10 @@ std::optional<Camera> camera_from_values(const std::vector<double>& v) {
 }
 
 Camera resolve_camera(const Scene& scene, const ViewOptions& options, double aspect) {
-  const Bounds bounds = scene.bounds();
+  return resolve_camera(scene, scene.bounds(), options, aspect);
+}
+
+Camera resolve_camera(const Scene& scene, const Bounds& bounds, const ViewOptions& options, double aspect) {
   const Bounds fit = bounds.empty() ? Bounds{vec3(-1), vec3(1)} : bounds;
   bool viewall = options.viewall, autocenter = options.autocenter;
   Camera cam;

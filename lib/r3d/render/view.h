@@ -37,6 +37,8 @@ std::optional<Camera> camera_from_values(const std::vector<double>& values);
 
 // The camera a render of `scene` uses, with near/far planes fitted to the scene's bounds.
 Camera resolve_camera(const Scene& scene, const ViewOptions& options, double aspect);
+// The same with the scene's bounds already known (scene.bounds()).
+Camera resolve_camera(const Scene& scene, const Bounds& bounds, const ViewOptions& options, double aspect);
 
 // The lights a render uses: the scene's, or the default light (SPEC §1: a white directional
 // light over the viewer's left shoulder, casting no shadows) when it has none.

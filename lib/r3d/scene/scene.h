@@ -31,6 +31,9 @@ struct Scene {
   double axes = 0;               // axes(length): coordinate axes drawn this long; 0 = none
 
   Bounds bounds() const;
+  // The same box, the points taken in chunks on up to `threads` threads (0 = all): a render
+  // needs it before anything else, for every frame.
+  Bounds bounds(unsigned threads) const;
   // Adds a world-space mesh; two_sided unless it is closed and oriented (closed_oriented).
   Object& add(Mesh mesh, Material material = {}, std::string name = {});
 };

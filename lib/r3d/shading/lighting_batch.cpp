@@ -1,5 +1,7 @@
 #include "r3d/shading/lighting_batch.h"
 
+#include "r3d/core/simd_clones.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -14,11 +16,6 @@ void LightingBatch::reserve(std::size_t n) {
 namespace {
 
 // Each loop below is a plain element-wise loop over restrict pointers, which GCC vectorizes.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-#define R3D_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define R3D_CLONES
-#endif
 
 // Divides positions by their weight and normalises normals.
 R3D_CLONES void finish_inputs(std::size_t n, float* __restrict px, float* __restrict py,
