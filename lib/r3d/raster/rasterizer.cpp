@@ -121,6 +121,7 @@ void rasterize(const ScreenTriangle& t, const VisBand& band) noexcept {
     const double zrow = double(t.z0) + double(t.dzdy) * (row + 0.5);
     VisKey* keys = band.keys + std::size_t(row - band.y0) * band.width;
     if (narrow) {
+      if (band.covered) band.covered[row - band.y0].add(col_lo, col_hi);
       std::int64_t e[3], step[3];
       for (int i = 0; i < 3; ++i) {
         step[i] = -dy[i] * kSubpixel;
@@ -146,7 +147,9 @@ void rasterize(const ScreenTriangle& t, const VisBand& band) noexcept {
       else if (step < 0) hi = std::min(hi, floor_div(base, -step));
       else if (base < 0) { lo = 1; hi = 0; }
     }
-    if (lo <= hi) fill_span(keys, int(lo), int(hi), zrow, t.dzdx, t.prim);
+    if (lo > hi) continue;
+    if (band.covered) band.covered[row - band.y0].add(std::int32_t(lo), std::int32_t(hi));
+    fill_span(keys, int(lo), int(hi), zrow, t.dzdx, t.prim);
   }
 }
 

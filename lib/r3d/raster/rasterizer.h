@@ -33,6 +33,16 @@ inline float key_depth(VisKey k) {
   return d;
 }
 
+// Columns [first, last] of a row.
+struct RowSpan {
+  std::int32_t first, last;
+  void add(std::int32_t lo, std::int32_t hi) {
+    first = lo < first ? lo : first;
+    last = hi > last ? hi : last;
+  }
+};
+constexpr RowSpan kNoColumns{1 << 30, -1};
+
 enum class CullMode : std::uint8_t { none, back };
 
 // A triangle ready to rasterize: vertices snapped to 1/256 pixel in screen space (x right,
@@ -68,6 +78,9 @@ bool setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, 
 struct VisBand {
   VisKey* keys;  // (y1 - y0) * width keys, row y0 first
   int width, y0, y1;
+  // Optional, two per row: the first and last column any triangle may have written (first >
+  // last while none). Everything outside is still empty, so its keys need not be read.
+  RowSpan* covered = nullptr;
 };
 
 // Rasterizes one triangle into a band: every sample whose centre is inside (top-left rule on

@@ -73,7 +73,8 @@ struct RowAovs {
 };
 
 // Shades one row of the visibility buffer: rgba[4 * col ...] gets the premultiplied sample
-// colour of every column (the background where keys[col] is empty).
-void shade_row(const Frame& frame, const VisKey* keys, int row, float* rgba, const RowAovs& aovs);
+// colour of every column (the background where keys[col] is empty, and outside `covered`,
+// whose keys are not read).
+void shade_row(const Frame& frame, const VisKey* keys, int row, RowSpan covered, float* rgba, const RowAovs& aovs);
 
 }  // namespace r3d::detail

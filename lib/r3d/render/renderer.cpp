@@ -284,6 +284,35 @@ void stream_copy(float* dst, const float* src, std::size_t n) {
   std::copy_n(src, n, dst);
 }
 
+// A thread's visibility buffer, kept from band to band. Only the columns a band covered are
+// reset after it, rather than the whole buffer before each band: most of a frame's samples
+// are often background, written by no triangle.
+class BandKeys {
+ public:
+  VisBand begin(int width, int y0, int y1) {
+    const std::size_t n = std::size_t(y1 - y0) * width;
+    if (!clean_) keys_.assign(std::max(n, keys_.size()), kEmptyKey);
+    else if (keys_.size() < n) keys_.resize(n, kEmptyKey);
+    clean_ = false;  // until end(): an exception in between leaves the buffer to be cleared
+    covered_.assign(std::size_t(y1 - y0), kNoColumns);
+    width_ = width;
+    return {keys_.data(), width, y0, y1, covered_.data()};
+  }
+  void end() {
+    for (std::size_t r = 0; r < covered_.size(); ++r)
+      if (covered_[r].first <= covered_[r].last)
+        std::fill(keys_.begin() + r * width_ + covered_[r].first, keys_.begin() + r * width_ + covered_[r].last + 1,
+                  kEmptyKey);
+    clean_ = true;
+  }
+
+ private:
+  std::vector<VisKey> keys_;
+  std::vector<RowSpan> covered_;
+  std::size_t width_ = 0;
+  bool clean_ = false;  // every key empty
+};
+
 // Band b: scanline Z-buffer, shading, resolve. Pixel row py goes to row py - first_row of
 // out's images.
 void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, RenderResult& out, int first_row) {
@@ -291,9 +320,8 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
   const float inv_samples = 1.0f / float(aa * aa);
   const int y0 = int(b) * f.band_rows, y1 = std::min(f.height, y0 + f.band_rows);
   // A band's visibility buffer is small enough to stay in cache while it is drawn and shaded.
-  thread_local std::vector<VisKey> keys;
-  keys.assign(std::size_t(y1 - y0) * f.width, kEmptyKey);
-  const VisBand band{keys.data(), f.width, y0, y1};
+  thread_local BandKeys band_keys;
+  const VisBand band = band_keys.begin(f.width, y0, y1);
   for (const Chunk& chunk : f.chunks)
     for (std::uint32_t i = chunk.band_start[b]; i < chunk.band_start[b + 1]; ++i)
       rasterize(chunk.tris[chunk.order[i]], band);
@@ -321,7 +349,7 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
                          aov_row && opt.want_id ? id.data() : nullptr,
                          aov_row && opt.want_normal ? normal.data() : nullptr};
       float* row_rgba = samples.data() + std::size_t(sy) * f.width * 4;
-      shade_row(f, keys.data() + std::size_t(row - y0) * f.width, row, row_rgba, aovs);
+      shade_row(f, band.keys + std::size_t(row - y0) * f.width, row, band.covered[row - y0], row_rgba, aovs);
       if (!f.segments.empty()) {
         const std::uint16_t* mask = lines.data() + std::size_t(row - y0) * f.width;
         for (int col = 0; col < f.width; ++col)
@@ -353,6 +381,7 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
           for (int k = 0; k < 3; ++k) out.normal.at(px, oy, k) = normal[c][k];
       }
   }
+  band_keys.end();
 }
 
 }  // namespace

@@ -177,9 +177,19 @@ void put(float* rgba, const glm::vec4& c) {
   rgba[3] = c.a;
 }
 
+// Columns [begin, end) of the row are background.
+void fill_background(const Frame& f, float* rgba, const RowAovs& aovs, int begin, int end) {
+  if (begin >= end) return;
+  const glm::vec4 bg = f.background;
+  for (int c = begin; c < end; ++c) put(rgba + 4 * c, bg);
+  if (aovs.depth) std::fill(aovs.depth + begin, aovs.depth + end, std::numeric_limits<float>::infinity());
+  if (aovs.id) std::fill(aovs.id + begin, aovs.id + end, 0.0f);
+  if (aovs.normal) std::fill(aovs.normal + begin, aovs.normal + end, glm::vec3(0));
+}
+
 }  // namespace
 
-void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const RowAovs& aovs) {
+void shade_row(const Frame& f, const VisKey* keys, int row, RowSpan covered, float* rgba, const RowAovs& aovs) {
   thread_local RowScratch scratch;
   LightingBatch& bt = scratch.batch;
   bt.reserve(std::size_t(f.width));
@@ -188,17 +198,15 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
   scratch.runs.clear();
   TriangleCache tc;
   const float sy = 1.0f - (row + 0.5f) / f.height * 2.0f;
-  const float inf = std::numeric_limits<float>::infinity();
-  for (int col = 0; col < f.width; ++col) {
+  const int first = std::clamp(covered.first, 0, f.width), last = std::clamp(covered.last + 1, first, f.width);
+  fill_background(f, rgba, aovs, 0, first);
+  fill_background(f, rgba, aovs, last, f.width);
+  for (int col = first; col < last; ++col) {
     const VisKey key = keys[col];
     if (key == kEmptyKey) {
       int end = col + 1;
-      while (end < f.width && keys[end] == kEmptyKey) ++end;
-      const glm::vec4 bg = f.background;
-      for (int c = col; c < end; ++c) put(rgba + 4 * c, bg);
-      if (aovs.depth) std::fill(aovs.depth + col, aovs.depth + end, inf);
-      if (aovs.id) std::fill(aovs.id + col, aovs.id + end, 0.0f);
-      if (aovs.normal) std::fill(aovs.normal + col, aovs.normal + end, glm::vec3(0));
+      while (end < last && keys[end] == kEmptyKey) ++end;
+      fill_background(f, rgba, aovs, col, end);
       col = end - 1;
       continue;
     }
