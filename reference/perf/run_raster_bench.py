@@ -4,7 +4,10 @@
 medians and the ratios render3d / llvmpipe, of wall time and of CPU time (all threads) per
 frame, then the 1 -> 2 thread scaling of both on sphere_1m.
 
-    python3 reference/perf/run_raster_bench.py build/reference/perf [frames] [rounds]
+    python3 reference/perf/run_raster_bench.py build/reference/perf [frames] [rounds] [--before OTHER_RASTER_BENCH]
+
+--before runs another build's raster_bench in the same run (the code before a change), taking
+turns with the others.
 
 The CPU column is the steadier one on a shared machine (the load stretches wall times), but
 only the wall time shows how well the second thread is used.
@@ -26,27 +29,38 @@ def medians(cmd, env=None):
 
 
 def main():
-    bindir = sys.argv[1] if len(sys.argv) > 1 else "build/reference/perf"
-    frames = sys.argv[2] if len(sys.argv) > 2 else "15"
-    rounds = int(sys.argv[3]) if len(sys.argv) > 3 else 1
+    args = sys.argv[1:]
+    before_exe = None
+    if "--before" in args:
+        k = args.index("--before")
+        before_exe = args[k + 1]
+        del args[k:k + 2]
+    bindir = args[0] if args else "build/reference/perf"
+    frames = args[1] if len(args) > 1 else "15"
+    rounds = int(args[2]) if len(args) > 2 else 1
     gl_exe, r3d_exe = os.path.join(bindir, "llvmpipe_bench"), os.path.join(bindir, "raster_bench")
 
     def gl(threads, scene):
         return medians([gl_exe, "--frames", frames, scene], dict(os.environ, LP_NUM_THREADS=str(threads)))[scene]
 
-    def r3d(threads, scene):
-        return medians([r3d_exe, "--frames", frames, "--threads", str(threads), scene])[scene]
+    def r3d(threads, scene, exe=r3d_exe):
+        return medians([exe, "--frames", frames, "--threads", str(threads), scene])[scene]
+
+    def before(threads, scene):
+        return r3d(threads, scene, before_exe)
+
+    sides = [("gl", gl), ("r3d", r3d)] + ([("before", before)] if before_exe else [])
 
     # Alternate the two renderers so that a change in machine load hits both alike; with
     # several rounds, the median of the rounds' medians.
     runs = {}
     for _ in range(rounds):
         for scene in SCENES:
-            runs.setdefault(("gl", scene), []).append(gl(2, scene))
-            runs.setdefault(("r3d", scene), []).append(r3d(2, scene))
+            for key, run in sides:
+                runs.setdefault((key, scene), []).append(run(2, scene))
         for threads in (1, 2):
-            runs.setdefault(("gl", threads), []).append(gl(threads, "sphere_1m"))
-            runs.setdefault(("r3d", threads), []).append(r3d(threads, "sphere_1m"))
+            for key, run in sides:
+                runs.setdefault((key, threads), []).append(run(threads, "sphere_1m"))
     m = {k: (statistics.median(v[0] for v in vs), statistics.median(v[1] for v in vs)) for k, vs in runs.items()}
 
     cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), platform.processor())
@@ -59,10 +73,17 @@ def main():
     for s in SCENES:
         (gw, gc), (rw, rc) = m[("gl", s)], m[("r3d", s)]
         print(f"| {s} | {TRIANGLES[s]} | {gw:.1f} | {rw:.1f} | {rw / gw:.2f} | {gc:.1f} | {rc:.1f} | {rc / gc:.2f} |")
+    if before_exe:
+        print()
+        print("| scene | before ms | before / llvmpipe | before CPU ms | CPU ratio | after / before, wall | CPU |")
+        print("|---|---|---|---|---|---|---|")
+        for s in SCENES:
+            (gw, gc), (rw, rc), (bw, bc) = m[("gl", s)], m[("r3d", s)], m[("before", s)]
+            print(f"| {s} | {bw:.1f} | {bw / gw:.2f} | {bc:.1f} | {bc / gc:.2f} | {rw / bw:.2f} | {rc / bc:.2f} |")
     print()
     print("| sphere_1m | 1 thread ms | 2 threads ms | 1 -> 2 scaling |")
     print("|---|---|---|---|")
-    for name, key in (("llvmpipe", "gl"), ("render3d", "r3d")):
+    for name, key in (("llvmpipe", "gl"), ("render3d", "r3d")) + ((("render3d before", "before"),) if before_exe else ()):
         one, two = m[(key, 1)][0], m[(key, 2)][0]
         print(f"| {name} | {one:.1f} | {two:.1f} | {one / two:.2f}x |")
 
