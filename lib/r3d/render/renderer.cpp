@@ -18,6 +18,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <utility>
 #if defined(__SSE2__)
 #include <immintrin.h>
 #endif
@@ -157,17 +158,19 @@ void setup_chunk(Frame& f, std::size_t c) {
       if (setup_triangle(poly[0], poly[i], poly[i + 1], f.width, f.height, obj->cull, prim, st))
         chunk.tris.push_back(st);
   }
-  // Counting sort into bands, keeping submission order within each band.
+  // Counting sort into bands, keeping submission order within each band. Each triangle's
+  // first and last band are found once (two integer divisions, which cost more than the rest).
+  std::vector<std::pair<int, int>> bands(chunk.tris.size());
   chunk.band_start.assign(f.bands + 1, 0);
-  for (const auto& st : chunk.tris)
-    for (int b = st.row_min / f.band_rows; b <= st.row_max / f.band_rows; ++b) ++chunk.band_start[b + 1];
+  for (std::size_t i = 0; i < chunk.tris.size(); ++i) {
+    bands[i] = {chunk.tris[i].row_min / f.band_rows, chunk.tris[i].row_max / f.band_rows};
+    for (int b = bands[i].first; b <= bands[i].second; ++b) ++chunk.band_start[b + 1];
+  }
   for (int b = 0; b < f.bands; ++b) chunk.band_start[b + 1] += chunk.band_start[b];
   chunk.order.resize(chunk.band_start[f.bands]);
   std::vector<std::uint32_t> fill(chunk.band_start.begin(), chunk.band_start.end() - 1);
-  for (std::uint32_t i = 0; i < chunk.tris.size(); ++i) {
-    const auto& st = chunk.tris[i];
-    for (int b = st.row_min / f.band_rows; b <= st.row_max / f.band_rows; ++b) chunk.order[fill[b]++] = i;
-  }
+  for (std::uint32_t i = 0; i < chunk.tris.size(); ++i)
+    for (int b = bands[i].first; b <= bands[i].second; ++b) chunk.order[fill[b]++] = i;
 }
 
 // Projects the feature edges of wireframe objects into screen segments.
