@@ -54,9 +54,9 @@ def main():
         "render3d": [render3d, "render", obj, "-o", os.path.join(work, "r3d.png")] + size,
         "render3d, 16 x 16 (load)": [render3d, "render", obj, "-o", os.path.join(work, "r3d16.png"),
                                      "--imgsize", "16,16"],
-        # As reference/run_pov_diff.py runs it, on 2 threads, with the statistics stream on.
+        # As reference/run_pov_diff.py runs it, on 2 threads, its statistics on stderr.
         "POV-Ray 3.7": ["povray", f"+I{pov}", f"+O{os.path.join(work, 'pov.png')}", "+W1920", "+H1080",
-                        "-D", "-A", "+FN", "File_Gamma=sRGB", "+WT2", "-GA", "+GS"],
+                        "-D", "-A", "+FN", "File_Gamma=sRGB", "+WT2"],
     }
     results = {name: [] for name in cmds}
     for _ in range(runs):
@@ -75,10 +75,10 @@ def main():
             parse = f"{statistics.median(pov_seconds(r[2], 'Parse') for r in rs):.2f}"
             trace = f"{statistics.median(pov_seconds(r[2], 'Trace') for r in rs):.2f}"
         print(f"| {name} | {wall:.2f} | {cpu:.2f} | {parse} | {trace} |")
-    r3d = statistics.median(r[0] for r in results["render3d"])
-    povw = statistics.median(r[0] for r in results["POV-Ray 3.7"])
+    med = {name: [statistics.median(r[k] for r in rs) for k in (0, 1)] for name, rs in results.items()}
+    (r3d_wall, r3d_cpu), (pov_wall, pov_cpu) = med["render3d"], med["POV-Ray 3.7"]
     print()
-    print(f"POV-Ray / render3d, wall: {povw / r3d:.1f}x")
+    print(f"POV-Ray / render3d: wall {pov_wall / r3d_wall:.1f}x, CPU {pov_cpu / r3d_cpu:.1f}x")
 
 
 if __name__ == "__main__":
