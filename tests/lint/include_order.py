@@ -15,7 +15,7 @@ MAY_INCLUDE = {
     "math": [],
     "image": ["core"],
     "geometry": ["core", "math"],
-    "raster": [],
+    "raster": ["core"],
     "scene": ["core", "geometry", "math"],
     "modeling": ["core", "geometry", "math"],
     "io": ["core", "geometry", "image", "math"],
