@@ -139,6 +139,11 @@ if(TARGET render3d_cli)
     $<TARGET_FILE:render3d_cli>)
   set_tests_properties(cli.security PROPERTIES LABELS cli TIMEOUT 600
     ENVIRONMENT "R3D_TEST_DATA_DIR=${R3D_TEST_DATA_DIR}")
+  # The editor server's (items 4, 8, 9, 10): deadlines, cancellation, slow clients, other
+  # sites' pages, files outside the scene's folder.
+  add_test(NAME editor.security COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/security/editor_security_test.py
+    $<TARGET_FILE:render3d_cli>)
+  set_tests_properties(editor.security PROPERTIES LABELS "editor;security" TIMEOUT 300 PROCESSORS 2)
 endif()
 
 # The web editor: API, page source model, the page in headless Chromium.

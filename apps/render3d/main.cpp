@@ -4,6 +4,7 @@
 #include "views_options.h"
 #include "editor/editor_command.h"
 
+#include "r3d/core/cancel.h"
 #include "r3d/core/error.h"
 #include "r3d/drawing/drawing_writer.h"
 #include "r3d/export/pov_writer.h"
@@ -24,6 +25,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -252,12 +254,22 @@ int main(int argc, char** argv) {
   struct KeepOutputs {
     ~KeepOutputs() { r3d::keep_output_files(); }
   } keep_outputs;
+  std::unique_ptr<CancelToken> deadline;
+  std::optional<CancelScope> in_time;
   try {
-    if (!edit_cmd->parsed())  // the editor takes the signals itself
-      cli::start_stop_watcher(cli::timeout_seconds(render_cmd->parsed() ? render_args
-                                                   : export_cmd->parsed() ? export_args
-                                                                          : views_args.common),
-                              json);
+    if (!edit_cmd->parsed()) {  // the editor takes the signals itself
+      const std::optional<double> timeout = cli::timeout_seconds(render_cmd->parsed()   ? render_args
+                                                                 : export_cmd->parsed() ? export_args
+                                                                                        : views_args.common);
+      // --timeout: the work stops at its next cancellation point with the error, and what it
+      // wrote is removed (OutputGuard, the temporaries); the watcher ends the process a second
+      // later should the work be where there is none.
+      if (timeout) {
+        deadline = std::make_unique<CancelToken>(*timeout, fmt::format("timed out after {} s", *timeout));
+        in_time.emplace(deadline.get());
+      }
+      cli::start_stop_watcher(timeout, json, 1.0);
+    }
     if (render_cmd->parsed()) return run_render(render_args);
     if (export_cmd->parsed()) return run_export(export_args);
     if (diff_cmd->parsed()) return run_diff(diff_args);

@@ -52,11 +52,11 @@ void block_stop_signals() {
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
 }
 
-void start_stop_watcher(std::optional<double> timeout_seconds, bool json) {
+void start_stop_watcher(std::optional<double> timeout_seconds, bool json, double grace_seconds) {
   std::optional<std::chrono::steady_clock::time_point> deadline;
   if (timeout_seconds)
-    deadline = std::chrono::steady_clock::now() +
-               std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(*timeout_seconds));
+    deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                      std::chrono::duration<double>(*timeout_seconds + grace_seconds));
   std::thread([=] {
     const sigset_t set = stop_signals();
     const int sig = wait_for_signal(set, deadline);

@@ -241,7 +241,9 @@ def run(server, scene, work):
             st, r = server.post("/api/render", {"source": src, "imgsize": "160,120"})
             hit = server.get(f"/api/pick?x={40 + i}&y=60&deep={i % 2}")
             ids = server.request("/api/ids.png")[1]
-            results.append(st == 200 and r["ok"] and "statement" in hit and pngfile.header(ids) is not None)
+            # A newer render (another thread's) cancels the one in progress: then it says so.
+            done = r["ok"] or r.get("cancelled") is True
+            results.append(st == 200 and done and "statement" in hit and (pngfile.header(ids) is not None))
 
     threads = [threading.Thread(target=worker, args=(k,)) for k in range(3)]
     for t in threads:

@@ -12,7 +12,8 @@ namespace r3d {
 unsigned resolve_threads(unsigned requested);
 
 // Calls fn(i) for every i in [0, count) on up to `threads` threads (0 = all), and returns when
-// all calls are done. The first exception thrown by fn is rethrown here.
+// all calls are done. The first exception thrown by fn is rethrown here. The caller's
+// CancelToken (core/cancel.h) holds in the workers too, and is checked before each item.
 void parallel_for(std::size_t count, unsigned threads, const std::function<void(std::size_t)>& fn);
 
 }  // namespace r3d

@@ -8,6 +8,7 @@
 // apart, so differences and pairwise intersections keep the property.
 #include "r3d/csg/evaluate.h"
 
+#include "r3d/core/cancel.h"
 #include "r3d/core/progress.h"
 
 #include "r3d/csg/evaluate_2d.h"
@@ -263,6 +264,7 @@ class Evaluator {
   }
 
   Component run(Component& a, Component& b, BoolOp op, const Node& n) {
+    check_cancelled();  // between booleans; corefinement also checks inside (exact_mesh.cpp)
     cgal::BooleanInfo info;
     Component r;
     r.exact = cgal::boolean(exact(a), exact(b), op, opt_.force_nef, origin_of(&n), &info);

@@ -4,6 +4,7 @@
 // its exact vertices until a boolean snaps it to Clipper's grid.
 #include "r3d/csg/evaluate_2d.h"
 
+#include "r3d/core/cancel.h"
 #include "r3d/csg/clipper_paths.h"
 
 #include <algorithm>
@@ -46,6 +47,7 @@ class Evaluator2d {
 
   // The node's shape in its parent's frame.
   Polygon2d eval(const Node& n) {
+    check_cancelled();  // per node: a clipping of many shapes is a long loop
     Polygon2d local;
     if (n.op == Op::leaf) {
       if (n.shape) local = n.shape->sanitized ? *n.shape : sanitize(*n.shape, n.loc);

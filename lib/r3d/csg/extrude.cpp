@@ -1,5 +1,6 @@
 #include "r3d/csg/extrude.h"
 
+#include "r3d/core/cancel.h"
 #include "r3d/csg/triangulate_2d.h"
 #include "r3d/math/degree_trig.h"
 #include "r3d/math/saturate.h"
@@ -178,6 +179,7 @@ Mesh linear_extrude(const Polygon2d& shape, const LinearExtrude& p) {
   // slice of a scale with a zero component (where the shorter one would make zero-thickness
   // ears). Triangles that the merge of equal points makes degenerate are dropped.
   for (int j = 0; j < slices; ++j) {
+    check_cancelled();
     const bool back_twist = p.twist * (j + 1) / slices <= p.twist * j / slices;
     const double top_sx = 1 - (1 - p.scale_x) * (j + 1) / slices, top_sy = 1 - (1 - p.scale_y) * (j + 1) / slices;
     const bool any_zero = top_sx == 0 || top_sy == 0;
@@ -232,13 +234,15 @@ Mesh rotate_extrude(const Polygon2d& shape, double angle, const Resolution& res)
   }
   for (const auto& o : shape.outlines) {
     const std::size_t m = o.size();
-    for (int k = 0; k < n; ++k)
+    for (int k = 0; k < n; ++k) {
+      check_cancelled();
       for (std::size_t i = 0; i < m; ++i) {
         const vec2& u = o[i];
         const vec2& w = o[(i + 1) % m];
         // The shape's plane faces against the sweep here (unlike linear_extrude's).
         quad(b, place(u, k), place(u, k + 1), place(w, k + 1), place(w, k));
       }
+    }
   }
   return b.finish();
 }

@@ -59,7 +59,11 @@ csg::NodePtr m_circle(ModuleCall& c) {
   }
   Polygon2d p;
   p.sanitized = true;
-  if (r > 0 && std::isfinite(r)) p.outlines.push_back(circle_outline(r, circle_fragments(r, c.resolution())));
+  if (r > 0 && std::isfinite(r)) {
+    const int n = circle_fragments(r, c.resolution());
+    c.ev.step(c.loc(), std::uint64_t(n));  // its points, before they are made
+    p.outlines.push_back(circle_outline(r, n));
+  }
   return shape_leaf(c, std::move(p));
 }
 

@@ -54,8 +54,11 @@ csg::NodePtr m_sphere(ModuleCall& c) {
   Value r = radius(c, a[1], a[0], "d", "r");
   const double rv = r.is_number() ? r.as_number() : 1.0;
   const Resolution res = c.resolution();
-  return primitive(c, "sphere", c.ev.shared_mesh("sphere", {rv, res.fn, res.fa, res.fs},
-                                                 [&] { return make_sphere(rv, res); }));
+  return primitive(c, "sphere", c.ev.shared_mesh("sphere", {rv, res.fn, res.fa, res.fs}, [&] {
+                     const std::uint64_t n = std::uint64_t(circle_fragments(rv, res));
+                     c.ev.charge_triangles(c.loc(), "sphere", 2 * n * ((n + 1) / 2));
+                     return make_sphere(rv, res);
+                   }));
 }
 
 csg::NodePtr m_cylinder(ModuleCall& c) {
@@ -74,7 +77,11 @@ csg::NodePtr m_cylinder(ModuleCall& c) {
   const Resolution res = c.resolution();
   return primitive(c, "cylinder",
                    c.ev.shared_mesh("cylinder", {h, r1, r2, double(center), res.fn, res.fa, res.fs},
-                                    [&] { return make_cylinder(h, r1, r2, center, res); }));
+                                    [&] {
+                                      const int n = circle_fragments(std::fmax(r1, r2), res);
+                                      c.ev.charge_triangles(c.loc(), "cylinder", 4 * std::uint64_t(n));
+                                      return make_cylinder(h, r1, r2, center, res);
+                                    }));
 }
 
 csg::NodePtr m_polyhedron(ModuleCall& c) {

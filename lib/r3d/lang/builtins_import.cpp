@@ -66,7 +66,7 @@ Polygon2d extrude_file_shape(ModuleCall& c, const Value& file, const Value& laye
          " will be removed in future releases. Use a child import() instead.");
   c.warn_if_children();
   if (!file.is_string()) c.fail(c.name() + "(file=...) needs the name of a DXF file");
-  const std::string path = data_file_path(file.as_string(), c.loc());
+  const std::string path = c.ev.data_file(file.as_string(), c.loc());
   if (!exists(path)) c.fail("cannot open the DXF file '" + path + "'");
   if (extension_of(path) != ".dxf") c.fail(c.name() + "(file=...) reads DXF files only, not '" + path + "'");
   // Cleaned as a child's shape would be (the drawing's paths may overlap or nest).
@@ -86,7 +86,7 @@ csg::NodePtr m_import(ModuleCall& c) {
   if (layer.is_undef() && a[8].is_string()) layer = a[8];
   c.warn_if_children();
   if (!file.is_string()) c.fail("import() needs file = \"name\" (STL, OFF, OBJ, PLY or DXF)");
-  const std::string path = data_file_path(file.as_string(), c.loc());
+  const std::string path = c.ev.data_file(file.as_string(), c.loc());
   if (!exists(path)) c.fail("cannot open the imported file '" + path + "'");
   const std::string ext = extension_of(path);
   if (ext == ".dxf") {
@@ -127,7 +127,7 @@ DxfFunctionArgs dxf_function_args(FunctionCall& c, const char* fname) {
   auto a = bind_args(c.ev, c.args, {"file", "layer", "origin", "scale", "name"});
   if (!a[0].is_string()) c.ev.fail(std::string(fname) + "() needs file = \"name.dxf\"", c.args.loc);
   DxfFunctionArgs out;
-  out.path = data_file_path(a[0].as_string(), c.args.loc);
+  out.path = c.ev.data_file(a[0].as_string(), c.args.loc);
   if (!exists(out.path)) c.ev.fail("cannot open the DXF file '" + out.path + "'", c.args.loc);
   Resolution res;
   out.options = dxf_options(a[1], a[2], a[3], res);

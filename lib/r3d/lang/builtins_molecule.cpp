@@ -2,6 +2,7 @@
 // file as coloured atoms and bonds. Each atom sphere and each half bond is its own leaf with
 // its element's colour, so colours survive into the scene (and through booleans) as color()
 // children do.
+#include "r3d/core/cancel.h"
 #include "r3d/image/color.h"
 #include "r3d/io/molecule_io.h"
 #include "r3d/lang/solid_modules.h"
@@ -54,7 +55,7 @@ csg::NodePtr m_molecule(ModuleCall& c) {
   const Resolution res = c.resolution();
   if (res.fn > 0) o.sphere_fragments = o.cylinder_fragments = std::max(6, int(std::min(res.fn, 200.0)));
 
-  const std::string path = data_file_path(a[0].as_string(), c.loc());
+  const std::string path = c.ev.data_file(a[0].as_string(), c.loc());
   Molecule mol;
   std::vector<MoleculePart> parts;
   try {
@@ -62,6 +63,8 @@ csg::NodePtr m_molecule(ModuleCall& c) {
     c.ev.step(c.loc(), mol.atoms.size());
     parts = molecule_parts(mol, o);
   } catch (const EvalError&) {
+    throw;
+  } catch (const CancelledError&) {
     throw;
   } catch (const Error& e) {
     fail_in_file(c, e);

@@ -7,6 +7,7 @@
 // 1 - luminance (on 0..255) instead.
 #include "r3d/csg/triangulate_2d.h"
 #include "r3d/io/image_io.h"
+#include "r3d/io/quote_word.h"
 #include "r3d/lang/solid_modules.h"
 
 #include <algorithm>
@@ -41,7 +42,7 @@ Grid read_dat(ModuleCall& c, const std::string& path) {
       char* end = nullptr;
       const double v = std::strtod(w.c_str(), &end);
       if (end == w.c_str() || *end != '\0' || !std::isfinite(v))
-        c.fail(path + ":" + std::to_string(number) + ": '" + w + "' is not a number");
+        c.fail(path + ":" + std::to_string(number) + ": " + quote_word(w) + " is not a number");
       row.push_back(v);
     }
     if (!row.empty()) lines.push_back(std::move(row));
@@ -175,7 +176,7 @@ csg::NodePtr m_surface(ModuleCall& c) {
   auto a = c.bind({"file", "center", "invert", "convexity"});
   c.warn_if_children();
   if (!a[0].is_string()) c.fail("surface() needs file = \"name.dat\" or an image file");
-  const std::string path = data_file_path(a[0].as_string(), c.loc());
+  const std::string path = c.ev.data_file(a[0].as_string(), c.loc());
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) c.fail("cannot open the surface file '" + path + "'");
   const bool center = a[1].is_bool() && a[1].as_bool();

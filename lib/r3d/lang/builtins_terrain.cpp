@@ -39,7 +39,7 @@ csg::NodePtr m_terrain(ModuleCall& c) {
   if (!a[0].is_string()) c.fail("terrain() needs file = \"name.asc\" (or .csv, .png)");
   const bool closed = bool_arg(c, a[3], "closed", true);
   const bool center = bool_arg(c, a[4], "center", false);
-  const std::string path = data_file_path(a[0].as_string(), c.loc());
+  const std::string path = c.ev.data_file(a[0].as_string(), c.loc());
   int step = 1;
   if (!a[5].is_undef()) {
     if (!a[5].is_number() || !(a[5].as_number() >= 1) || a[5].as_number() != std::floor(a[5].as_number()))

@@ -2,8 +2,10 @@
 // stack guard, and the helpers builtins use.
 #include "r3d/lang/evaluator.h"
 
+#include "r3d/core/cancel.h"
 #include "r3d/lang/library_folder.h"
 #include "r3d/lang/parser.h"
+#include "r3d/lang/solid_modules.h"
 
 #include <pthread.h>
 
@@ -108,6 +110,19 @@ void Evaluator::over_budget(const SourceLoc& loc) {
            " steps (EvalOptions::max_steps; an endless loop?)", loc);
 }
 
+void Evaluator::check_cancel() {
+  until_cancel_check_ = 4096;
+  check_cancelled();
+}
+
+void Evaluator::charge_triangles(const SourceLoc& loc, const char* what, std::uint64_t triangles) {
+  if (!options_.max_steps || triangles <= steps_left()) return step(loc, triangles);
+  fail(std::string(what) + "() would make " + std::to_string(triangles) +
+           " triangles, more than the evaluation's budget allows (" + std::to_string(steps_left()) +
+           " steps left of EvalOptions::max_steps; lower $fn or raise the budget)",
+       loc);
+}
+
 void Evaluator::step_exact_csg(const csg::Node& root, const SourceLoc& loc) {
   if (options_.max_steps) step(loc, 1000 * triangles_in(root));
 }
@@ -176,27 +191,67 @@ void Evaluator::set_camera(const Camera& c, const SourceLoc& loc) {
   result_.camera = c;
 }
 
+namespace {
+
+// Whether path lies inside folder, links resolved in both (a link in the folder pointing
+// out is outside).
+bool inside_folder(const fs::path& path, const fs::path& folder) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(path, ec);
+  if (ec) return false;
+  const fs::path f = fs::weakly_canonical(folder, ec);
+  if (ec) return false;
+  auto pi = p.begin();
+  for (auto fi = f.begin(); fi != f.end(); ++fi, ++pi) {
+    if (fi->empty() && std::next(fi) == f.end()) break;  // a trailing separator
+    if (pi == p.end() || *pi != *fi) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string Evaluator::data_file(const std::string& name, const SourceLoc& from) const {
+  std::string path = data_file_path(name, from);
+  if (!options_.confine_to.empty() && !inside_folder(path, options_.confine_to))
+    throw IoError("cannot read '" + path + "': outside the scene's folder " + options_.confine_to +
+                      " (the editor reads no other files)",
+                  from);
+  return path;
+}
+
 std::string Evaluator::resolve_path(const std::string& name, const SourceLoc& from) const {
-  std::vector<fs::path> candidates;
   const fs::path p(name);
+  std::vector<fs::path> libraries;  // searched after the including file's own folder
+  if (options_.use_openscadpath)
+    for (const auto& d : split_path_list(std::getenv("OPENSCADPATH"))) libraries.push_back(d);
+  for (const auto& d : options_.library_paths) libraries.push_back(d);
+  if (options_.use_standard_library && !standard_library_folder().empty())
+    libraries.push_back(standard_library_folder());
+  if (options_.use_system_libraries) {
+    if (const char* home = std::getenv("HOME")) libraries.push_back(fs::path(home) / ".local/share/OpenSCAD/libraries");
+    libraries.push_back("/usr/share/openscad/libraries");
+  }
+  std::vector<fs::path> candidates;
   if (p.is_absolute()) {
     candidates.push_back(p);
   } else {
     candidates.push_back(fs::path(from.file).parent_path() / p);
-    if (options_.use_openscadpath)
-      for (const auto& d : split_path_list(std::getenv("OPENSCADPATH"))) candidates.push_back(fs::path(d) / p);
-    for (const auto& d : options_.library_paths) candidates.push_back(fs::path(d) / p);
-    if (options_.use_standard_library && !standard_library_folder().empty())
-      candidates.push_back(fs::path(standard_library_folder()) / p);
-    if (options_.use_system_libraries) {
-      if (const char* home = std::getenv("HOME"))
-        candidates.push_back(fs::path(home) / ".local/share/OpenSCAD/libraries" / p);
-      candidates.push_back(fs::path("/usr/share/openscad/libraries") / p);
-    }
+    for (const auto& d : libraries) candidates.push_back(d / p);
   }
+  // Confined (EvalOptions::confine_to): only files inside that folder or a library folder.
+  auto allowed = [&](const fs::path& c) {
+    if (options_.confine_to.empty() || inside_folder(c, options_.confine_to)) return true;
+    return std::any_of(libraries.begin(), libraries.end(), [&](const fs::path& d) { return inside_folder(c, d); });
+  };
   for (const auto& c : candidates) {
     std::error_code ec;
-    if (fs::is_regular_file(c, ec)) return c.lexically_normal().string();
+    if (!fs::is_regular_file(c, ec)) continue;
+    if (!allowed(c))
+      throw IoError("cannot read '" + c.lexically_normal().string() + "': outside the scene's folder " +
+                        options_.confine_to + " and the library folders (the editor reads no other files)",
+                    from);
+    return c.lexically_normal().string();
   }
   throw IoError("cannot find '" + name + "' (searched next to " +
                     (from.file.empty() ? std::string("the scene") : from.file) +

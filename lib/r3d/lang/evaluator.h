@@ -136,6 +136,9 @@ class Evaluator {
   static std::uint64_t triangles_in(const csg::Node& root);
   // Counts n steps of work against EvalOptions::max_steps.
   void step(const SourceLoc& loc, std::uint64_t n = 1) {
+    // Every few thousand steps, whether the request was cancelled (core/cancel.h): a clock
+    // read each time would cost more than the step.
+    if (--until_cancel_check_ == 0) check_cancel();
     // Compared before adding, so any n (saturated counts included) is safe: steps_ stays at
     // most max_steps.
     if (!options_.max_steps) return;
@@ -149,10 +152,17 @@ class Evaluator {
   }
   // The steps still allowed (all of them when there is no limit): a cap for work whose size is
   // known only as it is done (a deformation's refinement).
+  // The estimate of what a primitive will make (what: "sphere"), charged against max_steps
+  // before it is made: one step per triangle, so that $fn = 1e5 fails at once instead of
+  // allocating gigabytes.
+  void charge_triangles(const SourceLoc& loc, const char* what, std::uint64_t triangles);
   std::uint64_t steps_left() const {
     return options_.max_steps ? options_.max_steps - steps_ : UINT64_MAX;
   }
   [[noreturn]] void fail(const std::string& msg, const SourceLoc& loc, std::vector<Note> notes = {});
+  // The path of a data file a builtin reads (import, surface, terrain, molecules), named
+  // relative to the file at `from`; inside EvalOptions::confine_to when that is set.
+  std::string data_file(const std::string& name, const SourceLoc& from) const;
   void echo(const std::string& line);
   std::mt19937& rng() { return rng_; }
   const Material& material() const { return materials_.back(); }
@@ -205,7 +215,9 @@ class Evaluator {
   const char* stack_limit_ = nullptr;
   long tail_calls_ = 0;
   std::uint64_t steps_ = 0;
+  unsigned until_cancel_check_ = 1;
   [[noreturn]] void over_budget(const SourceLoc& loc);
+  void check_cancel();
 
   void check_stack(const SourceLoc& loc);
   void push_frame(const char* kind, const std::string& name, const SourceLoc& loc);

@@ -3,6 +3,7 @@
 // EvalError instead of a crash.
 #include "r3d/lang/interpreter.h"
 
+#include "r3d/core/cancel.h"
 #include "r3d/lang/evaluator.h"
 #include "r3d/lang/parser.h"
 
@@ -19,9 +20,11 @@ void run_with_stack(std::size_t stack_size, const std::function<void()>& f) {
   struct Job {
     const std::function<void()>* f;
     std::exception_ptr error;
-  } job{&f, nullptr};
+    const CancelToken* token;  // the caller's holds on the new thread too
+  } job{&f, nullptr, current_cancel_token()};
   auto entry = [](void* p) -> void* {
     auto* j = static_cast<Job*>(p);
+    const CancelScope scope(j->token);
     try {
       (*j->f)();
     } catch (...) {

@@ -42,6 +42,11 @@ struct EvalOptions {
   // Going over either is an EvalError at the place where it happens.
   std::uint64_t max_steps = 0;
   int max_fragments = 0;
+  // When set (a folder): the scene may read files only inside it, links resolved. include and
+  // use may also read the library folders above; data files (import, surface, terrain,
+  // molecules) only this folder. The editor sets the scene's folder, so that a scene from a
+  // stranger cannot bring the user's other files into its messages.
+  std::string confine_to;
   bool preview = false;  // $preview
   double time = 0;       // $t
   // Called with each "ECHO: ..." line as it is produced (also collected in EvalResult::echo).

@@ -2,6 +2,7 @@
 // exactly (not just the counts) is what lets volumes agree with OpenSCAD's to rounding.
 #include "r3d/modeling/primitives.h"
 
+#include "r3d/core/cancel.h"
 #include "r3d/core/error.h"
 #include "r3d/math/degree_trig.h"
 #include "r3d/math/saturate.h"
@@ -148,6 +149,7 @@ Mesh make_sphere(double r, const Resolution& res) {
   // Bands: OpenSCAD's merge walk between two rings of equal size alternates a triangle with
   // two lower-ring corners and one with two upper-ring corners, in this order.
   for (int i = 0; i + 1 < rings; ++i) {
+    if (i % 64 == 0) check_cancelled();
     int a = 0, b = 0;  // positions on the upper ring (i) and the lower ring (i + 1)
     while (a < n || b < n) {
       const bool take_upper = b >= n || (a < n && static_cast<double>(a) / n < static_cast<double>(b) / n);

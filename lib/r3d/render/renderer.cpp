@@ -7,6 +7,7 @@
 #include "r3d/render/frame.h"
 #include "r3d/render/axes.h"
 
+#include "r3d/core/cancel.h"
 #include "r3d/core/progress.h"
 #include "r3d/core/thread_pool.h"
 #include "r3d/geometry/edges.h"
@@ -293,8 +294,10 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
   keys.assign(std::size_t(y1 - y0) * f.width, kEmptyKey);
   const VisBand band{keys.data(), f.width, y0, y1};
   for (const Chunk& chunk : f.chunks)
-    for (std::uint32_t i = chunk.band_start[b]; i < chunk.band_start[b + 1]; ++i)
+    for (std::uint32_t i = chunk.band_start[b]; i < chunk.band_start[b + 1]; ++i) {
+      if ((i & 16383) == 0) check_cancelled();
       rasterize(chunk.tris[chunk.order[i]], band);
+    }
   thread_local std::vector<std::uint16_t> lines;
   if (!f.segments.empty()) {
     lines.assign(std::size_t(y1 - y0) * f.width, 0);
@@ -310,6 +313,7 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
   id.resize(f.width);
   normal.resize(f.width);
   for (int py = y0 / aa; py < y1 / aa; ++py) {
+    check_cancelled();  // per pixel row: aa x aa samples each
     const int oy = py - first_row;
     float* rgba_out = out.color.pixel(0, oy);
     for (int sy = 0; sy < aa; ++sy) {

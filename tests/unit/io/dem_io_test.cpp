@@ -93,10 +93,10 @@ TEST_CASE("DEM: files that cannot be read give file:line:col", "[io][terrain]") 
   CHECK(error_reading("1\n2\n", "f.asc") == "f.asc:1:1: an ESRI ASCII grid needs ncols and nrows in its header");
   CHECK(error_reading("1,2,3\n4,5\n", "g.csv") == "g.csv:2:1: this row has 2 values, the first row 3");
   CHECK(error_reading("1,2\n3, four\n", "h.csv") == "h.csv:2:4: 'four' is not a number");
-  // Bytes that are not printable ASCII are quoted as \xNN, long words cut at 40 characters.
+  // Bytes that are not printable ASCII are quoted as \xNN, long words cut at 12 characters.
   CHECK(error_reading("1,2\n3,\x97\xff\n", "j.csv") == "j.csv:2:3: '\\x97\\xff' is not a number");
   CHECK(error_reading("1 2\n3 " + std::string(50, 'z') + "\n", "k.csv") ==
-        "k.csv:2:3: '" + std::string(40, 'z') + "...' is not a number");
+        "k.csv:2:3: '" + std::string(12, 'z') + "...' is not a number");
   CHECK(error_reading("1,2,3\n", "i.csv") == "i.csv:1:1: an elevation grid needs at least 2 rows and 2 columns (this one has 1 x 3)");
   CHECK_THROWS_AS(read_height_grid(kDem + "none.asc"), IoError);
   CHECK_THROWS_AS(read_height_grid(kDem + "volcano.dem"), IoError);

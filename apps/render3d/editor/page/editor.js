@@ -54,15 +54,18 @@ function viewportSize() {
 }
 
 // Asks for a render of the current text and view; while one is running, the next waits
-// (only the newest text is rendered).
+// (only the newest text is rendered). When the text changed, the running render is cancelled:
+// its picture of the old text is not wanted any more (a drag lets it finish, to show motion).
 function requestRender() {
   if (state.busy) {
+    if (!state.pending && textarea.value !== state.runningSource) post("/api/cancel", {}).catch(() => {});
     state.pending = true;
     return;
   }
   state.busy = true;
   img.classList.add("busy");
   const req = renderRequest();
+  state.runningSource = req.source;
   state.view = null;
   const display = state.displaySize;
   post("/api/render", req)
@@ -82,6 +85,7 @@ function requestRender() {
 
 function showFrame(frame, source) {
   if (frame.ok === undefined) throw new Error(frame.error || "bad answer");
+  if (frame.cancelled) return;  // a newer render follows
   showDiagnostics(frame.diagnostics || [], source, frame.echo || []);
   if (!frame.ok) {
     img.classList.add("stale");

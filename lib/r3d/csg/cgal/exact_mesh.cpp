@@ -1,5 +1,6 @@
 // Exact solids: input checks, corefinement booleans with per-face materials, rounding.
 // One of the files that include CGAL (see sources.cmake).
+#include "r3d/core/cancel.h"
 #include "r3d/csg/cgal/exact_mesh_impl.h"
 
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
@@ -200,6 +201,7 @@ struct MaterialVisitor : PMP::Corefinement::Default_visitor<SurfaceMesh> {
     const SurfaceMesh* mesh[2] = {nullptr, nullptr};
     MaterialMap map[2];
     int pending = 0;
+    std::size_t steps = 0;
   };
   State* state;
   explicit MaterialVisitor(State* s) : state(s) {}
@@ -216,6 +218,14 @@ struct MaterialVisitor : PMP::Corefinement::Default_visitor<SurfaceMesh> {
   void after_subface_created(FaceIndex f, SurfaceMesh& tm) { of(tm)[f] = state->pending; }
   void after_face_copy(FaceIndex src_face, const SurfaceMesh& src, FaceIndex tgt_face, SurfaceMesh& tgt) {
     of(tgt)[tgt_face] = of(src)[src_face];
+  }
+  // Cancellation points inside corefinement's long loops (core/cancel.h).
+  void progress_filtering_intersections(double) const { poll(); }
+  void edge_face_intersections_step() const { poll(); }
+  void intersection_of_coplanar_faces_step() const { poll(); }
+  void triangulating_faces_step() const { poll(); }
+  void poll() const {
+    if (++state->steps % 256 == 0) check_cancelled();
   }
 };
 
@@ -449,6 +459,8 @@ ExactMesh boolean(const ExactMesh& a, const ExactMesh& b, BoolOp op, bool force_
       bool done = false;
       try {
         done = corefine(ia, ib, op, out);
+      } catch (const CancelledError&) {
+        throw;
       } catch (const std::exception&) {
         done = false;
       }

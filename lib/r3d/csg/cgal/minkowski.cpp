@@ -7,6 +7,7 @@
 #include "r3d/csg/cgal/nef_types.h"
 #include "r3d/csg/solids.h"
 
+#include "r3d/core/cancel.h"
 #include "r3d/csg/evaluate.h"
 
 #include <CGAL/Polyhedron_3.h>
@@ -122,6 +123,8 @@ Mesh minkowski(const std::vector<Mesh>& operands, const SourceLoc& loc, const st
       return pieces_sum(operands, loc, name);
     } catch (const GeometryError&) {
       throw;  // an operand that is not a solid: the same answer from the fallback
+    } catch (const CancelledError&) {
+      throw;
     } catch (const std::exception&) {
       return nef_sum(operands, loc, name);
     }
