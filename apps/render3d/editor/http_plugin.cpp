@@ -102,11 +102,17 @@ class DeadlineStream final : public httplib::Stream {
   // Whether a first byte comes (or is buffered) before `until`.
   bool wait_for_request(Clock::time_point until) { return begin_ < end_ || wait_for(fd_, POLLIN, until); }
 
+  // Whether a read failed because the request's time was up.
+  bool late() const { return late_; }
+
   bool is_readable() const override { return begin_ < end_ || wait_for(fd_, POLLIN, deadline_); }
   bool is_writable() const override { return wait_for(fd_, POLLOUT, Clock::now() + write_wait_); }
   ssize_t read(char* ptr, size_t size) override {
     if (begin_ == end_) {
-      if (!wait_for(fd_, POLLIN, deadline_)) return -1;
+      if (!wait_for(fd_, POLLIN, deadline_)) {
+        late_ = Clock::now() >= deadline_;
+        return -1;
+      }
       const ssize_t n = recv(fd_, buffer_, sizeof buffer_, 0);
       if (n <= 0) return n;
       begin_ = 0;
@@ -144,6 +150,7 @@ class DeadlineStream final : public httplib::Stream {
   Clock::time_point deadline_ = Clock::now();
   char buffer_[4096];
   std::size_t begin_ = 0, end_ = 0;
+  bool late_ = false;
 };
 
 // One thread per connection (the caps below bound them), joined at shutdown.
@@ -185,7 +192,12 @@ class GuardedServer final : public httplib::Server {
   GuardedServer() {
     new_task_queue = [] { return new ThreadPerConnection; };
   }
-  void set_limits(const ConnectionLimits& l) { limits_ = l; }
+  void set_limits(const ConnectionLimits& l) {
+    limits_ = l;
+    // What the answers' Keep-Alive header says.
+    set_keep_alive_max_count(std::size_t(l.requests_per_connection));
+    set_keep_alive_timeout(time_t(l.idle_seconds));
+  }
 
   // Closes every connection, so their threads end now rather than at their deadlines.
   void close_all() {
@@ -217,7 +229,7 @@ class GuardedServer final : public httplib::Server {
         std::lock_guard lock(mutex_);
         self->answering = false;
       }
-      if (!ok || closed) break;
+      if (!ok || closed || stream.late()) break;  // a late request ends the connection
     }
     current_connection = nullptr;
     {

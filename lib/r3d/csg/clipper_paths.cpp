@@ -12,6 +12,52 @@ namespace {
   throw GeometryError("2D coordinates too large for polygon clipping (beyond 7e13)", loc);
 }
 
+// The same path whatever its first point and direction: begins at its least point, and goes
+// on towards the lesser of that point's two neighbours.
+ClipperLib::Path canonical(const ClipperLib::Path& p) {
+  auto less = [](const ClipperLib::IntPoint& a, const ClipperLib::IntPoint& b) {
+    return a.X < b.X || (a.X == b.X && a.Y < b.Y);
+  };
+  const std::size_t n = p.size();
+  const std::size_t first = std::size_t(std::min_element(p.begin(), p.end(), less) - p.begin());
+  const bool forward = !less(p[(first + n - 1) % n], p[(first + 1) % n]);
+  ClipperLib::Path out;
+  out.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) out.push_back(p[forward ? (first + k) % n : (first + n - k) % n]);
+  return out;
+}
+
+// Under the even-odd rule two copies of one outline cancel. Dropping them before Clipper
+// matters: 1024 copies of one circle (a polygon() whose paths all list the same points) took
+// Clipper 42 s and 6 GB, all of it on edges lying on each other.
+void cancel_equal_pairs(ClipperLib::Paths& paths) {
+  std::vector<std::pair<ClipperLib::Path, std::size_t>> keyed;
+  keyed.reserve(paths.size());
+  for (std::size_t i = 0; i < paths.size(); ++i)
+    if (!paths[i].empty()) keyed.emplace_back(canonical(paths[i]), i);
+  auto less_path = [](const auto& a, const auto& b) {
+    return std::lexicographical_compare(a.first.begin(), a.first.end(), b.first.begin(), b.first.end(),
+                                        [](const ClipperLib::IntPoint& p, const ClipperLib::IntPoint& q) {
+                                          return p.X < q.X || (p.X == q.X && p.Y < q.Y);
+                                        }) ||
+           (a.first == b.first && a.second < b.second);
+  };
+  std::sort(keyed.begin(), keyed.end(), less_path);
+  std::vector<bool> drop(paths.size(), false);
+  for (std::size_t i = 0; i + 1 < keyed.size();) {
+    if (keyed[i].first == keyed[i + 1].first) {
+      drop[keyed[i].second] = drop[keyed[i + 1].second] = true;
+      i += 2;
+    } else {
+      ++i;
+    }
+  }
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < paths.size(); ++i)
+    if (!drop[i]) paths[kept++] = std::move(paths[i]);
+  paths.resize(kept);
+}
+
 }  // namespace
 
 ClipperLib::Paths to_paths(const Polygon2d& shape, const SourceLoc& loc) {
@@ -50,8 +96,10 @@ Polygon2d from_tree(const ClipperLib::PolyTree& tree) {
 Polygon2d sanitize(const Polygon2d& shape, const SourceLoc& loc) {
   ClipperLib::Clipper c;
   ClipperLib::PolyTree tree;
+  ClipperLib::Paths paths = to_paths(shape, loc);
+  cancel_equal_pairs(paths);
   try {
-    c.AddPaths(to_paths(shape, loc), ClipperLib::ptSubject, true);
+    c.AddPaths(paths, ClipperLib::ptSubject, true);
     c.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftEvenOdd, ClipperLib::pftEvenOdd);
   } catch (...) {
     out_of_range(loc);
