@@ -11,6 +11,7 @@ add_executable(r3d_unit_tests
   unit/core/saturate_test.cpp
   unit/core/diagnostics_test.cpp
   unit/core/thread_pool_test.cpp
+  unit/core/cancel_test.cpp
   unit/csg/csg_test.cpp
   unit/csg/clean_mesh_test.cpp
   unit/csg/solids_test.cpp

@@ -50,14 +50,6 @@ void answer(const Response& in, httplib::Response& out) {
   if (!in.content_type.empty() || !in.body.empty()) out.set_content(in.body, in.content_type.c_str());
 }
 
-httplib::Server::Handler wrap(Handler handler) {
-  return [handler = std::move(handler)](const httplib::Request& req, httplib::Response& res) {
-    Response r;
-    handler(request_of(req), r);
-    answer(r, res);
-  };
-}
-
 // Milliseconds until t (0 when past), for poll().
 int ms_until(Clock::time_point t) {
   const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(t - Clock::now()).count();
@@ -292,7 +284,6 @@ class HttplibServer final : public Server {
       int yes = 1;
       setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
     });
-    route({});
   }
   void set_payload_max_length(std::size_t bytes) override { server_.set_payload_max_length(bytes); }
   void set_connection_limits(const ConnectionLimits& limits) override { server_.set_limits(limits); }
@@ -308,17 +299,24 @@ class HttplibServer final : public Server {
   }
 
  private:
-  // Every request passes here first (whether or not the editor gave a handler): it marks the
-  // connection as being answered.
   void route(PreRouting handler) {
-    server_.set_pre_routing_handler([this, handler = std::move(handler)](const httplib::Request& req,
-                                                                         httplib::Response& res) {
-      server_.mark_answering();
+    server_.set_pre_routing_handler([handler = std::move(handler)](const httplib::Request& req,
+                                                                   httplib::Response& res) {
       Response r;
       if (!handler || !handler(request_of(req), r)) return httplib::Server::HandlerResponse::Unhandled;
       answer(r, res);
       return httplib::Server::HandlerResponse::Handled;
     });
+  }
+  // A route's handler runs once the request is read whole (a body too, which pre-routing comes
+  // before): from then on its connection is being answered, not to be closed for room.
+  httplib::Server::Handler wrap(Handler handler) {
+    return [this, handler = std::move(handler)](const httplib::Request& req, httplib::Response& res) {
+      server_.mark_answering();
+      Response r;
+      handler(request_of(req), r);
+      answer(r, res);
+    };
   }
 
   GuardedServer server_;

@@ -53,8 +53,11 @@ void cancel_equal_pairs(ClipperLib::Paths& paths) {
     }
   }
   std::size_t kept = 0;
-  for (std::size_t i = 0; i < paths.size(); ++i)
-    if (!drop[i]) paths[kept++] = std::move(paths[i]);
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    if (drop[i]) continue;
+    if (kept != i) paths[kept] = std::move(paths[i]);  // a vector moved onto itself is emptied
+    ++kept;
+  }
   paths.resize(kept);
 }
 

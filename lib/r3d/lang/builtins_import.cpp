@@ -1,6 +1,7 @@
 // import() of meshes (STL, OFF, OBJ, PLY through OpenMesh) and DXF drawings, and the DXF
 // functions dxf_dim() and dxf_cross(), as OpenSCAD 2021.01 has them. A mesh becomes a leaf as
 // it is: an open one is drawn (with a warning) but fails clearly in a boolean.
+#include "r3d/core/cancel.h"
 #include "r3d/csg/evaluate.h"
 #include "r3d/csg/evaluate_2d.h"
 #include "r3d/io/dxf_io.h"
@@ -48,6 +49,7 @@ Polygon2d read_dxf_shape(ModuleCall& c, const std::string& path, const Value& la
   try {
     d = read_dxf(path, dxf_options(layer, origin, scale, c.resolution()), found);
   } catch (const Error& e) {
+    rethrow_if_cancelled();  // a deadline is not the file's error
     c.fail(e.what());
   }
   for (const Diagnostic& w : found.all()) c.warn(w.message);
@@ -100,6 +102,7 @@ csg::NodePtr m_import(ModuleCall& c) {
   try {
     mesh = ext == ".off" ? read_off(path) : read_mesh(path, &info);
   } catch (const Error& e) {
+    rethrow_if_cancelled();  // a deadline is not the file's error
     // A place in the file is the error's own, the call a note under it.
     if (e.loc().line > 0) c.ev.fail(e.message(), e.loc(), {Note("imported", c.loc())});
     c.fail(std::string("cannot import '") + path + "': " + e.message());
@@ -140,6 +143,7 @@ DxfDrawing read_or_fail(FunctionCall& c, const DxfFunctionArgs& a) {
   try {
     return read_dxf(a.path, a.options, ignored);
   } catch (const Error& e) {
+    rethrow_if_cancelled();  // a deadline is not the file's error
     c.ev.fail(e.what(), c.args.loc);
   }
 }

@@ -1,6 +1,7 @@
 // terrain(file, size, base, closed, center, step): an elevation grid (ESRI .asc, .csv, PNG heightmap)
 // as a solid of a predictable size; heightfield(f, x, y, steps, closed, bottom): the surface
 // z = f(x, y) of a function literal over a rectangle.
+#include "r3d/core/cancel.h"
 #include "r3d/io/dem_io.h"
 #include "r3d/lang/solid_modules.h"
 #include "r3d/modeling/height_solid.h"
@@ -62,6 +63,7 @@ csg::NodePtr m_terrain(ModuleCall& c) {
     try {
       return read();
     } catch (const Error& e) {
+      rethrow_if_cancelled();  // a deadline is not the file's error
       if (e.loc().line == 0) c.fail(e.message());
       c.ev.fail(e.message(), e.loc(), {Note("read by terrain()", c.loc())});
     }

@@ -1,5 +1,6 @@
 // text(): OpenSCAD 2021.01's text module, a 2D shape per glyph (their union is the text).
 // Only text, size and font are positional, as in OpenSCAD.
+#include "r3d/core/cancel.h"
 #include "r3d/lang/evaluator.h"
 #include "r3d/text/text_shape.h"
 
@@ -52,6 +53,7 @@ csg::NodePtr m_text(ModuleCall& c) {
   try {
     shape = text::make_text(o, found);
   } catch (const Error& e) {
+    rethrow_if_cancelled();  // a deadline is not the file's error
     c.fail("text(): " + e.message());
   }
   for (const Diagnostic& w : found.all()) c.warn("text(): " + w.message);

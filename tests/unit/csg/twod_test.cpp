@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <map>
 
@@ -319,4 +320,28 @@ TEST_CASE("2D in the language: mixed dimensions and a flat top level", "[twod]")
   CHECK(evaluate(r3.root, d3).empty());
   REQUIRE(d3.count() >= 1);
   CHECK(d3.all()[0].message.find("same X coordinate sign (range is -1.00 -> 1.00)") != std::string::npos);
+}
+
+TEST_CASE("polygon(): equal paths cancel in pairs before clipping (issue 14 item 4)", "[twod]") {
+  // 1024 copies of one 314-point circle took Clipper 42 s and 6 GB; each pair cancels under
+  // the even-odd rule, whatever the copy's first point and direction.
+  auto copies = [](int n) {
+    std::string paths;
+    for (int k = 0; k < n; ++k) {
+      const int first = (37 * k) % 314;
+      std::string path;
+      for (int i = 0; i < 314; ++i) {
+        const int j = k % 2 ? (first + 314 - i) % 314 : (first + i) % 314;  // odd copies reversed
+        path += (i ? "," : "") + std::to_string(j);
+      }
+      paths += (k ? ",[" : "[") + path + "]";
+    }
+    return "polygon([for (a = [0:313]) 10 * [cos(a * 360 / 314), sin(a * 360 / 314)]], [" + paths + "]);";
+  };
+  const double one = area(eval_source(copies(1)));
+  CHECK(one == Approx(kPi * 100).epsilon(1e-3));
+  const auto t0 = std::chrono::steady_clock::now();
+  CHECK(area(eval_source(copies(1024))) == 0);
+  CHECK(area(eval_source(copies(1025))) == Approx(one).epsilon(1e-12));
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5));
 }

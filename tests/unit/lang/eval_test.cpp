@@ -1,8 +1,12 @@
 // Evaluation semantics: scoping, calls, recursion, errors. Expected echo text comes from
 // OpenSCAD 2021.01 unless a test says it is render3d's stricter behaviour.
 #include "lang_test_util.h"
+#include "test_util.h"
 
 #include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
 
 using namespace r3d;
 using r3d::test::echo_of;
@@ -203,4 +207,36 @@ TEST_CASE("eval: a C-style for loop's update assigns each name once", "[lang][ev
             .find("'i' is assigned twice in the same for loop") != std::string::npos);
   // A name the update adds is unknown in the first pass (OpenSCAD: undef with a warning).
   CHECK(error_of("echo([for (i = 0; i < 3; k = i, i = i + 1) k]);").find("unknown variable 'k'") != std::string::npos);
+}
+
+TEST_CASE("eval: confine_to reads files only inside the scene's folder, links resolved (issue 14 item 10)", "[lang][eval]") {
+  const test::TempDir tmp;
+  namespace fs = std::filesystem;
+  fs::create_directories(tmp.path() / "project" / "sub");
+  auto write = [](const fs::path& p, const std::string& text) { std::ofstream(p) << text; };
+  write(tmp.path() / "secret.dat", "1 2\n3 4\n");
+  write(tmp.path() / "secret.scad", "cube(1);\n");
+  write(tmp.path() / "project" / "sub" / "h.dat", "1 2\n3 4\n");
+  fs::create_symlink(tmp.path() / "secret.dat", tmp.path() / "project" / "link.dat");
+  const std::string scene = (tmp.path() / "project" / "scene.scad").string();
+  lang::EvalOptions confined;
+  confined.confine_to = (tmp.path() / "project").string();
+  auto error_in = [&](const std::string& src, const lang::EvalOptions& o) {
+    Diagnostics d;
+    try {
+      lang::evaluate_source(src, scene, o, d);
+    } catch (const Error& e) {
+      return e.message();
+    }
+    return std::string();
+  };
+  for (const std::string& src : {std::string("surface(file = \"../secret.dat\");"), std::string("surface(file = \"link.dat\");"),
+                                 "surface(file = \"" + (tmp.path() / "secret.dat").string() + "\");",
+                                 std::string("include <../secret.scad>"), std::string("import(\"/etc/passwd\");")}) {
+    INFO(src);
+    CHECK(error_in(src, confined).find("outside the scene's folder") != std::string::npos);
+    CHECK(error_in(src, {}).find("outside the scene's folder") == std::string::npos);  // the CLI reads it
+  }
+  CHECK(error_in("surface(file = \"sub/h.dat\");", confined).empty());
+  CHECK(error_in("surface(file = \"sub/../sub/h.dat\");", confined).empty());
 }

@@ -224,6 +224,7 @@ struct MaterialVisitor : PMP::Corefinement::Default_visitor<SurfaceMesh> {
   void edge_face_intersections_step() const { poll(); }
   void intersection_of_coplanar_faces_step() const { poll(); }
   void triangulating_faces_step() const { poll(); }
+  void build_output_step() const { poll(); }
   void poll() const {
     if (++state->steps % 256 == 0) check_cancelled();
   }
