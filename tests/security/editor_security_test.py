@@ -45,15 +45,18 @@ class EditorSecurity(unittest.TestCase):
         with open(cls.scene, "w") as f:
             f.write("cube(1);\n")
         cls.server = EditorServer(R3D, cls.scene, extra=["--max-time", "2"])
+        # For cancellations: a deadline far away, so that only the cancel can end the render.
+        cls.patient = EditorServer(R3D, cls.scene, extra=["--max-time", "60"])
 
     @classmethod
     def tearDownClass(cls):
         stop(cls.server)
+        stop(cls.patient)
         cls.tmp.cleanup()
 
-    def render(self, source, **fields):
+    def render(self, source, server=None, **fields):
         t0 = time.time()
-        status, r = self.server.post("/api/render", {"source": source, "imgsize": "64,48", **fields})
+        status, r = (server or self.server).post("/api/render", {"source": source, "imgsize": "64,48", **fields})
         return status, r, time.time() - t0
 
     def first_error(self, r):
@@ -81,40 +84,53 @@ class EditorSecurity(unittest.TestCase):
         self.assertIn("samples", r["error"])
         self.assertLess(spent, 2)
 
+    # The margins past a deadline or a cancel allow for one stretch of a boolean without a
+    # cancellation point (CGAL's intersection filtering) on a loaded machine; without the
+    # cancellation these renders take minutes.
     def test_slow_csg_times_out_at_the_deadline(self):
         status, r, spent = self.render(SLOW_CSG)
         self.assertFalse(r["ok"])
         self.assertIn("timed out after 2 s", self.first_error(r))
-        self.assertLess(spent, 3.5, "stopped inside the CSG, soon after its deadline")
+        self.assertNotIn("cancelled", r)
+        self.assertLess(spent, 5, "stopped inside the CSG, soon after its deadline")
+
+    def test_a_big_sphere_is_stopped_by_the_deadline(self):
+        # 2000 fragments: 4 million triangles, within the step budget; tessellation and
+        # rendering are stopped by the deadline (or it finishes within it).
+        status, r, spent = self.render("sphere(10, $fn = 2000);", imgsize="800,600")
+        self.assertLess(spent, 5, self.first_error(r))
+        if not r["ok"]:
+            self.assertIn("timed out after 2 s", self.first_error(r))
 
     def test_a_newer_render_cancels_the_one_it_supersedes(self):
         answers = {}
 
         def slow():
-            answers["slow"] = self.render(SLOW_CSG)
+            answers["slow"] = self.render(SLOW_CSG, server=self.patient)
 
         t = threading.Thread(target=slow)
         t.start()
         time.sleep(0.5)
-        answers["quick"] = self.render("sphere(2);")
+        answers["quick"] = self.render("sphere(2);", server=self.patient)
         t.join()
         status, r, spent = answers["slow"]
         self.assertFalse(r["ok"])
         self.assertTrue(r.get("cancelled"), r)
-        self.assertLess(spent, 1.9, "cancelled before its own deadline")
+        self.assertIn("a newer render replaced this one", self.first_error(r))
+        self.assertLess(spent, 4, "cancelled soon after the newer request")
         self.assertTrue(answers["quick"][1]["ok"], answers["quick"][1])
 
     def test_cancel_endpoint_stops_the_render(self):
         answers = {}
-        t = threading.Thread(target=lambda: answers.setdefault("slow", self.render(SLOW_CSG)))
+        t = threading.Thread(target=lambda: answers.setdefault("slow", self.render(SLOW_CSG, server=self.patient)))
         t.start()
         time.sleep(0.5)
-        status, r = self.server.post("/api/cancel", {})
+        status, r = self.patient.post("/api/cancel", {})
         t.join()
         self.assertEqual(status, 200)
         self.assertTrue(r["cancelled"])
         self.assertTrue(answers["slow"][1].get("cancelled"), answers["slow"][1])
-        self.assertLess(answers["slow"][2], 1.9)
+        self.assertLess(answers["slow"][2], 4)
 
     def test_other_requests_do_not_wait_for_a_render(self):
         t = threading.Thread(target=lambda: self.render(SLOW_CSG))

@@ -50,9 +50,10 @@ void answer(const Response& in, httplib::Response& out) {
   if (!in.content_type.empty() || !in.body.empty()) out.set_content(in.body, in.content_type.c_str());
 }
 
-// Milliseconds until t (0 when past), for poll().
+// Milliseconds until t (0 when past), for poll(): rounded up, so that a wait that times out
+// has reached t (a read that ends early is not late, and would keep the connection).
 int ms_until(Clock::time_point t) {
-  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(t - Clock::now()).count();
+  const auto ms = std::chrono::ceil<std::chrono::milliseconds>(t - Clock::now()).count();
   return int(std::clamp<long long>(ms, 0, 1 << 30));
 }
 
@@ -101,7 +102,8 @@ class DeadlineStream final : public httplib::Stream {
   bool is_writable() const override { return wait_for(fd_, POLLOUT, Clock::now() + write_wait_); }
   ssize_t read(char* ptr, size_t size) override {
     if (begin_ == end_) {
-      if (!wait_for(fd_, POLLIN, deadline_)) {
+      // Past the deadline even when bytes are there: a client dripping them must not keep it.
+      if (Clock::now() >= deadline_ || !wait_for(fd_, POLLIN, deadline_)) {
         late_ = Clock::now() >= deadline_;
         return -1;
       }
