@@ -150,7 +150,13 @@ class EditorSecurity(unittest.TestCase):
         with open(scene, "w") as f:
             f.write("cube(1);\n")
         server = EditorServer(R3D, scene, extra=["--max-time", "60"])
-        t = threading.Thread(target=lambda: server.request("/api/render", {"source": SLOW_CSG, "imgsize": "64,48"}))
+        def render():
+            try:
+                server.request("/api/render", {"source": SLOW_CSG, "imgsize": "64,48"})
+            except OSError:
+                pass  # the server is gone: that is the point
+
+        t = threading.Thread(target=render)
         t.start()
         time.sleep(1)
         t0 = time.time()

@@ -1,5 +1,7 @@
 #include "r3d/geometry/mesh.h"
 
+#include "r3d/core/cancel.h"
+
 #include <algorithm>
 #include <array>
 #include <map>
@@ -89,9 +91,11 @@ DirectedEdges directed_edges(const Mesh& mesh, const std::vector<std::uint32_t>&
   for (std::size_t a = 0; a < n; ++a) e.start[a + 1] += e.start[a];
   e.to.resize(e.start[n]);
   std::vector<std::uint32_t> fill(e.start.begin(), e.start.end() - 1);
+  check_cancelled();  // millions of triangles take seconds
   for (const uvec3& t : mesh.triangles)
     if (proper(t))
       for (int k = 0; k < 3; ++k) e.to[fill[id(t[k])]++] = id(t[(k + 1) % 3]);
+  check_cancelled();
   for (std::size_t a = 0; a < n; ++a) std::sort(e.to.begin() + e.start[a], e.to.begin() + e.start[a + 1]);
   return e;
 }
@@ -109,11 +113,13 @@ bool closed_surface(const Mesh& mesh, const std::vector<std::uint32_t>& ids) {
 bool closed_oriented(const Mesh& mesh) {
   const DirectedEdges e = directed_edges(mesh, {});
   if (e.degenerate > 0 || e.to.empty()) return false;
-  for (std::uint32_t a = 0; a + 1 < e.start.size(); ++a)
+  for (std::uint32_t a = 0; a + 1 < e.start.size(); ++a) {
+    if ((a & 0xFFFF) == 0) check_cancelled();
     for (std::uint32_t k = e.start[a]; k < e.start[a + 1]; ++k) {
       const std::uint32_t b = e.to[k];
       if ((k + 1 < e.start[a + 1] && e.to[k + 1] == b) || e.uses(b, a) != 1) return false;
     }
+  }
   return true;
 }
 

@@ -1,4 +1,5 @@
 // Vertex normals and topology through OpenMesh's halfedge structure.
+#include "r3d/core/cancel.h"
 #include "r3d/geometry/mesh.h"
 
 #include "r3d/geometry/openmesh_traits.h"
@@ -21,6 +22,7 @@ OmMesh build(const Mesh& mesh, std::vector<OmMesh::FaceHandle>& faces) {
   for (const auto& p : mesh.positions) om.add_vertex(OmMesh::Point(p.x, p.y, p.z));
   faces.resize(mesh.triangles.size());
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    if ((i & 0xFFFF) == 0) check_cancelled();  // millions of faces take seconds
     const auto& t = mesh.triangles[i];
     if (t.x == t.y || t.y == t.z || t.x == t.z) continue;
     faces[i] = om.add_face(OmMesh::VertexHandle(int(t.x)), OmMesh::VertexHandle(int(t.y)),
@@ -75,6 +77,7 @@ Mesh with_vertex_normals(const Mesh& mesh, double crease_degrees) {
   // normalised sum of their area-weighted normals. Corners of one smooth fan share a vertex.
   std::vector<int> corner_vertex(om.n_halfedges(), -1);
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    if ((i & 0xFFFF) == 0) check_cancelled();
     if (!faces[i].is_valid()) {
       // A face OpenMesh refused keeps its own flat normal.
       const auto& t = mesh.triangles[i];
