@@ -1,5 +1,7 @@
 #include "r3d/core/thread_pool.h"
 
+#include "r3d/core/cancel.h"
+
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
@@ -21,15 +23,20 @@ namespace {
 struct Loop {
   std::size_t count;
   const std::function<void(std::size_t)>& fn;
+  const CancelToken* token;  // the caller's: the helpers stop with it
   std::atomic<std::size_t> next{0};
   std::exception_ptr error;
   std::mutex error_mutex;
 
-  Loop(std::size_t n, const std::function<void(std::size_t)>& f) : count(n), fn(f) {}
+  Loop(std::size_t n, const std::function<void(std::size_t)>& f)
+      : count(n), fn(f), token(current_cancel_token()) {}
 
   void work() {
+    const CancelScope scope(token);
     for (std::size_t i; (i = next.fetch_add(1)) < count;) {
       try {
+        // Each item is a cancellation point (items are bands, chunks: coarse enough for a clock read).
+        check_cancelled();
         fn(i);
       } catch (...) {
         std::lock_guard lock(error_mutex);
@@ -126,7 +133,10 @@ void run_on_new_threads(Loop& loop, std::size_t helpers) {
 void parallel_for(std::size_t count, unsigned threads, const std::function<void(std::size_t)>& fn) {
   const std::size_t workers = std::min<std::size_t>(resolve_threads(threads), count);
   if (workers <= 1) {
-    for (std::size_t i = 0; i < count; ++i) fn(i);
+    for (std::size_t i = 0; i < count; ++i) {
+      check_cancelled();
+      fn(i);
+    }
     return;
   }
   static Pool pool;

@@ -14,6 +14,8 @@ unsigned resolve_threads(unsigned requested);
 // Calls fn(i) for every i in [0, count) on up to `threads` threads (0 = all), and returns when
 // all calls are done. The first exception thrown by fn is rethrown here. A loop started inside
 // another one, or while another caller's loop runs, gets threads of its own.
+// The caller's CancelToken (core/cancel.h) holds in the workers too, and is checked before
+// each item.
 void parallel_for(std::size_t count, unsigned threads, const std::function<void(std::size_t)>& fn);
 
 }  // namespace r3d
