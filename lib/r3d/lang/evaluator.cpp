@@ -110,9 +110,13 @@ void Evaluator::over_budget(const SourceLoc& loc) {
            " steps (EvalOptions::max_steps; an endless loop?)", loc);
 }
 
-void Evaluator::check_cancel() {
+void Evaluator::check_cancel(const SourceLoc& loc) {
   until_cancel_check_ = 4096;
-  check_cancelled();
+  try {
+    check_cancelled();
+  } catch (const CancelledError& e) {
+    throw CancelledError(e.message(), loc);  // where the evaluation was: the likely culprit
+  }
 }
 
 void Evaluator::charge_triangles(const SourceLoc& loc, const char* what, std::uint64_t triangles) {

@@ -138,7 +138,7 @@ class Evaluator {
   void step(const SourceLoc& loc, std::uint64_t n = 1) {
     // Every few thousand steps, whether the request was cancelled (core/cancel.h): a clock
     // read each time would cost more than the step.
-    if (--until_cancel_check_ == 0) check_cancel();
+    if (--until_cancel_check_ == 0) check_cancel(loc);
     // Compared before adding, so any n (saturated counts included) is safe: steps_ stays at
     // most max_steps.
     if (!options_.max_steps) return;
@@ -217,7 +217,7 @@ class Evaluator {
   std::uint64_t steps_ = 0;
   unsigned until_cancel_check_ = 1;
   [[noreturn]] void over_budget(const SourceLoc& loc);
-  void check_cancel();
+  void check_cancel(const SourceLoc& loc);
 
   void check_stack(const SourceLoc& loc);
   void push_frame(const char* kind, const std::string& name, const SourceLoc& loc);

@@ -81,6 +81,8 @@ TEST_CASE("parallel_for: the caller's token stops its workers", "[core][cancel]"
 }
 
 TEST_CASE("long work stops at its cancellation points", "[core][cancel]") {
+  Scene s;
+  s.add(make_cube(vec3(1), true));
   CancelToken t;
   t.cancel("cancelled");
   const CancelScope scope(&t);
@@ -91,8 +93,6 @@ TEST_CASE("long work stops at its cancellation points", "[core][cancel]") {
   // The evaluation (on its own big-stack thread): an endless-looking loop.
   CHECK_THROWS_AS(test::eval_scad("for (i = [0:1e9]) echo(i);"), CancelledError);
   // Rendering: every band checks.
-  Scene s;
-  s.add(make_cube(vec3(1), true));
   RenderOptions opt;
   opt.width = 64;
   opt.height = 48;
@@ -103,6 +103,14 @@ TEST_CASE("a deadline ends an evaluation that would run for minutes", "[core][ca
   const CancelToken t(0.3, "timed out after 0.3 s");
   const CancelScope scope(&t);
   const auto t0 = std::chrono::steady_clock::now();
-  CHECK(cancelled_message([] { test::eval_scad("x = [for (i = [0:1e5]) for (j = [0:1e5]) if (i < 0) 1];"); }) == "timed out after 0.3 s");
+  std::string where;
+  try {
+    test::eval_scad("x = 1;\ny = [for (i = [0:1e5]) for (j = [0:1e5]) if (i < 0) 1];");
+  } catch (const CancelledError& e) {
+    where = e.what();
+  }
+  // At the place the evaluation had reached (the editor shows it at that line).
+  CHECK(where.rfind("test.scad:2:", 0) == 0);
+  CHECK(where.find("timed out after 0.3 s") != std::string::npos);
   CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(2));
 }
