@@ -7,7 +7,7 @@
 # The API. A header here includes only headers here, the standard library and GLM
 # (tests/consumer checks both from the install tree).
 set(R3D_PUBLIC_HEADERS
-  r3d/core/error.h r3d/core/diagnostics.h
+  r3d/core/error.h r3d/core/diagnostics.h r3d/core/uninit_vector.h
   r3d/math/types.h
   r3d/geometry/mesh.h r3d/geometry/polygon2d.h
   r3d/image/image.h r3d/image/color.h r3d/image/compare.h

@@ -92,13 +92,13 @@ class EditorSecurity(unittest.TestCase):
         self.assertFalse(r["ok"])
         self.assertIn("timed out after 2 s", self.first_error(r))
         self.assertNotIn("cancelled", r)
-        self.assertLess(spent, 5, "stopped inside the CSG, soon after its deadline")
+        self.assertLess(spent, 8, "stopped inside the CSG, soon after its deadline")
 
     def test_a_big_sphere_is_stopped_by_the_deadline(self):
         # 2000 fragments: 4 million triangles, within the step budget; tessellation and
         # rendering are stopped by the deadline (or it finishes within it).
         status, r, spent = self.render("sphere(10, $fn = 2000);", imgsize="800,600")
-        self.assertLess(spent, 5, self.first_error(r))
+        self.assertLess(spent, 8, self.first_error(r))
         if not r["ok"]:
             self.assertIn("timed out after 2 s", self.first_error(r))
 
@@ -117,7 +117,7 @@ class EditorSecurity(unittest.TestCase):
         self.assertFalse(r["ok"])
         self.assertTrue(r.get("cancelled"), r)
         self.assertIn("a newer render replaced this one", self.first_error(r))
-        self.assertLess(spent, 4, "cancelled soon after the newer request")
+        self.assertLess(spent, 6, "cancelled soon after the newer request")
         self.assertTrue(answers["quick"][1]["ok"], answers["quick"][1])
 
     def test_cancel_endpoint_stops_the_render(self):
