@@ -70,6 +70,10 @@ target_include_directories(r3d_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/un
 target_compile_definitions(r3d_unit_tests PRIVATE
   R3D_TEST_DATA_DIR="${R3D_TEST_DATA_DIR}" R3D_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(r3d_unit_tests PRIVATE -Wall -Wextra)
+# Catch2 2's single header is most of a test file's compile time: parsed once for all of them.
+# main.cpp defines CATCH_CONFIG_MAIN before including it, so it cannot take the shared one.
+target_precompile_headers(r3d_unit_tests PRIVATE <catch2/catch.hpp> <string> <vector>)
+set_source_files_properties(unit/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_link_libraries(r3d_unit_tests PRIVATE render3d::render3d Catch2::Catch2)
 
 # Test names become ctest names: avoid ';' in them (CMake splits the name into two tests).

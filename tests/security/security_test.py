@@ -7,6 +7,7 @@ located error, mesh-reader errors with real file/line/column fields.
 """
 import json
 import os
+import resource
 import signal
 import stat
 import struct
@@ -175,6 +176,30 @@ class Security(unittest.TestCase):
         self.assertEqual(run(scene, "-o", out, "--timeout", "0").returncode, 2)
         p = run(scene, "-o", out, "--imgsize", "32,24", "--timeout", "60")
         self.assertEqual(p.returncode, 0, p.stderr)
+
+    # 7. Out of memory is a message and exit 1, in text and JSON, and no file (a 1 GiB
+    # address space for a frame of 8000 x 8000 float samples).
+    def test_out_of_memory_is_reported(self):
+        scene = self.write("s.scad", "sphere(1, $fn=64);\n")
+        out = self.path("out.png")
+
+        def limit_memory():
+            resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))
+
+        for extra, expected in (([], "render3d: error: out of memory\n"),
+                                (["--diagnostics", "json"], None)):
+            p = subprocess.run([R3D, scene, "-o", out, "--imgsize", "8000,8000", *extra], capture_output=True,
+                               text=True, preexec_fn=limit_memory, timeout=120)
+            if "AddressSanitizer" in p.stderr:
+                self.skipTest("AddressSanitizer reserves its shadow memory past any address-space limit "
+                              "(the Release stage runs this test)")
+            self.assertEqual(p.returncode, 1, p.stderr)
+            if expected:
+                self.assertEqual(p.stderr, expected)
+            else:
+                self.assertEqual(json.loads(p.stderr)["message"], "out of memory")
+            self.assertFalse(os.path.exists(out))
+            self.assertEqual(self.leftovers(), [])
 
     # 6. A 15 KB PNG DEM of 4000 x 4000 is refused from its header.
     def test_huge_png_dem_is_refused_before_decoding(self):
