@@ -16,6 +16,12 @@ SCENES = os.path.join(HERE, "..", "..", "reference", "scenes")
 
 
 def run(*args, env=None):
+    if "raytrace" in args and "ASAN_OPTIONS" in os.environ:
+        # LeakSanitizer's exit-time scan crashes on Embree's TBB worker threads ("Tracer caught
+        # signal 11"; TBB is not instrumented): the ray tracer's runs keep ASan and UBSan, not
+        # the leak check.
+        env = dict(env or os.environ)
+        env["ASAN_OPTIONS"] = env["ASAN_OPTIONS"] + ":detect_leaks=0"
     return subprocess.run([R3D, *args], capture_output=True, text=True, env=env)
 
 

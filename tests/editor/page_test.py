@@ -185,7 +185,18 @@ def run(page, server, scene, screenshot):
     image_before = page.js("document.getElementById('render').src")
     x, y = page.client_point([0, 0, 14])
     page.js("r3dEditor.state.widths = []")
-    page.b.drag(x, y, x + 120, y, steps=10)
+    # Halfway the mouse waits for the drag's own render, which a slow machine (the sanitizer
+    # build) would otherwise never finish before the next move cancels it.
+    b = page.b
+    b.mouse("mouseMoved", x, y)
+    b.mouse("mousePressed", x, y, buttons=1)
+    time.sleep(0.3)  # the page asks the server what is under the mouse first
+    for k in range(1, 11):
+        b.mouse("mouseMoved", x + 12 * k, y, buttons=1)
+        time.sleep(0.05)
+        if k == 5:
+            page.idle()
+    b.mouse("mouseReleased", x + 120, y)
     page.idle()
     widths, full = page.state("s.widths"), page.state("s.displaySize[0]")
     check(widths and widths[-1] == full and any(abs(w - full / 2) <= 1 for w in widths[:-1]),
