@@ -51,7 +51,17 @@ std::string pov_scene(const Scene& scene, const RenderOptions& opt) {
   out += "// Written by render3d export: the same triangles, camera, lights and finish as\n";
   out += fmt::format("// `render3d render` at {}x{}. Render with:\n", opt.width, opt.height);
   out += fmt::format("//   povray +I<this file> +O<out.png> +W{} +H{} -D -A +UA +FN\n", opt.width, opt.height);
-  out += "#version 3.7;\nglobal_settings { assumed_gamma 1.0 max_trace_level 1 ambient_light rgb 1 }\n";
+  // One ray per pixel, unless something is see-through: then each transmitted ray goes on to
+  // the next surface (POV-Ray returns black past max_trace_level, 256 at most), never cut
+  // short by adaptive depth control.
+  bool see_through = false;
+  for (const auto& obj : scene.objects)
+    if (obj.mesh && !obj.mesh->triangles.empty()) {
+      const Material drawn = drawn_material(obj, opt);
+      see_through |= drawn.draw == DrawMode::surface && drawn.color.a < 1.0f;
+    }
+  out += fmt::format("#version 3.7;\nglobal_settings {{ assumed_gamma 1.0 max_trace_level {} ambient_light rgb 1 }}\n",
+                     see_through ? "256 adc_bailout 0" : "1");
   if (opt.transparent) out += "background { rgbt <0,0,0,1> }\n";
   else
     out += fmt::format("background {{ rgbt <{:.9g},{:.9g},{:.9g},{:.9g}> }}\n", opt.background.r,

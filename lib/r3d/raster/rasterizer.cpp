@@ -70,7 +70,25 @@ bool setup_triangle(const ScreenVertex& a, const ScreenVertex& b, const ScreenVe
   return out.row_min <= out.row_max;
 }
 
-void rasterize(const ScreenTriangle& t, const VisBand& band) noexcept {
+void BinnedTriangles::bin(int bands, int band_rows) {
+  // Counting sort.
+  band_start.assign(std::size_t(bands) + 1, 0);
+  for (const auto& st : tris)
+    for (int b = st.row_min / band_rows; b <= st.row_max / band_rows; ++b) ++band_start[b + 1];
+  for (int b = 0; b < bands; ++b) band_start[b + 1] += band_start[b];
+  order.resize(band_start[bands]);
+  std::vector<std::uint32_t> fill(band_start.begin(), band_start.end() - 1);
+  for (std::uint32_t i = 0; i < tris.size(); ++i)
+    for (int b = tris[i].row_min / band_rows; b <= tris[i].row_max / band_rows; ++b) order[fill[b]++] = i;
+}
+
+namespace {
+
+// Calls visit(sample, key) for every sample of the band the triangle covers (sample =
+// (row - y0) * width + column) with the triangle's key there: the one coverage walk of
+// rasterize and rasterize_fragments, so both cover exactly the same samples.
+template <class Visit>
+inline void for_each_sample(const ScreenTriangle& t, const VisBand& band, Visit&& visit) {
   const int row_begin = std::max(t.row_min, band.y0);
   const int row_end = std::min(t.row_max, band.y1 - 1);
   if (row_begin > row_end) return;
@@ -101,7 +119,7 @@ void rasterize(const ScreenTriangle& t, const VisBand& band) noexcept {
     // The span of columns where all three edge functions (plus bias) are >= 0. Per edge,
     // E(col) = base + step * col with step = -dy * kSubpixel; solve exactly in integers.
     const double zrow = double(t.z0) + double(t.dzdy) * (row + 0.5);
-    VisKey* keys = band.keys + std::size_t(row - band.y0) * band.width;
+    const std::size_t row_index = std::size_t(row - band.y0) * std::size_t(band.width);
     if (narrow) {
       std::int64_t e[3], step[3];
       for (int i = 0; i < 3; ++i) {
@@ -112,8 +130,7 @@ void rasterize(const ScreenTriangle& t, const VisBand& band) noexcept {
         if ((e[0] | e[1] | e[2]) >= 0) {  // all three non-negative
           float z = float(zrow + double(t.dzdx) * (double(col) + 0.5));
           z = std::clamp(z, 0.0f, 1.0f);
-          const VisKey key = make_key(z, t.prim);
-          if (key < keys[col]) keys[col] = key;
+          visit(row_index + std::size_t(col), make_key(z, t.prim));
         }
         for (int i = 0; i < 3; ++i) e[i] += step[i];
       }
@@ -132,10 +149,24 @@ void rasterize(const ScreenTriangle& t, const VisBand& band) noexcept {
     for (std::int64_t col = lo; col <= hi; ++col) {
       float z = float(zrow + double(t.dzdx) * (double(col) + 0.5));
       z = std::clamp(z, 0.0f, 1.0f);
-      const VisKey key = make_key(z, t.prim);
-      if (key < keys[col]) keys[col] = key;
+      visit(row_index + std::size_t(col), make_key(z, t.prim));
     }
   }
+}
+
+}  // namespace
+
+void rasterize(const ScreenTriangle& t, const VisBand& band) noexcept {
+  for_each_sample(t, band, [&](std::size_t sample, VisKey key) {
+    VisKey& k = band.keys[sample];
+    if (key < k) k = key;
+  });
+}
+
+void rasterize_fragments(const ScreenTriangle& t, const VisBand& opaque, std::vector<Fragment>& out) {
+  for_each_sample(t, opaque, [&](std::size_t sample, VisKey key) {
+    if (key < opaque.keys[sample]) out.push_back({key, std::uint32_t(sample)});
+  });
 }
 
 }  // namespace r3d

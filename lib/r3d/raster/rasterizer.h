@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <vector>
 
 namespace r3d {
 
@@ -64,6 +65,18 @@ bool setup_triangle(const ScreenVertex& a, const ScreenVertex& b, const ScreenVe
 bool setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, int width,
                     int height, CullMode cull, std::uint32_t prim, ScreenTriangle& out);
 
+// Set-up triangles sorted into the horizontal bands of `band_rows` rows they touch, keeping
+// their order within each band: band b's are tris[order[band_start[b] .. band_start[b+1])].
+struct BinnedTriangles {
+  std::vector<ScreenTriangle> tris;
+  std::vector<std::uint32_t> band_start, order;
+  void bin(int bands, int band_rows);  // after tris are filled
+  template <class Visit>
+  void for_band(int b, Visit&& visit) const {
+    for (std::uint32_t i = band_start[b]; i < band_start[b + 1]; ++i) visit(tris[order[i]]);
+  }
+};
+
 // A horizontal band of the visibility buffer: rows [y0, y1) of a target `width` samples wide.
 struct VisBand {
   VisKey* keys;  // (y1 - y0) * width keys, row y0 first
@@ -73,5 +86,18 @@ struct VisBand {
 // Rasterizes one triangle into a band: every sample whose centre is inside (top-left rule on
 // edges) and nearer than the stored key gets the triangle's key. Never allocates.
 void rasterize(const ScreenTriangle& tri, const VisBand& band) noexcept;
+
+// One sample of a see-through triangle: its key and the sample's index in the band
+// ((row - y0) * width + column).
+struct Fragment {
+  VisKey key;
+  std::uint32_t sample;
+  // Sample by sample, nearest first: an order that does not depend on the drawing order.
+  bool operator<(const Fragment& o) const { return sample != o.sample ? sample < o.sample : key < o.key; }
+};
+
+// Order-independent transparency: appends a fragment for every sample the triangle covers
+// (the same samples as rasterize) that is nearer than the opaque key stored there.
+void rasterize_fragments(const ScreenTriangle& tri, const VisBand& opaque, std::vector<Fragment>& out);
 
 }  // namespace r3d

@@ -24,6 +24,9 @@ struct PreparedObject {
   Material material;
   CullMode cull = CullMode::back;
   bool casts_shadows = true;
+  // Alpha under 1: drawn into per-sample fragment lists, two-sided, its material colour
+  // premultiplied by alpha (so lighting gives POV-Ray's a*(ambient + diffuse) + specular).
+  bool see_through = false;
   std::uint32_t first_prim = 0;
   std::vector<glm::vec4> clip;      // per vertex, clip space
   std::vector<std::uint8_t> outcode;   // per vertex, planes it is outside of (raster/clip.h)
@@ -36,9 +39,7 @@ struct PreparedObject {
 };
 
 struct Chunk {
-  std::vector<ScreenTriangle> tris;
-  std::vector<std::uint32_t> band_start;  // band b's entries: order[band_start[b] .. band_start[b+1])
-  std::vector<std::uint32_t> order;
+  BinnedTriangles opaque, see_through;
 };
 
 struct Frame {
@@ -57,6 +58,7 @@ struct Frame {
   std::vector<std::unique_ptr<Object>> extra_objects;  // drawn but not the scene's: the axes
   std::vector<Chunk> chunks;
   std::uint32_t prim_count = 0;
+  bool any_see_through = false;
   // Wireframe edges, drawn over everything; tag = index into line_colors + 1.
   std::vector<ScreenSegment> segments;
   std::vector<glm::vec4> line_colors;  // premultiplied
@@ -70,7 +72,9 @@ struct RowAovs {
 };
 
 // Shades one row of the visibility buffer: rgba[4 * col ...] gets the premultiplied sample
-// colour of every column (the background where keys[col] is empty).
-void shade_row(const Frame& frame, const VisKey* keys, int row, float* rgba, const RowAovs& aovs);
+// colour of every column (the background where keys[col] is empty). layer: the keys are one
+// layer of see-through fragments, shaded without the background (0 where empty).
+void shade_row(const Frame& frame, const VisKey* keys, int row, float* rgba, const RowAovs& aovs,
+               bool layer = false);
 
 }  // namespace r3d::detail

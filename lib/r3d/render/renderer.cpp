@@ -44,6 +44,15 @@ void prepare_objects(const Scene& scene, const RenderOptions& opt, Frame& f) {
     p.cull = obj.two_sided ? CullMode::none : CullMode::back;
     p.mesh = shading_mesh(obj, p.material);
     if (p.material.draw != DrawMode::surface) p.edges = feature_edges(*p.mesh, 1.0);
+    const float a = p.material.color.a;
+    if (p.material.draw == DrawMode::surface && a < 1.0f) {
+      // Both faces show through a see-through object, as in POV-Ray.
+      p.see_through = true;
+      p.cull = CullMode::none;
+      const float clamped = std::max(a, 0.0f);
+      p.material.color = glm::vec4(glm::vec3(p.material.color) * clamped, clamped);
+      f.any_see_through = true;
+    }
     p.first_prim = prim;
     prim += std::uint32_t(p.mesh->triangles.size());
     f.objects.push_back(std::move(p));
@@ -110,12 +119,20 @@ int shadow_map_size(const RenderOptions& opt, int width, int height) {
 void shadow_pass(Frame& f, const RenderOptions& opt, unsigned threads) {
   if (opt.draw && *opt.draw != DrawMode::surface) return;
   std::vector<const Mesh*> casters;
+  std::vector<float> transmittance;  // per caster: the light it lets through, as POV-Ray's transmit
+  bool any_see_through = false;
   Bounds bounds;
   for (const auto& p : f.objects) {
     if (!p.casts_shadows) continue;  // the axes: neither cast nor need the map to reach them
     bounds.add(p.mesh->bounds());
-    if (p.material.draw != DrawMode::wireframe) casters.push_back(p.mesh.get());
+    if (p.material.draw == DrawMode::wireframe) continue;
+    const float through = p.see_through ? 1.0f - p.material.color.a : 0.0f;
+    if (through >= 1.0f) continue;  // wholly clear: casts nothing
+    casters.push_back(p.mesh.get());
+    transmittance.push_back(through);
+    any_see_through |= p.see_through;
   }
+  if (!any_see_through) transmittance.clear();
   if (casters.empty()) return;
   const int size = shadow_map_size(opt, f.width, f.height);
   for (std::size_t k = 0; k < f.lights.size(); ++k) {
@@ -123,7 +140,7 @@ void shadow_pass(Frame& f, const RenderOptions& opt, unsigned threads) {
     if (!l.shadows) continue;
     const bool cube = !l.directional && glm::length(bounds.center() - vec3(l.position)) <= 1.25 * bounds.radius();
     l.shadow = ShadowMap::build(l.directional, vec3(l.direction), vec3(l.position), casters, bounds,
-                                cube ? std::min(size, 1024) : size, threads);
+                                cube ? std::min(size, 1024) : size, threads, transmittance);
     f.shadowed.push_back(k);
   }
 }
@@ -134,12 +151,13 @@ void setup_chunk(Frame& f, std::size_t c) {
   Chunk& chunk = f.chunks[c];
   const std::uint32_t begin = std::uint32_t(c * kChunkTriangles);
   const std::uint32_t end = std::min<std::uint32_t>(f.prim_count, begin + kChunkTriangles);
-  chunk.tris.reserve(end - begin);
+  chunk.opaque.tris.reserve(end - begin);
   auto obj = std::upper_bound(f.objects.begin(), f.objects.end(), begin,
                               [](std::uint32_t v, const PreparedObject& o) { return v < o.first_prim; }) - 1;
   for (std::uint32_t prim = begin; prim < end; ++prim) {
     while (prim >= obj->first_prim + obj->mesh->triangles.size()) ++obj;
     if (obj->material.draw == DrawMode::wireframe) continue;  // drawn as lines only
+    auto& tris = obj->see_through ? chunk.see_through.tris : chunk.opaque.tris;
     const uvec3 t = obj->mesh->triangles[prim - obj->first_prim];
     const glm::vec4 &a = obj->clip[t.x], &b = obj->clip[t.y], &cc = obj->clip[t.z];
     const unsigned oa = obj->outcode[t.x], ob = obj->outcode[t.y], oc = obj->outcode[t.z];
@@ -147,26 +165,18 @@ void setup_chunk(Frame& f, std::size_t c) {
     ScreenTriangle st;
     if (!(oa | ob | oc)) {
       if (setup_triangle(obj->screen[t.x], obj->screen[t.y], obj->screen[t.z], f.height, obj->cull, prim, st))
-        chunk.tris.push_back(st);
+        tris.push_back(st);
       continue;
     }
     glm::vec4 poly[kMaxClipVertices];
     const int n = clip_triangle(a, b, cc, oa | ob | oc, f.guard, poly);
     for (int i = 1; i + 1 < n; ++i)
       if (setup_triangle(poly[0], poly[i], poly[i + 1], f.width, f.height, obj->cull, prim, st))
-        chunk.tris.push_back(st);
+        tris.push_back(st);
   }
-  // Counting sort into bands, keeping submission order within each band.
-  chunk.band_start.assign(f.bands + 1, 0);
-  for (const auto& st : chunk.tris)
-    for (int b = st.row_min / f.band_rows; b <= st.row_max / f.band_rows; ++b) ++chunk.band_start[b + 1];
-  for (int b = 0; b < f.bands; ++b) chunk.band_start[b + 1] += chunk.band_start[b];
-  chunk.order.resize(chunk.band_start[f.bands]);
-  std::vector<std::uint32_t> fill(chunk.band_start.begin(), chunk.band_start.end() - 1);
-  for (std::uint32_t i = 0; i < chunk.tris.size(); ++i) {
-    const auto& st = chunk.tris[i];
-    for (int b = st.row_min / f.band_rows; b <= st.row_max / f.band_rows; ++b) chunk.order[fill[b]++] = i;
-  }
+  // Sorted into bands, keeping submission order within each band.
+  chunk.opaque.bin(f.bands, f.band_rows);
+  chunk.see_through.bin(f.bands, f.band_rows);
 }
 
 // Projects the feature edges of wireframe objects into screen segments.
@@ -282,6 +292,52 @@ void stream_copy(float* dst, const float* src, std::size_t n) {
   std::copy_n(src, n, dst);
 }
 
+// Puts the see-through fragments [begin, end) of one sample row (sorted by column, nearest
+// first) over the row's opaque colours, front to back with premultiplied alpha:
+// C = L0 + (1 - a0) * (L1 + (1 - a1) * (... + opaque)). The AOVs become those of the nearest
+// surface, see-through or not.
+void composite_layers(const Frame& f, const VisKey* opaque_keys, int row, float* rgba, const RowAovs& aovs,
+                      const Fragment* begin, const Fragment* end, std::uint32_t row_first_sample) {
+  thread_local std::vector<std::uint32_t> count;
+  thread_local std::vector<VisKey> layer_keys;
+  thread_local std::vector<float> layer_rgba;
+  count.assign(f.width, 0);
+  std::uint32_t layers = 0;
+  for (const Fragment* g = begin; g != end; ++g) layers = std::max(layers, ++count[g->sample - row_first_sample]);
+  const std::size_t w = std::size_t(f.width);
+  layer_keys.assign(layers * w, kEmptyKey);
+  layer_rgba.resize(layers * w * 4);
+  std::fill(count.begin(), count.end(), 0u);
+  for (const Fragment* g = begin; g != end; ++g) {
+    const std::uint32_t col = g->sample - row_first_sample;
+    layer_keys[count[col]++ * w + col] = g->key;
+  }
+  // Layer by layer, so each is lit as one vectorized batch like the opaque row.
+  for (std::uint32_t k = 0; k < layers; ++k)
+    shade_row(f, layer_keys.data() + k * w, row, layer_rgba.data() + k * w * 4, RowAovs{}, true);
+  for (std::size_t col = 0; col < w; ++col) {
+    if (!count[col]) continue;
+    float sum[4] = {0, 0, 0, 0}, through = 1.0f;
+    for (std::uint32_t k = 0; k < count[col]; ++k) {
+      const float* l = layer_rgba.data() + (k * w + col) * 4;
+      for (int c = 0; c < 4; ++c) sum[c] += through * l[c];
+      through *= 1.0f - l[3];
+    }
+    float* out = rgba + 4 * col;
+    for (int c = 0; c < 4; ++c) out[c] = sum[c] + through * out[c];
+  }
+  if (aovs.depth || aovs.id || aovs.normal) {
+    // The nearest surface of each column: its first fragment where it has one.
+    thread_local std::vector<VisKey> nearest;
+    thread_local std::vector<float> unused;
+    nearest.assign(opaque_keys, opaque_keys + w);
+    for (std::size_t col = 0; col < w; ++col)
+      if (count[col]) nearest[col] = layer_keys[col];
+    unused.resize(w * 4);
+    shade_row(f, nearest.data(), row, unused.data(), aovs);
+  }
+}
+
 // Band b: scanline Z-buffer, shading, resolve. Pixel row py goes to row py - first_row of
 // out's images.
 void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, RenderResult& out, int first_row) {
@@ -292,9 +348,16 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
   thread_local std::vector<VisKey> keys;
   keys.assign(std::size_t(y1 - y0) * f.width, kEmptyKey);
   const VisBand band{keys.data(), f.width, y0, y1};
-  for (const Chunk& chunk : f.chunks)
-    for (std::uint32_t i = chunk.band_start[b]; i < chunk.band_start[b + 1]; ++i)
-      rasterize(chunk.tris[chunk.order[i]], band);
+  for (const Chunk& chunk : f.chunks) chunk.opaque.for_band(int(b), [&](const ScreenTriangle& t) { rasterize(t, band); });
+  // See-through samples nearer than the opaque surface, sample by sample nearest first.
+  thread_local std::vector<Fragment> fragments;
+  fragments.clear();
+  if (f.any_see_through) {
+    for (const Chunk& chunk : f.chunks)
+      chunk.see_through.for_band(int(b), [&](const ScreenTriangle& t) { rasterize_fragments(t, band, fragments); });
+    std::sort(fragments.begin(), fragments.end());
+  }
+  std::size_t next_fragment = 0;
   thread_local std::vector<std::uint16_t> lines;
   if (!f.segments.empty()) {
     lines.assign(std::size_t(y1 - y0) * f.width, 0);
@@ -319,7 +382,15 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
                          aov_row && opt.want_id ? id.data() : nullptr,
                          aov_row && opt.want_normal ? normal.data() : nullptr};
       float* row_rgba = samples.data() + std::size_t(sy) * f.width * 4;
-      shade_row(f, keys.data() + std::size_t(row - y0) * f.width, row, row_rgba, aovs);
+      const VisKey* row_keys = keys.data() + std::size_t(row - y0) * f.width;
+      shade_row(f, row_keys, row, row_rgba, aovs);
+      // This row's fragments.
+      const std::size_t first_fragment = next_fragment;
+      const auto row_end = std::uint32_t(row + 1 - y0) * std::uint32_t(f.width);
+      while (next_fragment < fragments.size() && fragments[next_fragment].sample < row_end) ++next_fragment;
+      if (next_fragment > first_fragment)
+        composite_layers(f, row_keys, row, row_rgba, aovs, fragments.data() + first_fragment,
+                         fragments.data() + next_fragment, std::uint32_t(row - y0) * std::uint32_t(f.width));
       if (!f.segments.empty()) {
         const std::uint16_t* mask = lines.data() + std::size_t(row - y0) * f.width;
         for (int col = 0; col < f.width; ++col)

@@ -167,7 +167,7 @@ void put(float* rgba, const glm::vec4& c) {
 
 }  // namespace
 
-void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const RowAovs& aovs) {
+void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const RowAovs& aovs, bool layer) {
   thread_local RowScratch scratch;
   LightingBatch& bt = scratch.batch;
   bt.reserve(std::size_t(f.width));
@@ -182,7 +182,7 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
     if (key == kEmptyKey) {
       int end = col + 1;
       while (end < f.width && keys[end] == kEmptyKey) ++end;
-      const glm::vec4 bg = f.background;
+      const glm::vec4 bg = layer ? glm::vec4(0) : f.background;
       for (int c = col; c < end; ++c) put(rgba + 4 * c, bg);
       if (aovs.depth) std::fill(aovs.depth + col, aovs.depth + end, inf);
       if (aovs.id) std::fill(aovs.id + col, aovs.id + end, 0.0f);
@@ -226,7 +226,8 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
         const float vis = f.lights[f.shadowed[k]].shadow->visibility(p, n);
         if (vis > 0.0f) rgb += vis * (b.x * lk[t.x] + b.y * lk[t.y] + b.z * lk[t.z]);
       }
-      put(rgba + 4 * col, glm::vec4(rgb * a, a) + f.background * (1.0f - a));
+      // A layer's colour is premultiplied already (PreparedObject::see_through).
+      put(rgba + 4 * col, layer ? glm::vec4(rgb, a) : glm::vec4(rgb * a, a) + f.background * (1.0f - a));
       continue;
     }
     if (m.draw != DrawMode::surface) {
@@ -245,8 +246,11 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
     const Material& m = *scratch.runs[r].second;
     light_batch(bt, begin, end, m, f.lights, f.perspective, f.eye, -f.forward);
     const float a = m.color.a;
-    for (std::size_t i = begin; i < end; ++i)
-      put(rgba + 4 * scratch.column[i], glm::vec4(bt.r[i] * a, bt.g[i] * a, bt.b[i] * a, a) + f.background * (1.0f - a));
+    if (layer)
+      for (std::size_t i = begin; i < end; ++i) put(rgba + 4 * scratch.column[i], glm::vec4(bt.r[i], bt.g[i], bt.b[i], a));
+    else
+      for (std::size_t i = begin; i < end; ++i)
+        put(rgba + 4 * scratch.column[i], glm::vec4(bt.r[i] * a, bt.g[i] * a, bt.b[i] * a, a) + f.background * (1.0f - a));
   }
 }
 

@@ -24,17 +24,22 @@ glm::dvec3 up_for(const glm::dvec3& dir) {
 struct Caster {
   const Mesh* mesh;
   std::uint32_t first;  // first primitive number
+  float transmittance;  // 0: opaque
 };
 
 // Setup output of one chunk of triangles, sorted into bands (as the renderer bins them).
 struct Binned {
-  std::vector<ScreenTriangle> tris;
-  std::vector<std::uint32_t> band_start, order;
+  BinnedTriangles opaque, see_through;
+};
+
+struct TexelLayer {
+  std::uint32_t texel;
+  ShadowLayer layer;
 };
 
 // Renders the casters' depth into face.depth through the visibility-buffer rasterizer: the
 // nearest key per texel wins whatever the drawing order, so the map is the same for any
-// number of threads.
+// number of threads. See-through casters go into per-texel fragment lists, sorted by key.
 void draw_face(ShadowFace& face, const std::vector<Caster>& casters, std::uint32_t prims, int size,
                unsigned threads) {
   const float guard = float(std::max(1.0, double(1 << 18) / size));
@@ -53,6 +58,8 @@ void draw_face(ShadowFace& face, const std::vector<Caster>& casters, std::uint32
       }
     });
   }
+  bool any_see_through = false;
+  for (const auto& c : casters) any_see_through |= c.transmittance > 0.0f;
   std::vector<Binned> chunks((prims + kChunk - 1) / kChunk);
   parallel_for(chunks.size(), threads, [&](std::size_t c) {
     Binned& b = chunks[c];
@@ -61,6 +68,7 @@ void draw_face(ShadowFace& face, const std::vector<Caster>& casters, std::uint32
     while (k + 1 < casters.size() && casters[k + 1].first <= begin) ++k;
     for (std::uint32_t prim = begin; prim < end; ++prim) {
       while (prim >= casters[k].first + casters[k].mesh->triangles.size()) ++k;
+      auto& tris = casters[k].transmittance > 0.0f ? b.see_through.tris : b.opaque.tris;
       const uvec3 t = casters[k].mesh->triangles[prim - casters[k].first];
       const unsigned oa = codes[k][t.x], ob = codes[k][t.y], oc = codes[k][t.z];
       if (oa & ob & oc) continue;
@@ -72,43 +80,74 @@ void draw_face(ShadowFace& face, const std::vector<Caster>& casters, std::uint32
       if (oa | ob | oc) n = clip_triangle(poly[0], poly[1], poly[2], oa | ob | oc, guard, poly);
       ScreenTriangle st;
       for (int i = 1; i + 1 < n; ++i)
-        if (setup_triangle(poly[0], poly[i], poly[i + 1], size, size, CullMode::none, prim, st)) b.tris.push_back(st);
+        if (setup_triangle(poly[0], poly[i], poly[i + 1], size, size, CullMode::none, prim, st)) tris.push_back(st);
     }
-    b.band_start.assign(bands + 1, 0);
-    for (const auto& st : b.tris)
-      for (int r = st.row_min / kBandRows; r <= st.row_max / kBandRows; ++r) ++b.band_start[r + 1];
-    for (int r = 0; r < bands; ++r) b.band_start[r + 1] += b.band_start[r];
-    b.order.resize(b.band_start[bands]);
-    std::vector<std::uint32_t> fill(b.band_start.begin(), b.band_start.end() - 1);
-    for (std::uint32_t i = 0; i < b.tris.size(); ++i)
-      for (int r = b.tris[i].row_min / kBandRows; r <= b.tris[i].row_max / kBandRows; ++r) b.order[fill[r]++] = i;
+    b.opaque.bin(bands, kBandRows);
+    b.see_through.bin(bands, kBandRows);
   });
   clip.clear();
   face.depth.assign(std::size_t(size) * size, std::numeric_limits<float>::infinity());
   const double n = face.near_plane, f = face.far_plane;
   const bool perspective = face.tan_half > 0;
+  // Clip depth back to the distance along the light's axis (linear for orthographic).
+  const auto distance = [&](VisKey key) {
+    const double z = key_depth(key);
+    return float(perspective ? f * n / (f - z * (f - n)) : n + z * (f - n));
+  };
+  std::vector<std::vector<TexelLayer>> band_layers(any_see_through ? bands : 0);
   parallel_for(std::size_t(bands), threads, [&](std::size_t band) {
     const int y0 = int(band) * kBandRows, y1 = std::min(size, y0 + kBandRows);
     thread_local std::vector<VisKey> keys;
     keys.assign(std::size_t(y1 - y0) * size, kEmptyKey);
     const VisBand vb{keys.data(), size, y0, y1};
-    for (const Binned& b : chunks)
-      for (std::uint32_t i = b.band_start[band]; i < b.band_start[band + 1]; ++i) rasterize(b.tris[b.order[i]], vb);
+    for (const Binned& b : chunks) b.opaque.for_band(int(band), [&](const ScreenTriangle& t) { rasterize(t, vb); });
     float* out = face.depth.data() + std::size_t(y0) * size;
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-      if (keys[i] == kEmptyKey) continue;
-      const double z = key_depth(keys[i]);
-      // Clip depth back to the distance along the light's axis (linear for orthographic).
-      out[i] = float(perspective ? f * n / (f - z * (f - n)) : n + z * (f - n));
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      if (keys[i] != kEmptyKey) out[i] = distance(keys[i]);
+    if (!any_see_through) return;
+    thread_local std::vector<Fragment> fragments;
+    fragments.clear();
+    for (const Binned& b : chunks)
+      b.see_through.for_band(int(band), [&](const ScreenTriangle& t) { rasterize_fragments(t, vb, fragments); });
+    std::sort(fragments.begin(), fragments.end());
+    auto& layers = band_layers[band];
+    layers.reserve(fragments.size());
+    for (const Fragment& g : fragments) {
+      const auto caster = std::upper_bound(casters.begin(), casters.end(), key_prim(g.key),
+                                           [](std::uint32_t v, const Caster& c) { return v < c.first; }) - 1;
+      layers.push_back({std::uint32_t(std::size_t(y0) * size + g.sample), {distance(g.key), caster->transmittance}});
     }
   });
+  if (!any_see_through) return;
+  // Bands in order hold the texels in order: one pass makes the per-texel ranges.
+  face.layer_start.assign(std::size_t(size) * size + 1, 0);
+  std::size_t total = 0;
+  for (const auto& l : band_layers) total += l.size();
+  face.layers.reserve(total);
+  for (const auto& band : band_layers)
+    for (const TexelLayer& l : band) {
+      ++face.layer_start[l.texel + 1];
+      face.layers.push_back(l.layer);
+    }
+  for (std::size_t i = 0; i + 1 < face.layer_start.size(); ++i) face.layer_start[i + 1] += face.layer_start[i];
+}
+
+// The light a texel's see-through layers let through to a point at distance `depth`.
+float layers_transmittance(const ShadowFace& face, std::size_t texel, double depth) {
+  float through = 1.0f;
+  for (std::uint32_t i = face.layer_start[texel], e = face.layer_start[texel + 1]; i < e; ++i) {
+    if (!(double(face.layers[i].depth) < depth)) break;
+    through *= face.layers[i].transmittance;
+  }
+  return through;
 }
 
 }  // namespace
 
 std::shared_ptr<const ShadowMap> ShadowMap::build(bool directional, const glm::dvec3& towards_light,
                                                   const glm::dvec3& position, const std::vector<const Mesh*>& meshes,
-                                                  const Bounds& bounds, int size, unsigned threads) {
+                                                  const Bounds& bounds, int size, unsigned threads,
+                                                  const std::vector<float>& transmittance) {
   auto map = std::make_shared<ShadowMap>();
   map->directional_ = directional;
   map->towards_light_ = glm::normalize(towards_light);
@@ -161,9 +200,11 @@ std::shared_ptr<const ShadowMap> ShadowMap::build(bool directional, const glm::d
   }
   std::vector<Caster> casters;
   std::uint32_t prims = 0;
-  for (const Mesh* m : meshes) {
-    if (!m || m->triangles.empty()) continue;
-    casters.push_back({m, prims});
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    const Mesh* m = meshes[i];
+    const float through = i < transmittance.size() ? transmittance[i] : 0.0f;
+    if (!m || m->triangles.empty() || through >= 1.0f) continue;
+    casters.push_back({m, prims, std::max(through, 0.0f)});
     prims += std::uint32_t(m->triangles.size());
   }
   for (auto& face : map->faces_) {
@@ -212,15 +253,27 @@ float ShadowMap::visibility(const glm::vec3& pf, const glm::vec3& nf) const noex
   const int i0 = int(fu), j0 = int(fw);
   double lit = 0;
   int count = 0;
+  float through = 1.0f;  // the texels' transmittance while they all agree
+  bool same = true;
+  const bool layered = !face.layer_start.empty();
   for (int dj = 0; dj < 2; ++dj)
     for (int di = 0; di < 2; ++di) {
       const int i = std::clamp(i0 + di, 0, size_ - 1), j = std::clamp(j0 + dj, 0, size_ - 1);
-      if (double(face.depth[std::size_t(j) * size_ + i]) < depth) continue;
-      lit += (di ? au : 1 - au) * (dj ? aw : 1 - aw);
+      const std::size_t texel = std::size_t(j) * size_ + i;
+      if (double(face.depth[texel]) < depth) continue;
+      const double weight = (di ? au : 1 - au) * (dj ? aw : 1 - aw);
+      if (!layered) {
+        lit += weight;
+      } else {
+        const float t = layers_transmittance(face, texel, depth);
+        if (count == 0) through = t;
+        same &= t == through;
+        lit += weight * double(t);
+      }
       ++count;
     }
-  // Exactly 0 or 1 away from shadow edges, whatever the rounding of the weights.
-  return count == 4 ? 1.0f : count == 0 ? 0.0f : float(lit);
+  // Exactly 0 or the transmittance away from shadow edges, whatever the rounding of the weights.
+  return count == 4 && same ? through : count == 0 ? 0.0f : float(lit);
 }
 
 }  // namespace r3d
