@@ -105,7 +105,7 @@ def shadow_check(a, scene, common, path, out, actual, expected, ids):
 
     A pixel is in shadow when the render without shadows is brighter by more than 8/255 in some
     channel. Pixels within `band` of a shadow boundary (in either image) or of a silhouette are
-    not compared; elsewhere the two shadow masks must agree, and the colours must be within the
+    not compared (with `levels`, boundaries between shadow levels too, for see-through casters); elsewhere the two shadow masks must agree, and the colours must be within the
     scene's threshold.
     """
     spec = scene["shadows"]
@@ -125,8 +125,20 @@ def shadow_check(a, scene, common, path, out, actual, expected, ids):
         return [id_values[i] != 0 and max(lit[3 * i + c] - shadowed[3 * i + c] for c in range(3)) > 8
                 for i in range(w * h)]
 
+    def level(lit, shadowed, n):
+        """The light reaching each pixel as a fraction of the unshadowed render, in n steps:
+        see-through objects cast shadows of several levels, not just lit or not."""
+        return [round(n * sum(shadowed[3 * i:3 * i + 3]) / max(1, sum(lit[3 * i:3 * i + 3])))
+                for i in range(w * h)]
+
     s_r, s_p = mask(imgs["a_ns"], imgs["a"]), mask(imgs["e_ns"], imgs["e"])
     edges = [p or q or r for p, q, r in zip(changes(s_r, w, h), changes(s_p, w, h), changes(id_values, w, h))]
+    if "levels" in spec:
+        # Boundaries between shadow levels are shadow boundaries too (a shadow map is a texel
+        # right on them).
+        n = spec["levels"]
+        l_r, l_p = level(imgs["a_ns"], imgs["a"], n), level(imgs["e_ns"], imgs["e"], n)
+        edges = [e or p or q for e, p, q in zip(edges, changes(l_r, w, h), changes(l_p, w, h))]
     excluded = near(edges, w, h, band)
     compared = [id_values[i] != 0 and not excluded[i] for i in range(w * h)]
     mismatch = sum(1 for i in range(w * h) if compared[i] and s_r[i] != s_p[i])
