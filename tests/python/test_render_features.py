@@ -72,3 +72,33 @@ def test_axes_keyword_and_statement(tmp_path):
     scad2 = tmp_path / "cube_axes.scad"
     scad2.write_text("cube(2);\naxes(3);\n")
     assert (np.asarray(r3d.render_file(scad2, imgsize=(80, 60)))[..., 2] == 1).sum() > 10
+
+
+def test_material_alpha_shows_what_is_behind(tmp_path, cli):
+    # A see-through square (Material alpha 0.4) over an opaque one, lit straight on: POV-Ray's
+    # transmit weights, 0.4 * front + 0.6 * back, the same path as the language's alpha.
+    def square(z):
+        return r3d.Mesh([[-5, -5, z], [5, -5, z], [5, 5, z], [-5, 5, z]], [[0, 1, 2], [0, 2, 3]])
+
+    def lambert(color, alpha=None):
+        return r3d.Material(color=color, alpha=alpha, ambient=0, diffuse=1, specular=0)
+
+    scene = r3d.Scene()
+    scene.add(square(0), material=lambert((0.2, 0.5, 0.7)))
+    scene.add(square(1), material=lambert((0.8, 0.4, 0.2), alpha=0.4))
+    scene.lights = [r3d.Light(direction=(0, 0, 1), shadows=False)]
+    cam = r3d.Camera(eye=(0, 0, 10), up=(0, 1, 0), projection="parallel")
+    img = np.asarray(r3d.render(scene, imgsize=(8, 8), camera=cam, threads=1))
+    assert img[4, 4, :3] == pytest.approx([0.4 * f + 0.6 * b for f, b in zip((0.8, 0.4, 0.2), (0.2, 0.5, 0.7))], abs=1e-6)
+    assert np.array_equal(img, np.asarray(r3d.render(scene, imgsize=(8, 8), camera=cam, threads=3)))
+    # A see-through cube before a sphere, from a file: the sphere shows through, as in the CLI.
+    scad = tmp_path / "glass.scad"
+    scad.write_text("camera(eye=[0, -10, 0], center=[0, 0, 0], fov=30);\nlight(direction=[0, -1, 0.3]);\n"
+                    "color(\"red\") translate([0, 3, 0]) sphere(1.5, $fn=48);\ncolor(\"white\", 0.4) cube(2, center=true);\n")
+    glass = np.asarray(r3d.render_file(scad, imgsize=(64, 48), background=(0, 0, 0)))
+    centre = glass[24, 32]
+    assert centre[0] > centre[1] + 0.1  # red behind the white cube
+    out = tmp_path / "cli.exr"
+    subprocess.run([str(cli), str(scad), "-o", str(out), "--imgsize", "64,48", "--background", "black"],
+                   check=True, capture_output=True, timeout=120)
+    assert np.array_equal(np.asarray(r3d.read_image(out)), glass)
