@@ -112,7 +112,7 @@ TEST_CASE("highlights on a see-through surface are not weighted by its alpha (as
   for (int c = 0; c < 3; ++c) CHECK(r.color.at(4, 4, c) == Approx(spec + 0.6 * 0.5 * std::vector<double>{0.2, 0.5, 0.7}[c]).margin(1e-6));
 }
 
-TEST_CASE("layers composite front to back whatever their order; over a transparent background alpha is 1 - prod(1 - a)",
+TEST_CASE("layers composite front to back whatever their order, over a transparent background to alpha 1 - prod(1 - a)",
           "[render][transparency]") {
   Scene scene;
   const glm::vec4 a(1, 0, 0, 0.5f), b(0, 1, 0, 0.25f), c(0, 0, 1, 0.8f);
