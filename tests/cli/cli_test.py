@@ -68,6 +68,37 @@ class Cli(unittest.TestCase):
             digests.add(hashlib.sha256(open(out, "rb").read()).hexdigest())
         self.assertEqual(len(digests), 1)
 
+    def test_transparency_same_bytes_and_shows_what_is_behind(self):
+        # A cube of alpha 0.4 before a red sphere, with shadows through it: any thread count,
+        # scan-line mode, AA; the sphere shows through the cube; the POV-Ray export traces
+        # enough levels for it.
+        scene = os.path.join(SCENES, "transparent_cube_sphere.scad")
+        digests = set()
+        for threads, extra in (("1", []), ("2", []), ("3", ["--scanline"])):
+            out = self.out(f"glass{threads}.png")
+            p = run(scene, "-o", out, "--imgsize", "160,120", "--aa", "2", "--threads", threads, *extra)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            digests.add(hashlib.sha256(open(out, "rb").read()).hexdigest())
+        self.assertEqual(len(digests), 1)
+        opaque = self.out("opaque.scad")
+        with open(scene) as f:
+            text = f.read()
+        with open(opaque, "w") as f:
+            f.write(text.replace("alpha = 0.4", "alpha = 1"))
+        self.assertEqual(run(opaque, "-o", self.out("opaque.png"), "--imgsize", "160,120").returncode, 0)
+        self.assertEqual(run(scene, "-o", self.out("glass.png"), "--imgsize", "160,120").returncode, 0)
+        glass = pngfile.rows(open(self.out("glass.png"), "rb").read())[0]
+        solid = pngfile.rows(open(self.out("opaque.png"), "rb").read())[0]
+        # Where the sphere is behind the cube: red through the glass, blue without.
+        x, y, c = 89, 54, len(glass[0]) // 160
+        self.assertGreater(glass[y][c * x], glass[y][c * x + 2], "the sphere does not show through")
+        self.assertLess(solid[y][c * x], solid[y][c * x + 2])
+        pov = self.out("glass.pov")
+        self.assertEqual(run("export", scene, "-o", pov).returncode, 0)
+        text = open(pov).read()
+        self.assertIn("max_trace_level 256 adc_bailout 0", text)
+        self.assertIn("0.600000024> }", text)  # transmit 1 - alpha
+
     def test_same_bytes_whatever_the_heap_layout(self):
         # CGAL's booleans order their output partly by memory address: this wheel (spokes
         # unioned into a rim) once exported in five different byte streams under these malloc
