@@ -11,9 +11,9 @@ set(R3D_raster_SOURCES r3d/raster/clip.cpp r3d/raster/rasterizer.cpp r3d/raster/
 set(R3D_scene_SOURCES r3d/scene/camera.cpp r3d/scene/material.cpp r3d/scene/scene.cpp)
 set(R3D_io_SOURCES r3d/io/atomic_file.cpp r3d/io/image_io.cpp r3d/io/png_io.cpp r3d/io/image_plugin.cpp
   r3d/io/mesh_io.cpp r3d/io/dxf_io.cpp r3d/io/obj_io.cpp r3d/io/off_io.cpp r3d/io/ply_io.cpp r3d/io/molecule_io.cpp
-  r3d/io/dem_io.cpp r3d/io/npz_io.cpp)
+  r3d/io/dem_io.cpp r3d/io/npz_io.cpp r3d/io/texture_file.cpp)
 set(R3D_shading_SOURCES r3d/shading/lighting.cpp r3d/shading/lighting_batch.cpp r3d/shading/shadow_map.cpp)
-set(R3D_render_SOURCES r3d/render/view.cpp r3d/render/renderer.cpp r3d/render/shade_pass.cpp r3d/render/stereo.cpp
+set(R3D_render_SOURCES r3d/render/view.cpp r3d/render/renderer.cpp r3d/render/shade_pass.cpp r3d/render/texture_shading.cpp r3d/render/stereo.cpp
   r3d/render/axes.cpp)
 set(R3D_drawing_SOURCES r3d/drawing/hidden_lines.cpp r3d/drawing/multiview.cpp r3d/drawing/drawing_writer.cpp)
 set(R3D_export_SOURCES r3d/export/pov_writer.cpp r3d/export/shape_writer.cpp)
@@ -62,7 +62,7 @@ set_source_files_properties(r3d/core/plugin.cpp PROPERTIES COMPILE_DEFINITIONS
 target_link_libraries(render3d PRIVATE ${CMAKE_DL_LIBS})
 # The image formats beyond PNG (JPEG, TIFF, EXR) through OpenImageIO (io/image_plugin.h): a
 # run that writes PNG never loads OpenImageIO's ~250 libraries.
-r3d_add_plugin(render3d_oiio render3d r3d/io/oiio_plugin.cpp)
+r3d_add_plugin(render3d_oiio render3d r3d/io/oiio_plugin.cpp r3d/io/oiio_texture.cpp)
 target_include_directories(render3d_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(render3d_oiio PRIVATE OpenImageIO::OpenImageIO)
 

@@ -59,6 +59,7 @@ add_executable(r3d_unit_tests
   unit/render/vanishing_test.cpp
   unit/render/axes_test.cpp
   unit/render/transparency_test.cpp
+  unit/render/texture_test.cpp
   unit/scene/scene_test.cpp
   unit/shading/lighting_batch_test.cpp
   unit/shading/lighting_test.cpp

@@ -1,6 +1,7 @@
 #include "cli_options.h"
 
 #include "r3d/image/color.h"
+#include "r3d/io/texture_file.h"
 #include "r3d/text/text_mesh.h"
 
 #include <CLI/CLI.hpp>
@@ -63,6 +64,7 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, bool image_output) {
   cmd.add_option("--aa", a.aa, "N: N x N supersampling");
   cmd.add_option("--background", a.background, "colour (#rrggbb, name, r,g,b linear) or transparent");
   cmd.add_option("--color", a.color, "R,G,B linear 0..1: the object colour");
+  cmd.add_option("--texture", a.texture, "FILE: an image on a mesh file's texture coordinates (OBJ vt, PLY u,v)");
   cmd.add_option("--light", a.light, "DX,DY,DZ: direction towards a white directional light");
   cmd.add_flag("--shadows", a.shadows, "shadows from every light (a shadow map per light)");
   cmd.add_flag("--no-shadows", a.no_shadows, "no shadows, whatever the scene's lights say");
@@ -216,6 +218,14 @@ void apply_scene_overrides(const RenderArgs& a, r3d::Scene& scene) {
     if (c.size() != 3 || *std::min_element(c.begin(), c.end()) < 0 || *std::max_element(c.begin(), c.end()) > 1)
       throw UsageError("--color: expected R,G,B in 0..1, got '" + a.color + "'");
     for (auto& o : scene.objects) o.material.color = glm::vec4(float(c[0]), float(c[1]), float(c[2]), 1.0f);
+  }
+  if (!a.texture.empty()) {
+    auto t = std::make_shared<r3d::Texture>();
+    t->file = a.texture;
+    r3d::TextureFile file = r3d::open_texture_file(a.texture);
+    t->image = std::move(file.sampler);
+    t->srgb = file.srgb;
+    for (auto& o : scene.objects) o.material.texture = t;
   }
   if (!a.light.empty()) {
     const auto d = numbers(a.light, "--light");

@@ -24,6 +24,7 @@ struct RenderArgs {
   std::string scene, output;
   std::string imgsize = "800,600";
   std::string camera, view, projection, shading, background, aov_spec, color, light;
+  std::string texture;                       // --texture FILE: an image on the mesh's texture coordinates
   bool viewall = false, autocenter = false, quiet = false, scanline = false;
   bool shadows = false, no_shadows = false;  // --shadows / --no-shadows
   bool axes = false;                         // --axes
@@ -67,7 +68,7 @@ std::optional<double> timeout_seconds(const RenderArgs& args);
 std::optional<r3d::StereoOptions> stereo_options(const RenderArgs& args);
 // --aov depth=F.exr,id=F.png,normal=F.exr
 AovPaths parse_aov(const std::string& spec);
-// --color and --light.
+// --color, --texture and --light.
 void apply_scene_overrides(const RenderArgs& args, r3d::Scene& scene);
 // Warnings and notes on stderr in the --diagnostics form (none with --quiet). With --werror
 // warnings are printed as errors (even with --quiet); returns how many.

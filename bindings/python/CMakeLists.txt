@@ -11,6 +11,7 @@ pybind11_add_module(_render3d MODULE
   src/py_compare.cpp
   src/py_mesh.cpp
   src/py_scene.cpp
+  src/py_texture.cpp
   src/py_solid.cpp
   src/py_render.cpp
   src/py_views.cpp

@@ -99,6 +99,40 @@ class Cli(unittest.TestCase):
         self.assertIn("max_trace_level 256 adc_bailout 0", text)
         self.assertIn("0.600000024> }", text)  # transmit 1 - alpha
 
+    def test_textures_same_bytes_and_located_errors(self):
+        # The globe scene (spherical and cylindrical image textures) and the checker floor: the
+        # same bytes for any thread count and in scan-line mode; a missing or damaged image is
+        # an error at the texture() call (exit 1), or for --texture a file error (exit 3); the
+        # export names the image for POV-Ray.
+        scene = os.path.join(SCENES, "textured_globe.scad")
+        digests = set()
+        for threads, extra in (("1", []), ("3", []), ("2", ["--scanline"])):
+            out = self.out(f"globe{threads}.png")
+            p = run(scene, "-o", out, "--imgsize", "160,120", "--aa", "2", "--threads", threads, *extra)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            digests.add(hashlib.sha256(open(out, "rb").read()).hexdigest())
+        self.assertEqual(len(digests), 1)
+        damaged = self.out("damaged.png")
+        with open(damaged, "wb") as f:
+            f.write(b"\x89PNG\r\n\x1a\n" + b"x" * 64)
+        for name in ("missing.png", "damaged.png"):
+            bad = self.out("bad.scad")
+            with open(bad, "w") as f:
+                f.write(f'cube(1);\n  texture(file = "{name}") sphere(1);\n')
+            p = run(bad, "-o", self.out("bad.png"))
+            self.assertEqual(p.returncode, 1, p.stderr)
+            self.assertIn(f"bad.scad:2:3: error: cannot read the texture '", p.stderr)
+            self.assertFalse(os.path.exists(self.out("bad.png")))
+        spot = os.path.join(DATA, "meshes", "spot", "spot_triangulated.obj")
+        p = run(spot, "-o", self.out("spot.png"), "--texture", self.out("missing.png"))
+        self.assertEqual(p.returncode, 3, p.stderr)
+        self.assertIn("cannot read the texture", p.stderr)
+        pov = self.out("globe.pov")
+        self.assertEqual(run("export", scene, "-o", pov).returncode, 0)
+        text = open(pov).read()
+        self.assertIn("texture_map.png\" gamma srgb interpolate 2 map_type 1 }", text)
+        self.assertIn("map_type 2", text)
+
     def test_same_bytes_whatever_the_heap_layout(self):
         # CGAL's booleans order their output partly by memory address: this wheel (spokes
         # unioned into a rim) once exported in five different byte streams under these malloc

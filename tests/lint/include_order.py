@@ -16,7 +16,7 @@ MAY_INCLUDE = {
     "image": ["core"],
     "geometry": ["core", "math"],
     "raster": [],
-    "scene": ["core", "geometry", "math"],
+    "scene": ["core", "geometry", "image", "math"],
     "modeling": ["core", "geometry", "math"],
     "io": ["core", "geometry", "image", "math"],
     "shading": ["core", "geometry", "math", "raster", "scene"],

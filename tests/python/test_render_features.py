@@ -102,3 +102,44 @@ def test_material_alpha_shows_what_is_behind(tmp_path, cli):
     subprocess.run([str(cli), str(scad), "-o", str(out), "--imgsize", "64,48", "--background", "black"],
                    check=True, capture_output=True, timeout=120)
     assert np.array_equal(np.asarray(r3d.read_image(out)), glass)
+
+
+def test_material_texture_from_an_array_and_a_file(tmp_path, cli):
+    # A 2 x 2 array texture (linear values, row 0 the top) on a unit square with uvs, clamped:
+    # each corner pixel of a top view shows its texel; the same texture placed by the planar
+    # mapping (no uvs) gives the same pixels; and a file texture matches the CLI's --texture.
+    texels = np.array([[[0.9, 0.1, 0.1], [0.1, 0.9, 0.1]], [[0.1, 0.1, 0.9], [0.9, 0.9, 0.1]]], dtype=np.float32)
+    corners = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]
+    square = r3d.Mesh(corners, [[0, 1, 2], [0, 2, 3]], uvs=[[0, 0], [1, 0], [1, 1], [0, 1]])
+    assert square.uvs.shape == (4, 2)
+    cam = r3d.Camera(eye=(0.5, 0.5, 10), center=(0.5, 0.5, 0), up=(0, 1, 0), projection="parallel", view_height=1)
+
+    def top_view(mesh, texture):
+        scene = r3d.Scene()
+        scene.add(mesh, material=r3d.Material(texture=texture, ambient=0, diffuse=1, specular=0))
+        scene.lights = [r3d.Light(direction=(0, 0, 1), shadows=False)]
+        return np.asarray(r3d.render(scene, imgsize=(8, 8), camera=cam, threads=1))
+
+    uv = top_view(square, r3d.Texture(texels, wrap="clamp"))
+    for (y, x), (row, col) in {(0, 0): (0, 0), (0, 7): (0, 1), (7, 0): (1, 0), (7, 7): (1, 1)}.items():
+        assert uv[y, x, :3] == pytest.approx(texels[row, col], abs=1e-5)
+    plain = r3d.Mesh(corners, [[0, 1, 2], [0, 2, 3]])
+    planar = top_view(plain, r3d.Texture(texels, mapping="planar", wrap="clamp"))
+    assert np.allclose(planar, uv, atol=1e-5)
+    assert r3d.Material(texture=r3d.Texture.checker(size=2)).texture.mapping == "planar"
+    with pytest.raises(r3d.IoError):
+        r3d.Texture(tmp_path / "missing.png")
+    with pytest.raises(ValueError):
+        r3d.Texture(texels, mapping="conical")
+    # A file texture on an OBJ's vt, as the CLI draws it with --texture.
+    obj = tmp_path / "square.obj"
+    obj.write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n")
+    png = tmp_path / "t.png"
+    r3d.write_image(r3d.Image(np.dstack([texels, np.ones((2, 2, 1), np.float32)])), png)
+    scene = r3d.load_scene(obj)
+    scene.objects[0].material = r3d.Material(texture=png)
+    mine = np.asarray(r3d.render(scene, imgsize=(32, 24), threads=1))
+    out = tmp_path / "cli.exr"
+    subprocess.run([str(cli), str(obj), "-o", str(out), "--imgsize", "32,24", "--texture", str(png)],
+                   check=True, capture_output=True, timeout=120)
+    assert np.array_equal(np.asarray(r3d.read_image(out)), mine)

@@ -38,17 +38,8 @@ inline double signed_volume(const Mesh& m) {
   return v;
 }
 
-// The mesh with coincident positions merged into one vertex (welded_ids: -0 and +0 alike;
-// normals dropped): surfaces that split vertices for crisp normals (walls, bottoms) are closed
-// once welded.
-inline Mesh welded(const Mesh& m) {
-  const std::vector<std::uint32_t> id = welded_ids(m);
-  Mesh out;
-  for (std::size_t i = 0; i < id.size(); ++i)
-    if (id[i] == out.positions.size()) out.positions.push_back(m.positions[i]);  // ids count up from 0
-  for (const auto& t : m.triangles) out.triangles.push_back({id[t.x], id[t.y], id[t.z]});
-  return out;
-}
+// welded(m) (r3d/geometry/mesh.h): surfaces that split vertices for crisp normals (walls,
+// bottoms) are closed once welded.
 
 // One triangle.
 inline Mesh make_triangle(const vec3& a, const vec3& b, const vec3& c) {

@@ -127,9 +127,13 @@ def compare(
 
 class Mesh:
     """Immutable triangle mesh, world units; arrays are read-only zero-copy views."""
-    def __init__(self, vertices: npt.ArrayLike, faces: npt.ArrayLike, normals: Optional[npt.ArrayLike] = None) -> None:
+    def __init__(self, vertices: npt.ArrayLike, faces: npt.ArrayLike, normals: Optional[npt.ArrayLike] = None,
+                 uvs: Optional[npt.ArrayLike] = None) -> None:
         """vertices (N, 3) numbers, faces (M, 3) integer indices in 0..N-1 (counter-clockwise
-        from outside), normals (N, 3). Raises ValueError on bad shapes, dtypes, values."""
+        from outside), normals (N, 3), uvs (N, 2). Raises ValueError on bad shapes, dtypes, values."""
+    @property
+    def uvs(self) -> Optional[npt.NDArray[np.float64]]:
+        """(N, 2) texture coordinates or None"""
     @property
     def vertices(self) -> npt.NDArray[np.float64]:
         """(N, 3)"""
@@ -209,6 +213,26 @@ class Light:
     intensity: float
     shadows: bool
 
+class Texture:
+    """An image placed by a mapping, or the checker pattern (Texture.checker)."""
+    def __init__(
+        self,
+        source: Union[str, "os.PathLike[str]", npt.ArrayLike],
+        *,
+        mapping: Literal["uv", "planar", "cylindrical", "spherical"] = "uv",
+        scale: Union[float, Sequence[float]] = 1,
+        wrap: Literal["repeat", "clamp", "black"] = "repeat",
+    ) -> None: ...
+    @staticmethod
+    def checker(*, colors: Sequence[Sequence[float]] = ((1, 1, 1), (0, 0, 0)),
+                size: Union[float, Sequence[float]] = 1) -> "Texture": ...
+    @property
+    def file(self) -> Optional[str]: ...
+    @property
+    def mapping(self) -> str: ...
+    @property
+    def scale(self) -> Tuple[float, float, float]: ...
+
 class Material:
     def __init__(
         self,
@@ -220,6 +244,7 @@ class Material:
         shininess: float = 32.0,
         alpha: Optional[float] = None,
         shading: _ShadingName = "phong",
+        texture: Union[None, Texture, str, "os.PathLike[str]", npt.ArrayLike] = None,
     ) -> None:
         """I = ambient*C + sum intensity*(diffuse*C*(N.L) + specular*(N.H)^shininess)."""
     color: Tuple[float, float, float]
@@ -229,6 +254,7 @@ class Material:
     specular: float
     shininess: float
     shading: str
+    texture: Optional[Texture]
 
 class Object:
     """A view of one object of a scene."""

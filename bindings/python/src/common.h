@@ -29,6 +29,13 @@ void declare_scene(py::module_& m);
 void declare_render(py::module_& m);
 void declare_solid(py::module_& m);
 void declare_views(py::module_& m);
+void declare_texture(py::module_& m);
+
+// render3d.Image(array): a float array (H, W) or (H, W, C), linear values; ValueError otherwise.
+std::shared_ptr<Image> image_from_array(const py::array& input);
+// Material(texture=...): a render3d.Texture, a path (an image file on the mesh's texture
+// coordinates) or an array (its pixels, likewise).
+std::shared_ptr<const Texture> to_texture(py::handle value);
 
 
 

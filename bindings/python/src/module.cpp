@@ -13,6 +13,7 @@ PYBIND11_MODULE(_render3d, m) {
   declare_image(m);
   declare_compare(m);
   declare_mesh(m);
+  declare_texture(m);
   declare_scene(m);
   declare_solid(m);
   declare_render(m);

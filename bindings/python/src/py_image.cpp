@@ -65,7 +65,9 @@ py::array_t<std::uint8_t> to_uint8(const Image& im) {
   return out;
 }
 
-ImagePtr from_array(const py::array& input) {
+}  // namespace
+
+std::shared_ptr<Image> image_from_array(const py::array& input) {
   const char kind = input.dtype().kind();
   if (kind != 'f')
     throw UsageError("Image(array): expected a float array (linear values, 0..1), got dtype " +
@@ -81,7 +83,6 @@ ImagePtr from_array(const py::array& input) {
   return im;
 }
 
-}  // namespace
 
 void declare_image(py::module_& m) {
   py::class_<Image, ImagePtr>(m, "Image", py::buffer_protocol(), R"doc(
@@ -95,7 +96,7 @@ and id AOVs have C = 1, normals C = 3). Writes through the view change the image
            }),
            py::arg("width"), py::arg("height"), py::arg("channels") = 4, py::arg("fill") = 0.0f,
            "A width x height image (pixels) of `channels` channels, every value `fill`.")
-      .def(py::init(&from_array), py::arg("array"),
+      .def(py::init(&image_from_array), py::arg("array"),
            "A copy of a float array of shape (H, W) or (H, W, C), C = 1..4: linear values, RGBA premultiplied.")
       .def_property_readonly("width", &Image::width, "Width in pixels.")
       .def_property_readonly("height", &Image::height, "Height in pixels.")

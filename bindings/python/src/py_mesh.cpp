@@ -90,7 +90,7 @@ void declare_mesh(py::module_& m) {
 A triangle mesh in world units: vertices (N, 3), faces (M, 3) indices into the vertices,
 counter-clockwise seen from outside (right-handed), optional unit vertex normals (N, 3).
 Meshes are immutable: the array properties are read-only zero-copy numpy views.)doc")
-      .def(py::init([](py::handle vertices, py::handle faces, py::handle normals) {
+      .def(py::init([](py::handle vertices, py::handle faces, py::handle normals, py::handle uvs) {
              auto mesh = std::make_shared<Mesh>();
              mesh->positions = to_points(vertices, "vertices");
              mesh->triangles = to_triangles(faces, mesh->positions.size());
@@ -100,12 +100,26 @@ Meshes are immutable: the array properties are read-only zero-copy numpy views.)
                  throw UsageError("normals: expected one per vertex (" + std::to_string(mesh->positions.size()) +
                                   "), got " + std::to_string(mesh->normals.size()));
              }
+             if (!uvs.is_none()) {
+               const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
+                   py::module_::import("numpy").attr("asarray")(uvs, "float64"));
+               if (!a || a.ndim() != 2 || a.shape(1) != 2 || std::size_t(a.shape(0)) != mesh->positions.size())
+                 throw UsageError("uvs: expected shape (" + std::to_string(mesh->positions.size()) +
+                                  ", 2), one (u, v) per vertex");
+               mesh->uvs.resize(mesh->positions.size());
+               for (std::size_t i = 0; i < mesh->uvs.size(); ++i) {
+                 mesh->uvs[i] = vec2(a.data()[2 * i], a.data()[2 * i + 1]);
+                 if (!std::isfinite(mesh->uvs[i].x) || !std::isfinite(mesh->uvs[i].y))
+                   throw UsageError("uvs: row " + std::to_string(i) + " is not finite");
+               }
+             }
              return mesh;
            }),
-           py::arg("vertices"), py::arg("faces"), py::arg("normals") = py::none(), R"doc(
+           py::arg("vertices"), py::arg("faces"), py::arg("normals") = py::none(), py::arg("uvs") = py::none(), R"doc(
 vertices: (N, 3) array-like of numbers (any float or integer dtype), world units, finite.
 faces: (M, 3) array-like of integer indices in 0..N-1, counter-clockwise seen from outside.
-normals: optional (N, 3) unit vertex normals. Raises ValueError on wrong shapes, dtypes,
+normals: optional (N, 3) unit vertex normals. uvs: optional (N, 2) texture coordinates (u to
+the right, v up the image) for Texture(mapping='uv'). Raises ValueError on wrong shapes, dtypes,
 non-finite values or out-of-range indices.)doc")
       .def_property_readonly("vertices", [](py::object self) {
         const Mesh& mesh = py::cast<const Mesh&>(self);
@@ -120,6 +134,11 @@ non-finite values or out-of-range indices.)doc")
         if (!mesh.has_normals()) return py::none();
         return readonly_view(&mesh.normals.data()->x, mesh.normals.size(), 3, self);
       }, "(N, 3) float64 unit vertex normals (read-only view), or None when the mesh has none.")
+      .def_property_readonly("uvs", [](py::object self) -> py::object {
+        const Mesh& mesh = py::cast<const Mesh&>(self);
+        if (!mesh.has_uvs()) return py::none();
+        return readonly_view(&mesh.uvs.data()->x, mesh.uvs.size(), 2, self);
+      }, "(N, 2) float64 texture coordinates (read-only view), or None when the mesh has none.")
       .def_property_readonly("vertex_count", &Mesh::vertex_count, "N")
       .def_property_readonly("triangle_count", &Mesh::triangle_count, "M")
       .def_property_readonly("has_normals", &Mesh::has_normals)

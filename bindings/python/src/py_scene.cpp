@@ -229,7 +229,7 @@ Surface appearance, the seed's lighting model (POV-Ray's finish):
 I = ambient*C + sum over lights intensity*(diffuse*C*(N.L) + specular*(N.H)^shininess),
 C = color (linear RGB, 0..1), specular untinted. alpha is the opacity (0..1).)doc")
       .def(py::init([](py::handle color, float ambient, float diffuse, float specular, float shininess,
-                       py::handle alpha, const std::string& shading) {
+                       py::handle alpha, const std::string& shading, py::handle texture) {
              Material mat;
              if (!color.is_none()) set_material_color(mat, color);
              if (!alpha.is_none()) mat.color.a = float(to_finite(alpha, "alpha"));
@@ -238,17 +238,22 @@ C = color (linear RGB, 0..1), specular untinted. alpha is the opacity (0..1).)do
              mat.specular = specular;
              mat.shininess = shininess;
              set_shading(mat, parse_shading(shading, "shading"));
+             mat.texture = to_texture(texture);
              return mat;
            }),
            py::kw_only(), py::arg("color") = py::none(), py::arg("ambient") = 0.1f, py::arg("diffuse") = 0.7f,
            py::arg("specular") = 0.3f, py::arg("shininess") = 32.0f, py::arg("alpha") = py::none(),
-           py::arg("shading") = "phong",
+           py::arg("shading") = "phong", py::arg("texture") = py::none(),
+           "texture: a render3d.Texture, or an image file or float array on the mesh's texture coordinates. "
            "color: (r, g, b[, a]) linear 0..1 or a colour string ('#f9d72c', 'red'; sRGB as OpenSCAD's color()); "
            "default OpenSCAD's yellow. shading: 'flat', 'gouraud', 'phong', 'wireframe' or 'hidden-line'.")
       .def_property("color", [](const Material& mat) { return color3(mat.color); },
                     [](Material& mat, py::handle v) { set_material_color(mat, v); }, "(r, g, b) linear 0..1")
       .def_property("alpha", [](const Material& mat) { return mat.color.a; },
                     [](Material& mat, py::handle v) { mat.color.a = float(to_finite(v, "alpha")); }, "opacity 0..1")
+      .def_property("texture", [](const Material& mat) { return std::const_pointer_cast<Texture>(mat.texture); },
+                    [](Material& mat, py::handle v) { mat.texture = to_texture(v); },
+                    "a render3d.Texture or None (set also from a path or an array)")
       .def_readwrite("ambient", &Material::ambient)
       .def_readwrite("diffuse", &Material::diffuse)
       .def_readwrite("specular", &Material::specular)

@@ -33,7 +33,7 @@ using cgal::ExactMesh;
 
 bool same_material(const Material& a, const Material& b) {
   return a.color == b.color && a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular &&
-         a.shininess == b.shininess && a.lighting == b.lighting && a.draw == b.draw;
+         a.shininess == b.shininess && a.lighting == b.lighting && a.draw == b.draw && a.texture == b.texture;
 }
 
 // Closed boxes: touching counts as overlapping (the solids may share a face).
@@ -90,13 +90,16 @@ class Evaluator {
       return {};
     }
     const mat4 xf = parent * n.transform;
-    if (n.material) material = material_id(*n.material, n);
+    if (n.material) material = material_id(framed(*n.material, outer_ * xf), n);
     // A transform above booleans applies to their exact results, exactly (as OpenSCAD moves
     // its Nef polyhedra). Folded into the leaves it would round every vertex, so faces that
     // were coplanar (a Menger sponge's cubes, a sphere's quads) would no longer be, and
     // corefinement would crawl through near-coplanar slivers (example024: over 10 minutes).
     if (n.op != Op::leaf && xf != mat4(1.0) && glm::determinant(mat3(xf)) != 0 && has_boolean(n)) {
+      const mat4 saved = outer_;
+      outer_ = outer_ * xf;  // where the children really are, for textures' frames
       Value v = eval_op(n, mat4(1.0), material);
+      outer_ = saved;
       for (auto& c : v) move(c, xf);
       return v;
     }
@@ -203,6 +206,21 @@ class Evaluator {
     return static_cast<int>(materials_.size() - 1);
   }
 
+  // The material with its texture placed: a texture lies in the frame of the node that made it
+  // (texture(), checker()), the outermost node it is met on; the nodes inside that inherit it
+  // share that placement.
+  Material framed(Material m, const mat4& xf) {
+    if (!m.texture) return m;
+    auto [it, added] = framed_.try_emplace(m.texture.get());
+    if (added) {
+      auto t = std::make_shared<Texture>(*m.texture);
+      t->frame = glm::inverse(xf) * t->frame;
+      it->second = std::move(t);
+    }
+    m.texture = it->second;
+    return m;
+  }
+
   // Whether evaluating n may run a boolean (a node with two children or more below it).
   bool has_boolean(const Node& n) {
     auto it = has_boolean_.find(&n);
@@ -252,7 +270,8 @@ class Evaluator {
   // The exact solid of a component (a leaf is checked and converted once).
   const ExactMesh& exact(Component& c) {
     if (!c.exact) {
-      cgal::FromMeshResult r = cgal::from_mesh(*c.mesh, c.material, origin_of(c.origin));
+      // Booleans keep no texture coordinates: the surface is made whole at its seams.
+      cgal::FromMeshResult r = cgal::from_mesh(c.mesh->has_uvs() ? welded(*c.mesh) : *c.mesh, c.material, origin_of(c.origin));
       if (r.reoriented)
         diag_.warn(label(c.origin) + ": the mesh was inside out (or inconsistently wound); its faces were reversed",
                    c.origin ? c.origin->loc : SourceLoc{});
@@ -400,6 +419,8 @@ class Evaluator {
   Progress progress_;
   const Node& root_;
   std::vector<MaterialEntry> materials_;
+  std::unordered_map<const Texture*, std::shared_ptr<const Texture>> framed_;  // as made -> placed
+  mat4 outer_{1.0};  // the transform applied to what is being evaluated once it is done
   std::unordered_map<const Node*, bool> has_boolean_;
 };
 

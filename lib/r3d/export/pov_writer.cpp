@@ -4,12 +4,65 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 
 namespace r3d {
 namespace {
 
 std::string vec(const vec3& v) { return fmt::format("<{:.10g},{:.10g},{:.10g}>", v.x, v.y, v.z); }
+
+// POV-Ray's `matrix` for an affine transform: it maps row vectors, p' = p * M, so its rows are
+// glm's columns (glm is column-major).
+std::string pov_matrix(const mat4& m) {
+  std::string out = "matrix <";
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 3; ++r) out += fmt::format("{}{:.10g}", c || r ? "," : "", m[c][r]);
+  return out + ">";
+}
+
+// POV-Ray's image_map file type keyword for a file's extension.
+std::string pov_image_type(const std::string& file) {
+  std::string ext = std::filesystem::path(file).extension().string();
+  for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  if (ext == ".jpg" || ext == ".jpeg") return "jpeg";
+  if (ext == ".tif" || ext == ".tiff") return "tiff";
+  if (ext == ".png" || ext == ".exr" || ext == ".hdr" || ext == ".gif" || ext == ".tga" || ext == ".ppm" ||
+      ext == ".pgm")
+    return ext.substr(1);
+  throw UsageError("POV-Ray export: POV-Ray cannot read the texture '" + file + "' (" + ext + ")");
+}
+
+// The pigment of a textured material: the same image, mapping, frame and scale (scene/texture.h
+// says how each mapping is POV-Ray's), or the checker; `transmit` the see-through part.
+std::string textured_pigment(const Texture& t, double transmit) {
+  const vec3 s = t.scale;
+  if (t.is_checker())
+    return fmt::format("pigment {{ checker rgbt <{:.9g},{:.9g},{:.9g},{:.9g}>, rgbt <{:.9g},{:.9g},{:.9g},{:.9g}> "
+                       "scale {} {} }}\n",
+                       t.colors[0].r, t.colors[0].g, t.colors[0].b, transmit, t.colors[1].r, t.colors[1].g,
+                       t.colors[1].b, transmit, vec(s), pov_matrix(glm::inverse(t.frame)));
+  const std::string path = std::filesystem::absolute(t.file).string();
+  // Bilinear within the one image (POV-Ray has no MIP levels); sRGB files decoded as such.
+  std::string map = fmt::format("image_map {{ {} \"{}\" gamma {} interpolate 2{}{} }}", pov_image_type(t.file), path,
+                                t.srgb ? "srgb" : "1.0", t.wrap == TextureWrap::repeat ? "" : " once",
+                                transmit > 0 ? fmt::format(" transmit all {:.9g}", transmit) : "");
+  switch (t.mapping) {
+    case TextureMapping::uv: return fmt::format("pigment {{ uv_mapping {} scale <{:.10g},{:.10g},1> }}\n", map, s.x, s.y);
+    case TextureMapping::planar:
+      return fmt::format("pigment {{ {} scale {} {} }}\n", map.replace(map.size() - 2, 0, " map_type 0"), vec(s),
+                         pov_matrix(glm::inverse(t.frame)));
+    default: {
+      // POV-Ray wraps around its y axis: y and z swapped (a mirror, so the image reads the
+      // right way round from outside) turns it to our z.
+      const int type = t.mapping == TextureMapping::spherical ? 1 : 2;
+      return fmt::format("pigment {{ {} matrix <1,0,0, 0,0,1, 0,1,0, 0,0,0> scale {} {} }}\n",
+                         map.replace(map.size() - 2, 0, fmt::format(" map_type {}", type)), vec(s),
+                         pov_matrix(glm::inverse(t.frame)));
+    }
+  }
+}
 
 void write_object(std::string& out, const Object& obj, const Material& drawn, bool casts_shadows) {
   const auto mesh = shading_mesh(obj, drawn);  // keep it alive while writing
@@ -27,11 +80,21 @@ void write_object(std::string& out, const Object& obj, const Material& drawn, bo
     for (const auto& n : m.normals) out += ",\n    " + vec(n);
     out += "\n  }\n";
   }
+  const Texture* texture = drawn.draw == DrawMode::surface ? mat.texture.get() : nullptr;
+  if (texture && texture->mapping == TextureMapping::uv && !texture->is_checker() && m.has_uvs()) {
+    // As many as the vertices: POV-Ray then takes the face indices for them too.
+    out += fmt::format("  uv_vectors {{ {}", m.uvs.size());
+    for (const auto& t : m.uvs) out += fmt::format(",\n    <{:.10g},{:.10g}>", t.x, t.y);
+    out += "\n  }\n";
+  }
   out += fmt::format("  face_indices {{ {}", m.triangles.size());
   for (const auto& t : m.triangles) out += fmt::format(",\n    <{},{},{}>", t.x, t.y, t.z);
   out += "\n  }\n";
-  out += fmt::format("  pigment {{ rgbt <{:.9g},{:.9g},{:.9g},{:.9g}> }}\n", mat.color.r, mat.color.g,
-                     mat.color.b, 1.0f - mat.color.a);
+  if (texture)
+    out += "  " + textured_pigment(*texture, 1.0 - mat.color.a);
+  else
+    out += fmt::format("  pigment {{ rgbt <{:.9g},{:.9g},{:.9g},{:.9g}> }}\n", mat.color.r, mat.color.g,
+                       mat.color.b, 1.0f - mat.color.a);
   // The seed's lighting model term by term: ambient Ka*C (ambient_light 1), Lambert diffuse
   // Kd*C*(N.L), untinted specular Ks*(N.H)^n with roughness = 1/n.
   out += fmt::format("  finish {{ ambient {:.9g} diffuse {:.9g} specular {:.9g} roughness {:.9g} }}\n",

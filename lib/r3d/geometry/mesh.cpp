@@ -31,9 +31,12 @@ void Mesh::transform(const mat4& m) {
 void Mesh::append(const Mesh& other) {
   const auto base = static_cast<std::uint32_t>(positions.size());
   const bool keep_normals = (has_normals() || positions.empty()) && other.has_normals();
+  const bool keep_uvs = (has_uvs() || positions.empty()) && other.has_uvs();
   positions.insert(positions.end(), other.positions.begin(), other.positions.end());
   if (keep_normals) normals.insert(normals.end(), other.normals.begin(), other.normals.end());
   else normals.clear();
+  if (keep_uvs) uvs.insert(uvs.end(), other.uvs.begin(), other.uvs.end());
+  else uvs.clear();
   for (const auto& t : other.triangles) triangles.push_back(t + uvec3(base));
 }
 
@@ -52,6 +55,37 @@ std::vector<std::uint32_t> welded_ids(const Mesh& mesh) {
     id[i] = at.emplace(std::array<double, 3>{p.x + 0.0, p.y + 0.0, p.z + 0.0}, std::uint32_t(at.size())).first->second;
   }
   return id;
+}
+
+Mesh welded(const Mesh& mesh) {
+  const std::vector<std::uint32_t> id = welded_ids(mesh);
+  Mesh out;
+  for (std::size_t i = 0; i < id.size(); ++i)
+    if (id[i] == out.positions.size()) out.positions.push_back(mesh.positions[i]);  // ids count up from 0
+  out.triangles.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) out.triangles.emplace_back(id[t.x], id[t.y], id[t.z]);
+  return out;
+}
+
+Mesh without_uvs(const Mesh& mesh) {
+  const bool normals = mesh.has_normals();
+  std::map<std::array<double, 6>, std::uint32_t> at;
+  std::vector<std::uint32_t> id(mesh.positions.size());
+  Mesh out;
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const vec3& p = mesh.positions[i];
+    const vec3 n = normals ? mesh.normals[i] : vec3(0);
+    const auto [it, added] =
+        at.emplace(std::array<double, 6>{p.x + 0.0, p.y + 0.0, p.z + 0.0, n.x, n.y, n.z}, std::uint32_t(out.positions.size()));
+    if (added) {
+      out.positions.push_back(p);
+      if (normals) out.normals.push_back(n);
+    }
+    id[i] = it->second;
+  }
+  out.triangles.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) out.triangles.emplace_back(id[t.x], id[t.y], id[t.z]);
+  return out;
 }
 
 namespace {

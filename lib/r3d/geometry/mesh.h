@@ -12,16 +12,20 @@ struct Mesh {
   std::vector<vec3> positions;
   // Unit vertex normals, one per position, or empty when the mesh carries none.
   std::vector<vec3> normals;
+  // Texture coordinates (u, v), one per position, or empty: u to the right and v up the
+  // image, as OBJ's vt and PLY's u,v (so v = 0 is the image's bottom row).
+  std::vector<vec2> uvs;
   // Counter-clockwise seen from outside (right-handed), indices into positions.
   std::vector<uvec3> triangles;
 
   std::size_t vertex_count() const { return positions.size(); }
   std::size_t triangle_count() const { return triangles.size(); }
   bool has_normals() const { return !normals.empty() && normals.size() == positions.size(); }
+  bool has_uvs() const { return !uvs.empty() && uvs.size() == positions.size(); }
   Bounds bounds() const;
   // Applies an affine transform to positions and (inverse-transpose) normals.
   void transform(const mat4& m);
-  // Appends another mesh.
+  // Appends another mesh (normals and texture coordinates are kept when both have them).
   void append(const Mesh& other);
   // Unit normal of triangle t from its positions (zero for a degenerate triangle).
   vec3 face_normal(std::size_t t) const;
@@ -39,6 +43,15 @@ MeshTopology analyze_topology(const Mesh& mesh);
 // One id per vertex, equal for vertices at the same position (-0 and +0 alike): the surface
 // of a mesh whose vertices were split (for hard-edged normals, per face) joined up again.
 std::vector<std::uint32_t> welded_ids(const Mesh& mesh);
+
+// The surface with the vertices at one position joined (welded_ids), without normals and
+// texture coordinates: a mesh split at texture seams made whole again, as booleans need it.
+Mesh welded(const Mesh& mesh);
+
+// The mesh without texture coordinates, vertices that then differ in nothing (position and
+// normal) joined, in the order of their first use: what a mesh split at texture seams was
+// before (an OBJ's vertices in the file's order), for drawing it untextured.
+Mesh without_uvs(const Mesh& mesh);
 
 // Whether every edge between the vertices' ids (welded_ids, or the indices themselves when
 // `ids` is empty) is met as often in one direction as in the other, triangles degenerate

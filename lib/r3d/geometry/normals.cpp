@@ -5,7 +5,10 @@
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 
 namespace r3d {
 namespace {
@@ -41,7 +44,9 @@ MeshTopology analyze_topology(const Mesh& mesh) {
   return topo;
 }
 
-Mesh with_vertex_normals(const Mesh& mesh, double crease_degrees) {
+namespace {
+
+Mesh normals_by_corner(const Mesh& mesh, double crease_degrees) {
   std::vector<OmMesh::FaceHandle> faces;
   OmMesh om = build(mesh, faces);
 
@@ -125,6 +130,40 @@ Mesh with_vertex_normals(const Mesh& mesh, double crease_degrees) {
       out.triangles[i][c] = std::uint32_t(corner_vertex[in.idx()]);
     }
   }
+  return out;
+}
+
+}  // namespace
+
+Mesh with_vertex_normals(const Mesh& mesh, double crease_degrees) {
+  if (!mesh.has_uvs()) return normals_by_corner(mesh, crease_degrees);
+  // A texture seam splits vertices that are one point of the surface: smooth over it by
+  // finding the normals on the surface joined up again, then give each corner its own
+  // vertex's position and texture coordinates with the normal found there.
+  const std::vector<std::uint32_t> ids = welded_ids(mesh);
+  Mesh joined;
+  joined.positions.resize(mesh.positions.size());
+  for (std::size_t v = 0; v < ids.size(); ++v) joined.positions[ids[v]] = mesh.positions[v];
+  std::uint32_t distinct = 0;
+  for (std::uint32_t id : ids) distinct = std::max(distinct, id + 1);
+  joined.positions.resize(distinct);
+  joined.triangles.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) joined.triangles.emplace_back(ids[t.x], ids[t.y], ids[t.z]);
+  const Mesh smooth = normals_by_corner(joined, crease_degrees);
+  Mesh out;
+  out.triangles.resize(mesh.triangles.size());
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> vertex_of;  // (vertex, normal vertex)
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      const std::uint32_t v = mesh.triangles[i][c], nv = smooth.triangles[i][c];
+      auto [it, added] = vertex_of.try_emplace({v, nv}, std::uint32_t(out.positions.size()));
+      if (added) {
+        out.positions.push_back(mesh.positions[v]);
+        out.uvs.push_back(mesh.uvs[v]);
+        out.normals.push_back(smooth.normals[nv]);
+      }
+      out.triangles[i][c] = it->second;
+    }
   return out;
 }
 

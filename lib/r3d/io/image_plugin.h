@@ -4,6 +4,7 @@
 // contract between the library and the plugin; both are built from this tree together.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,7 +12,7 @@
 namespace r3d::image_plugin {
 
 // Bumped whenever Api or the types below change: a stale plugin is refused, not called.
-inline constexpr int abi_version = 1;
+inline constexpr int abi_version = 2;
 
 enum class PixelType { uint8, uint16, float32, other };
 
@@ -39,6 +40,21 @@ struct ReadResult {
   std::vector<float> pixels;   // integers scaled to 0..1, alpha as stored
 };
 
+// An image texture opened in OpenImageIO's TextureSystem (one per process, shared).
+struct TextureInfo {
+  int width = 0, height = 0, channels = 0;
+  bool srgb = false;  // OpenImageIO says the file is sRGB-encoded (the texture holds them decoded)
+};
+enum class Wrap { repeat, clamp, black };
+// One filtered look-up per point (s, t: 0..1 across the image, t = 0 at the top), with the
+// derivatives of s and t per sample in x and y; rgb gets 3 * count linear values (an sRGB
+// file's decoded before filtering), a one-channel image repeated in all three.
+struct TextureQuery {
+  std::size_t count = 0;
+  const float *s, *t, *dsdx, *dtdx, *dsdy, *dtdy;
+  float* rgb;
+};
+
 // Functions report failure by returning null / false with a message in `error`; no
 // exception crosses the plugin boundary.
 struct Api {
@@ -50,6 +66,15 @@ struct Api {
   bool (*read)(const std::string& path, ReadResult& out, std::string& error);
   // The size the file's header announces, without decoding the pixels.
   bool (*read_size)(const std::string& path, int& width, int& height, std::string& error);
+  // A texture handle valid for the life of the process (null on failure: no such file, not
+  // an image, a damaged one), checked by reading the file's header and its first tile.
+  void* (*open_texture)(const std::string& path, TextureInfo& info, std::string& error);
+  // A texture made from linear pixels in memory (rows top to bottom, interleaved channels):
+  // written MIP-mapped to a temporary file that lives as long as the process.
+  void* (*open_texture_pixels)(int width, int height, int channels, const float* pixels, TextureInfo& info,
+                               std::string& error);
+  // Trilinear, anisotropic look-ups; false (the rest filled with 0) when a tile cannot be read.
+  bool (*sample_texture)(void* texture, Wrap wrap, const TextureQuery& query, std::string& error);
 };
 
 // The plugin's file (core/plugin.h says where it is looked for) and its one exported symbol.

@@ -104,7 +104,7 @@ Mesh read_mesh(const std::string& path, MeshReadInfo* info) {
   // bunny's bun_zipper_res4.ply. STL is still read by OpenMesh (which welds its triangle soup).
   if (ext == ".off") return checked(read_off(path), path, info, 0);
   if (ext == ".ply") return checked(read_ply(path), path, info, 0);
-  if (ext == ".obj") return checked(read_obj(path), path, info, 0);
+  if (ext == ".obj") return checked(read_obj(path, info ? &info->texture_file : nullptr), path, info, 0);
   check_stl_is_whole(path);
   PolyMesh pm;
   pm.request_vertex_normals();

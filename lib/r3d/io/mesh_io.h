@@ -10,10 +10,11 @@ namespace r3d {
 
 struct MeshReadInfo {
   std::size_t dropped_faces = 0;  // faces the reader could not use (non-manifold, degenerate)
+  std::string texture_file;       // OBJ: its material's map_Kd (obj_io.h), else empty
 };
 
-// Reads a mesh, triangulating polygons as fans; keeps the file's vertex normals when it has
-// them. Throws IoError when the file is missing or unreadable, GeometryError when it has no
+// Reads a mesh, triangulating polygons as fans; keeps the file's vertex normals and texture
+// coordinates (OBJ vt, PLY u,v or s,t) when it has them. Throws IoError when the file is missing or unreadable, GeometryError when it has no
 // faces.
 Mesh read_mesh(const std::string& path, MeshReadInfo* info = nullptr);
 

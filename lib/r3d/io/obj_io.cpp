@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <string_view>
 #include <unordered_map>
@@ -42,7 +43,17 @@ long resolve(std::string_view w, long count) {
 }
 
 struct Corner {
-  long v, vn;  // vn -1: none
+  long v, vt, vn;  // vt, vn -1: none
+};
+
+struct CornerKey {
+  long v, vt, vn;
+  bool operator==(const CornerKey&) const = default;
+};
+struct CornerKeyHash {
+  std::size_t operator()(const CornerKey& k) const {
+    return std::hash<long>()(k.v) ^ (std::hash<long>()(k.vt) * 0x9e3779b97f4a7c15ull) ^ (std::hash<long>()(k.vn) << 21);
+  }
 };
 
 // What the keyword of a line is, after a '#' comment is cut off: a statement is read only by
@@ -60,6 +71,7 @@ struct Chunk {
   long positions = 0, normals = 0, texcoords = 0;  // before the chunk (counts, then offsets)
   // What the chunk reads.
   std::vector<vec3> chunk_positions, chunk_normals;
+  std::vector<vec2> chunk_texcoords;
   std::vector<Corner> corners;     // every face's corners, one after the other
   std::vector<std::uint32_t> sizes;  // the number of corners of each face
   std::exception_ptr error;
@@ -130,9 +142,17 @@ bool read_fast(std::string_view line, Chunk& c, long& positions, long& normals, 
   Fast f{line.data() + 1, line.data() + line.size()};
   if (line[0] == 'v') {
     double x[3];
-    if (line[1] == 't') {  // only the first number matters (texture coordinates are counted)
+    if (line[1] == 't') {  // "vt u [v [w]]": w is read past
       ++f.p;
       if (!f.number(x[0])) return false;
+      f.skip_space();
+      x[1] = 0;
+      if (f.p < f.end && !f.number(x[1])) return false;
+      f.skip_space();
+      if (f.p < f.end && !f.number(x[2])) return false;
+      f.skip_space();
+      if (f.p < f.end) return false;
+      c.chunk_texcoords.emplace_back(x[0], x[1]);
       ++texcoords;
       return true;
     }
@@ -147,12 +167,11 @@ bool read_fast(std::string_view line, Chunk& c, long& positions, long& normals, 
   const std::size_t first = c.corners.size();
   std::uint32_t k = 0;
   for (f.skip_space(); f.p < f.end; f.skip_space(), ++k) {
-    Corner corner{-1, -1};
-    long unused;
+    Corner corner{-1, -1, -1};
     bool ok = f.index(positions, corner.v);
     if (ok && f.p < f.end && *f.p == '/') {
       ++f.p;
-      if (f.p < f.end && *f.p != '/') ok = f.index(texcoords, unused);
+      if (f.p < f.end && *f.p != '/') ok = f.index(texcoords, corner.vt);
       else if (f.p == f.end || is_space(*f.p)) ok = false;  // "1/" is the general path's error
       if (ok && f.p < f.end && *f.p == '/') {
         ++f.p;
@@ -199,6 +218,12 @@ void read_chunk(Chunk& c, const std::string& path) {
           throw bad(w, "'" + std::string(kw) + "' needs " + std::to_string(needed) + " numbers" +
                     (w.empty() ? "" : ", not '" + std::string(w) + "'"));
       }
+      // vt's v (and w, unused) are optional, but numbers when given.
+      for (int k = 1; kw == "vt" && k < 3; ++k) {
+        const std::string_view w = word(line, at);
+        if (w.empty()) break;
+        if (!parse_number(w, x[k])) throw bad(w, "'vt' takes numbers, not '" + std::string(w) + "'");
+      }
       if (kw == "v") {
         c.chunk_positions.emplace_back(x[0], x[1], x[2]);
         ++positions;
@@ -206,6 +231,7 @@ void read_chunk(Chunk& c, const std::string& path) {
         c.chunk_normals.emplace_back(x[0], x[1], x[2]);
         ++normals;
       } else {
+        c.chunk_texcoords.emplace_back(x[0], x[1]);
         ++texcoords;
       }
     } else if (kw == "f") {
@@ -214,11 +240,11 @@ void read_chunk(Chunk& c, const std::string& path) {
         // v, v/vt, v//vn or v/vt/vn
         const std::size_t s1 = w.find('/');
         const std::size_t s2 = s1 == std::string_view::npos ? s1 : w.find('/', s1 + 1);
-        Corner corner{resolve(w.substr(0, s1), positions), -1};
+        Corner corner{resolve(w.substr(0, s1), positions), -1, -1};
         if (corner.v < 0) throw bad(w, "face corner '" + std::string(w) + "' names no existing vertex");
         if (s1 != std::string_view::npos) {
           const std::string_view t = w.substr(s1 + 1, s2 == std::string_view::npos ? s2 : s2 - s1 - 1);
-          if (!t.empty() && resolve(t, texcoords) < 0)
+          if (!t.empty() && (corner.vt = resolve(t, texcoords)) < 0)
             throw bad(w, "face corner '" + std::string(w) + "' names no existing texture coordinate");
           if (t.empty() && s2 == std::string_view::npos) throw bad(w, "face corner '" + std::string(w) + "' is incomplete");
         }
@@ -270,10 +296,53 @@ std::string file_text(const std::string& path) {
 // count, so neither does anything read.
 constexpr std::size_t kChunkBytes = std::size_t(1) << 20;
 
+// The value of a statement: the rest of the line after its keyword, trimmed.
+std::string_view rest_of(std::string_view line, std::size_t at) {
+  while (at < line.size() && is_space(line[at])) ++at;
+  std::size_t end = line.size();
+  while (end > at && is_space(line[end - 1])) --end;
+  return line.substr(at, end - at);
+}
+
+// map_Kd of the first used material, found through the mtllib files (relative to the OBJ).
+std::string texture_of(const std::string& path, std::string_view text) {
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  std::vector<std::string> libraries;
+  std::string used;
+  for_each_line(text, [&](std::string_view line) {
+    if (!used.empty()) return;
+    std::size_t at;
+    const std::string_view kw = statement(line, at);
+    if (kw == "mtllib") libraries.emplace_back(rest_of(line, at));
+    else if (kw == "usemtl") used = rest_of(line, at);
+  });
+  for (const std::string& lib : libraries) {
+    const std::filesystem::path mtl = folder / lib;
+    std::ifstream in(mtl, std::ios::binary);
+    std::string line_text;
+    bool inside = false;
+    while (std::getline(in, line_text)) {
+      std::string_view line(line_text);
+      std::size_t at;
+      const std::string_view kw = statement(line, at);
+      if (kw == "newmtl") inside = used.empty() || rest_of(line, at) == used;
+      else if (inside && kw == "map_Kd") {
+        // Options (-s 1 1 1, -clamp on, ...) come first: the file name is the last word.
+        const std::string_view value = rest_of(line, at);
+        const std::size_t space = value.find_last_of(" \t");
+        const std::string_view file = space == std::string_view::npos ? value : value.substr(space + 1);
+        if (!file.empty()) return (mtl.parent_path() / std::string(file)).string();
+      }
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
-Mesh read_obj(const std::string& path) {
+Mesh read_obj(const std::string& path, std::string* texture_file) {
   const std::string text = file_text(path);
+  if (texture_file) *texture_file = texture_of(path, text);
   std::vector<Chunk> chunks;
   for (std::string_view rest(text); !rest.empty();) {
     const std::size_t newline = rest.size() <= kChunkBytes ? std::string_view::npos : rest.find('\n', kChunkBytes);
@@ -301,6 +370,7 @@ Mesh read_obj(const std::string& path) {
     if (c.error) std::rethrow_exception(c.error);
   std::vector<vec3> positions = joined(chunks, &Chunk::chunk_positions);
   std::vector<vec3> normals = joined(chunks, &Chunk::chunk_normals);
+  const std::vector<vec2> texcoords = joined(chunks, &Chunk::chunk_texcoords);
   const std::vector<Corner> corners = joined(chunks, &Chunk::corners);
   const std::vector<std::uint32_t> sizes = joined(chunks, &Chunk::sizes);
 
@@ -310,30 +380,35 @@ Mesh read_obj(const std::string& path) {
     const double len = glm::length(normals[std::size_t(c.vn)]);
     return len > 0 && std::isfinite(len);
   });
+  const bool keep_uvs = !corners.empty() && std::all_of(corners.begin(), corners.end(), [](const Corner& c) { return c.vt >= 0; });
   Mesh m;
   m.positions = std::move(positions);
   std::vector<std::uint32_t> index(corners.size());
-  if (keep_normals) {
-    // Each vertex keeps its place with the normal of its first corner; every other normal it is
-    // used with makes a new vertex at the end. A vertex no face uses gets +z (never drawn).
-    m.normals.assign(m.positions.size(), vec3(0, 0, 1));
-    std::vector<long> first_normal(m.positions.size(), -1);
-    std::unordered_map<std::uint64_t, std::uint32_t> extra;  // (v, vn) -> the new vertex
+  if (keep_normals || keep_uvs) {
+    // Each vertex keeps its place with the normal and texture coordinates of its first corner;
+    // every other pair it is used with (a hard edge, a texture seam) makes a new vertex at the
+    // end. A vertex no face uses gets +z and (0, 0) (never drawn).
+    if (keep_normals) m.normals.assign(m.positions.size(), vec3(0, 0, 1));
+    if (keep_uvs) m.uvs.assign(m.positions.size(), vec2(0));
+    std::vector<std::pair<long, long>> first(m.positions.size(), {-1, -1});  // (vt, vn) of the first corner
+    std::unordered_map<CornerKey, std::uint32_t, CornerKeyHash> extra;  // (v, vt, vn) -> the new vertex
     for (std::size_t i = 0; i < corners.size(); ++i) {
-      const auto [v, vn] = corners[i];
-      const vec3 normal = glm::normalize(normals[std::size_t(vn)]);
-      if (first_normal[std::size_t(v)] < 0) {
-        first_normal[std::size_t(v)] = vn;
-        m.normals[std::size_t(v)] = normal;
+      const long v = corners[i].v, vt = keep_uvs ? corners[i].vt : -1, vn = keep_normals ? corners[i].vn : -1;
+      auto& claimed = first[std::size_t(v)];
+      if (claimed.first < 0 && claimed.second < 0) {
+        claimed = {vt, vn};
+        if (keep_normals) m.normals[std::size_t(v)] = glm::normalize(normals[std::size_t(vn)]);
+        if (keep_uvs) m.uvs[std::size_t(v)] = texcoords[std::size_t(vt)];
       }
-      if (first_normal[std::size_t(v)] == vn) {
+      if (claimed == std::pair<long, long>{vt, vn}) {
         index[i] = std::uint32_t(v);
         continue;
       }
-      auto [it, added] = extra.try_emplace(std::uint64_t(v) << 32 | std::uint64_t(vn), std::uint32_t(m.positions.size()));
+      auto [it, added] = extra.try_emplace(CornerKey{v, vt, vn}, std::uint32_t(m.positions.size()));
       if (added) {
         m.positions.push_back(m.positions[std::size_t(v)]);
-        m.normals.push_back(normal);
+        if (keep_normals) m.normals.push_back(glm::normalize(normals[std::size_t(vn)]));
+        if (keep_uvs) m.uvs.push_back(texcoords[std::size_t(vt)]);
       }
       index[i] = it->second;
     }

@@ -1,6 +1,7 @@
 // librender3d_oiio.so: the image formats beyond PNG through OpenImageIO (image_plugin.h).
 // Built as a module of its own; it links OpenImageIO and nothing of the render3d library.
 #include "r3d/io/image_plugin.h"
+#include "r3d/io/oiio_texture.h"
 
 #include <OpenImageIO/imageio.h>
 
@@ -105,7 +106,7 @@ bool read_size(const std::string& path, int& width, int& height, std::string& er
   return false;
 }
 
-const Api api{abi_version, &open_writer, &read, &read_size};
+const Api api{abi_version, &open_writer, &read, &read_size, &open_texture, &open_texture_pixels, &sample_texture};
 
 }  // namespace
 

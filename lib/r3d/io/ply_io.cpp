@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <utility>
 
 namespace r3d {
 namespace {
@@ -201,7 +202,7 @@ Mesh read_ply(const std::string& path) {
   const Header h = read_header(path, data);
   Body body(path, data, h.body_start, h.format);
   Mesh m;
-  bool normals = true;
+  bool normals = true, uvs = false;
   std::size_t vertex_count = 0;
   std::vector<std::vector<std::uint32_t>> faces;
   std::vector<double> values;
@@ -209,12 +210,18 @@ Mesh read_ply(const std::string& path) {
     const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
     int xyz[3] = {e.index_of("x"), e.index_of("y"), e.index_of("z")};
     int nxyz[3] = {e.index_of("nx"), e.index_of("ny"), e.index_of("nz")};
+    // Texture coordinates go by several names: u,v (Blender), s,t (Meshlab), texture_u,texture_v.
+    int uv[2] = {-1, -1};
+    for (const auto& [a, b] : {std::pair{"u", "v"}, std::pair{"s", "t"}, std::pair{"texture_u", "texture_v"},
+                                std::pair{"texture_s", "texture_t"}})
+      if (uv[0] < 0 && e.index_of(a) >= 0 && e.index_of(b) >= 0) uv[0] = e.index_of(a), uv[1] = e.index_of(b);
     int ring = e.index_of("vertex_indices");
     if (ring < 0) ring = e.index_of("vertex_index");
     if (is_vertex) {
       for (int k : xyz)
         if (k < 0 || e.properties[std::size_t(k)].list) body.fail("the vertex element needs properties x, y and z");
       normals = std::all_of(nxyz, nxyz + 3, [&](int k) { return k >= 0 && !e.properties[std::size_t(k)].list; });
+      uvs = std::all_of(uv, uv + 2, [&](int k) { return k >= 0 && !e.properties[std::size_t(k)].list; });
       vertex_count = std::size_t(e.count);
       m.positions.reserve(vertex_count);
       if (normals) m.normals.reserve(vertex_count);
@@ -248,6 +255,7 @@ Mesh read_ply(const std::string& path) {
         m.positions.emplace_back(values[std::size_t(xyz[0])], values[std::size_t(xyz[1])], values[std::size_t(xyz[2])]);
         if (normals)
           m.normals.emplace_back(values[std::size_t(nxyz[0])], values[std::size_t(nxyz[1])], values[std::size_t(nxyz[2])]);
+        if (uvs) m.uvs.emplace_back(values[std::size_t(uv[0])], values[std::size_t(uv[1])]);
       }
     }
   }
@@ -257,6 +265,11 @@ Mesh read_ply(const std::string& path) {
         throw IoError("a face names vertex " + std::to_string(v) + " of " + std::to_string(vertex_count), SourceLoc{path});
     for (std::size_t j = 1; j + 1 < f.size(); ++j) m.triangles.emplace_back(f[0], f[j], f[j + 1]);
   }
+  for (const vec2& t : m.uvs)
+    if (!std::isfinite(t.x) || !std::isfinite(t.y)) {
+      m.uvs.clear();
+      break;
+    }
   // Normals are kept only when every one is a usable direction.
   for (auto& n : m.normals) {
     const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);

@@ -108,7 +108,8 @@ csg::NodePtr m_import(ModuleCall& c) {
     c.warn("import(): " + std::to_string(info.dropped_faces) + " face" + (info.dropped_faces == 1 ? "" : "s") + " of '" +
            path + "' could not be used (non-manifold or degenerate)");
   mesh.normals.clear();  // a solid's normals come from its faces
-  const MeshTopology topo = analyze_topology(mesh);
+  // Texture seams split vertices; the surface is closed or not as a whole.
+  const MeshTopology topo = analyze_topology(mesh.has_uvs() ? welded(mesh) : mesh);
   if (!topo.closed)
     c.warn("import(): '" + path + "' is not a closed surface (" + std::to_string(topo.boundary_edges) +
            " boundary edges); it is drawn as it is, but booleans with it will fail");

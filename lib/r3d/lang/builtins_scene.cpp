@@ -3,7 +3,9 @@
 // displayed (sRGB), "name" (CSS/SVG) or "#rgb", "#rgba", "#rrggbb", "#rrggbbaa"; they are
 // converted to the linear colours Material and Light hold.
 #include "r3d/image/color.h"
+#include "r3d/io/texture_file.h"
 #include "r3d/lang/evaluator.h"
+#include "r3d/lang/solid_modules.h"
 
 #include <cctype>
 #include <cmath>
@@ -104,6 +106,82 @@ csg::NodePtr m_material(ModuleCall& c) {
   return with_appearance(c, m);
 }
 
+// A texture's scale: one positive number for every axis, or [x, y] / [x, y, z].
+vec3 scale_arg(ModuleCall& c, const Value& v, const char* name) {
+  if (v.is_undef()) return vec3(1.0);
+  vec3 out(1.0);
+  if (v.is_number()) {
+    out = vec3(v.as_number());
+  } else if (v.is_vector() && (v.as_vector().size() == 2 || v.as_vector().size() == 3)) {
+    const auto& e = v.as_vector();
+    for (std::size_t i = 0; i < e.size(); ++i) {
+      if (!e[i].is_number()) c.fail(c.name() + "(): '" + name + "' must hold numbers, not " + v.to_echo());
+      out[int(i)] = e[i].as_number();
+    }
+  } else {
+    c.fail(c.name() + "(): '" + name + "' must be a number or [x, y(, z)], not " + v.to_echo());
+  }
+  for (int i = 0; i < 3; ++i)
+    if (!(out[i] > 0) || !std::isfinite(out[i])) c.fail(c.name() + "(): '" + name + "' must be positive, not " + v.to_echo());
+  return out;
+}
+
+// texture(file, mapping, scale, wrap) { ... }: an image colours the children's surfaces.
+csg::NodePtr m_texture(ModuleCall& c) {
+  auto a = c.bind({"file", "mapping", "scale", "wrap"});
+  if (!a[0].is_string()) c.fail("texture() needs file = \"name.png\" (an image OpenImageIO reads)");
+  auto t = std::make_shared<Texture>();
+  t->file = data_file_path(a[0].as_string(), c.loc());
+  if (!a[1].is_undef()) {
+    const std::string m = a[1].is_string() ? a[1].as_string() : std::string();
+    if (m == "uv") t->mapping = TextureMapping::uv;
+    else if (m == "planar") t->mapping = TextureMapping::planar;
+    else if (m == "cylindrical") t->mapping = TextureMapping::cylindrical;
+    else if (m == "spherical") t->mapping = TextureMapping::spherical;
+    else c.fail("texture(): mapping must be \"uv\", \"planar\", \"cylindrical\" or \"spherical\", not " + a[1].to_echo());
+  }
+  t->scale = scale_arg(c, a[2], "scale");
+  if (!a[3].is_undef()) {
+    const std::string w = a[3].is_string() ? a[3].as_string() : std::string();
+    if (w == "repeat") t->wrap = TextureWrap::repeat;
+    else if (w == "clamp") t->wrap = TextureWrap::clamp;
+    else if (w == "black") t->wrap = TextureWrap::black;
+    else c.fail("texture(): wrap must be \"repeat\", \"clamp\" or \"black\", not " + a[3].to_echo());
+  }
+  TextureFile file;
+  try {
+    file = open_texture_file(t->file, c.loc());
+  } catch (const IoError& e) {
+    c.fail(e.message());
+  }
+  t->image = std::move(file.sampler);
+  t->srgb = file.srgb;
+  Material m = c.ev.material();
+  m.texture = std::move(t);
+  return with_appearance(c, m);
+}
+
+// checker(colors, size) { ... }: POV-Ray's checker, cubes of side `size` in the children's frame.
+csg::NodePtr m_checker(ModuleCall& c) {
+  auto a = c.bind({"colors", "size"});
+  auto t = std::make_shared<Texture>();
+  if (!a[0].is_undef()) {
+    if (!a[0].is_vector() || a[0].as_vector().size() != 2)
+      c.fail("checker(): colors must be [colour, colour], not " + a[0].to_echo());
+    for (int i = 0; i < 2; ++i) {
+      glm::vec4 col;
+      if (!parse_color_value(a[0].as_vector()[std::size_t(i)], col))
+        c.fail("checker(): cannot use " + a[0].as_vector()[std::size_t(i)].to_echo() + " as a colour");
+      t->colors[i] = glm::vec3(col);
+    }
+  }
+  t->mapping = TextureMapping::planar;
+  t->scale = scale_arg(c, a[1], "size");
+  Material m = c.ev.material();
+  m.texture = std::move(t);
+  return with_appearance(c, m);
+}
+
 csg::NodePtr m_camera(ModuleCall& c) {
   auto a = c.bind({"eye", "center", "up", "fov", "projection"}, {"vanishing"});
   c.warn_if_children();
@@ -175,6 +253,8 @@ void add_scene_modules(Builtins& b) {
   auto& m = b.modules;
   m["color"] = m_color;
   m["material"] = m_material;
+  m["texture"] = m_texture;
+  m["checker"] = m_checker;
   m["camera"] = m_camera;
   m["light"] = m_light;
   m["axes"] = m_axes;

@@ -3,6 +3,7 @@
 #include "r3d/csg/evaluate_2d.h"
 #include "r3d/io/atomic_file.h"
 #include "r3d/io/mesh_io.h"
+#include "r3d/io/texture_file.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -18,7 +19,22 @@ LoadResult load_mesh_file(const std::string& path, Diagnostics& diagnostics) {
     diagnostics.warn(std::to_string(info.dropped_faces) +
                          " faces could not be used (non-manifold or degenerate) and were dropped",
                      SourceLoc{path, 0, 0});
-  Object& obj = r.scene.add(std::move(mesh), Material{}, std::filesystem::path(path).stem().string());
+  Material material;
+  if (!info.texture_file.empty() && mesh.has_uvs()) {
+    // The OBJ's own texture (its material's map_Kd) on its texture coordinates.
+    // A broken material library costs the texture, not the mesh.
+    try {
+      TextureFile file = open_texture_file(info.texture_file, SourceLoc{path, 0, 0});
+      auto t = std::make_shared<Texture>();
+      t->file = info.texture_file;
+      t->image = std::move(file.sampler);
+      t->srgb = file.srgb;
+      material.texture = std::move(t);
+    } catch (const IoError& e) {
+      diagnostics.warn(e.message() + " (its material's map_Kd); drawn without it", SourceLoc{path, 0, 0});
+    }
+  }
+  Object& obj = r.scene.add(std::move(mesh), material, std::filesystem::path(path).stem().string());
   obj.loc = SourceLoc{path, 0, 0};
   return r;
 }

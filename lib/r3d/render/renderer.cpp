@@ -27,6 +27,26 @@ namespace {
 
 using namespace detail;
 
+// A textured object's pattern space and texture coordinates.
+void prepare_texture(PreparedObject& p) {
+  const Texture& t = *p.material.texture;
+  p.texture = &t;
+  p.texture_weight = p.see_through ? p.material.color.a : 1.0f;
+  // Textured surfaces are lit per sample: Gouraud's lit vertices have no texture.
+  if (p.material.lighting == Lighting::gouraud) p.material.lighting = Lighting::phong;
+  const vec3 inv_scale = 1.0 / t.scale;
+  if (t.mapping == TextureMapping::uv && !t.is_checker()) {  // the checker is a solid pattern
+    const Mesh& m = *p.mesh;
+    p.uv.resize(m.positions.size(), glm::vec2(0.0f));
+    if (m.has_uvs())
+      for (std::size_t i = 0; i < m.uvs.size(); ++i) p.uv[i] = glm::vec2(m.uvs[i] * vec2(inv_scale));
+  } else {
+    mat4 s(1.0);
+    for (int k = 0; k < 3; ++k) s[k][k] = inv_scale[k];
+    p.pattern = glm::mat4(s * t.frame);
+  }
+}
+
 void prepare_objects(const Scene& scene, const RenderOptions& opt, Frame& f) {
   std::uint32_t prim = 0;
   std::vector<const Object*> all;
@@ -53,6 +73,7 @@ void prepare_objects(const Scene& scene, const RenderOptions& opt, Frame& f) {
       p.material.color = glm::vec4(glm::vec3(p.material.color) * clamped, clamped);
       f.any_see_through = true;
     }
+    if (p.material.draw == DrawMode::surface && p.material.texture) prepare_texture(p);
     p.first_prim = prim;
     prim += std::uint32_t(p.mesh->triangles.size());
     f.objects.push_back(std::move(p));
@@ -212,9 +233,14 @@ Material drawn_material(const Object& object, const RenderOptions& options) {
 }
 
 std::shared_ptr<const Mesh> shading_mesh(const Object& object, const Material& drawn) {
-  if (smooth_shaded(drawn) && !object.mesh->has_normals())
-    return std::make_shared<const Mesh>(with_vertex_normals(*object.mesh, 30.0));
-  return object.mesh;
+  std::shared_ptr<const Mesh> mesh = object.mesh;
+  // Texture coordinates only where an image is drawn on them: elsewhere the mesh is the one
+  // surface it was before its texture seams split it (so its lines and normals are).
+  const Texture* t = drawn.draw == DrawMode::surface ? drawn.texture.get() : nullptr;
+  if (mesh->has_uvs() && !(t && !t->is_checker() && t->mapping == TextureMapping::uv))
+    mesh = std::make_shared<const Mesh>(without_uvs(*mesh));
+  if (smooth_shaded(drawn) && !mesh->has_normals()) return std::make_shared<const Mesh>(with_vertex_normals(*mesh, 30.0));
+  return mesh;
 }
 
 RenderResult render(const Scene& scene, const RenderOptions& options) {

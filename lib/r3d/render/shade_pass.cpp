@@ -70,14 +70,17 @@ float edge_distance(const glm::vec4 v[3], std::uint8_t edge_bits, float px, floa
 struct RowScratch {
   LightingBatch batch;
   std::vector<int> column;  // sample column of each batch entry
+  std::vector<std::uint32_t> prim;  // triangle of each batch entry
+  std::vector<glm::vec3> at, right, below;  // textures: the entries' places (texture_colors)
   // Runs of batch entries sharing a material: (first entry, material).
   std::vector<std::pair<std::size_t, const Material*>> runs;
 
   // Room for `count` entries of material m for columns col, col + 1, ...; returns the first.
-  std::size_t add(const Material* m, int col, int count = 1) {
+  std::size_t add(const Material* m, std::uint32_t triangle, int col, int count = 1) {
     if (runs.empty() || runs.back().second != m) runs.emplace_back(batch.size, m);
     const std::size_t first = batch.size;
     for (int k = 0; k < count; ++k) column[first + k] = col + k;
+    std::fill_n(prim.begin() + std::ptrdiff_t(first), count, triangle);
     batch.size += std::size_t(count);
     return first;
   }
@@ -127,7 +130,7 @@ int batch_run(const Frame& f, TriangleCache& tc, const VisKey* keys, int col, fl
     nb = e.x * o.nrm[t.x] + e.y * o.nrm[t.y] + e.z * o.nrm[t.z];
     ns = de.x * o.nrm[t.x] + de.y * o.nrm[t.y] + de.z * o.nrm[t.z];
   }
-  const std::size_t i0 = s.add(&o.material, col, n);
+  const std::size_t i0 = s.add(&o.material, tc.prim, col, n);
   LightingBatch& bt = s.batch;
   float *px = bt.px.data() + i0, *py = bt.py.data() + i0, *pz = bt.pz.data() + i0, *pw = bt.pw.data() + i0;
   float *nx = bt.nx.data() + i0, *ny = bt.ny.data() + i0, *nz = bt.nz.data() + i0;
@@ -158,6 +161,43 @@ int batch_run(const Frame& f, TriangleCache& tc, const VisKey* keys, int col, fl
   return n;
 }
 
+// Perspective-correct barycentrics of the triangle at NDC point (sx, sy).
+glm::vec3 barycentrics(const TriangleCache& tc, float sx, float sy) {
+  const glm::vec3 e(sx * tc.edge[0].x + sy * tc.edge[0].y + tc.edge[0].z,
+                    sx * tc.edge[1].x + sy * tc.edge[1].y + tc.edge[1].z,
+                    sx * tc.edge[2].x + sy * tc.edge[2].y + tc.edge[2].z);
+  const float sum = e.x + e.y + e.z;
+  return sum != 0.0f ? e / sum : glm::vec3(1.0f / 3);
+}
+
+// The surface colours of the batch entries [begin, end), all of one textured object: each
+// entry's place at its sample and one sample to the right and below, on the triangle's plane.
+void texture_run(const Frame& f, RowScratch& s, std::size_t begin, std::size_t end, int row) {
+  const std::size_t n = end - begin;
+  if (s.at.size() < n) s.at.resize(n), s.right.resize(n), s.below.resize(n);
+  TriangleCache tc;
+  const float dx = 2.0f / f.width;
+  const float sy = 1.0f - (row + 0.5f) / f.height * 2.0f, sy_below = 1.0f - (row + 1.5f) / f.height * 2.0f;
+  for (std::size_t i = begin; i < end; ++i) {
+    if (s.prim[i] != tc.prim) load_triangle(f, s.prim[i], tc);
+    const PreparedObject& o = *tc.obj;
+    const float sx = (s.column[i] + 0.5f) / f.width * 2.0f - 1.0f;
+    const glm::vec3 b[3] = {barycentrics(tc, sx, sy), barycentrics(tc, sx + dx, sy), barycentrics(tc, sx, sy_below)};
+    glm::vec3 place[3];
+    const uvec3 t = tc.tri;
+    for (int k = 0; k < 3; ++k)
+      place[k] = o.uv.empty() ? b[k].x * o.pos[t.x] + b[k].y * o.pos[t.y] + b[k].z * o.pos[t.z]
+                              : glm::vec3(b[k].x * o.uv[t.x] + b[k].y * o.uv[t.y] + b[k].z * o.uv[t.z], 0.0f);
+    s.at[i - begin] = place[0];
+    s.right[i - begin] = place[1];
+    s.below[i - begin] = place[2];
+  }
+  load_triangle(f, s.prim[begin], tc);
+  LightingBatch& bt = s.batch;
+  texture_colors(*tc.obj, n, s.at.data(), s.right.data(), s.below.data(), bt.cr.data() + begin,
+                 bt.cg.data() + begin, bt.cb.data() + begin);
+}
+
 void put(float* rgba, const glm::vec4& c) {
   rgba[0] = c.r;
   rgba[1] = c.g;
@@ -171,7 +211,7 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
   thread_local RowScratch scratch;
   LightingBatch& bt = scratch.batch;
   bt.reserve(std::size_t(f.width));
-  if (scratch.column.size() < std::size_t(f.width)) scratch.column.resize(f.width);
+  if (scratch.column.size() < std::size_t(f.width)) scratch.column.resize(f.width), scratch.prim.resize(f.width);
   bt.clear();
   scratch.runs.clear();
   TriangleCache tc;
@@ -236,7 +276,7 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
       put(rgba + 4 * col, d <= 0.5f * f.aa ? glm::vec4(glm::vec3(m.color) * kLineDarkening, 1.0f) : f.background);
       continue;
     }
-    const std::size_t i = scratch.add(&m, col);
+    const std::size_t i = scratch.add(&m, prim, col);
     bt.px[i] = p.x; bt.py[i] = p.y; bt.pz[i] = p.z; bt.pw[i] = 1.0f;
     bt.nx[i] = n.x; bt.ny[i] = n.y; bt.nz[i] = n.z;
   }
@@ -244,7 +284,9 @@ void shade_row(const Frame& f, const VisKey* keys, int row, float* rgba, const R
     const std::size_t begin = scratch.runs[r].first;
     const std::size_t end = r + 1 < scratch.runs.size() ? scratch.runs[r + 1].first : bt.size;
     const Material& m = *scratch.runs[r].second;
-    light_batch(bt, begin, end, m, f.lights, f.perspective, f.eye, -f.forward);
+    const bool textured = m.texture && m.draw == DrawMode::surface;
+    if (textured) texture_run(f, scratch, begin, end, row);
+    light_batch(bt, begin, end, m, f.lights, f.perspective, f.eye, -f.forward, textured);
     const float a = m.color.a;
     if (layer)
       for (std::size_t i = begin; i < end; ++i) put(rgba + 4 * scratch.column[i], glm::vec4(bt.r[i], bt.g[i], bt.b[i], a));

@@ -2,8 +2,11 @@
 // I = Ka*C + sum over lights Ip*(Kd*C*(N.L) + Ks*(N.H)^shininess), specular untinted.
 #pragma once
 
+#include "r3d/scene/texture.h"
+
 #include <glm/glm.hpp>
 
+#include <memory>
 #include <optional>
 #include <string_view>
 
@@ -24,6 +27,8 @@ struct Material {
   float shininess = 32.0f;
   Lighting lighting = Lighting::phong;
   DrawMode draw = DrawMode::surface;
+  // When set, the texture's colour replaces `color`'s RGB point by point (alpha stays).
+  std::shared_ptr<const Texture> texture;
 };
 
 // Whether an object of this material is drawn with interpolated vertex normals.

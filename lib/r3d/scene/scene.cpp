@@ -9,7 +9,8 @@ Bounds Scene::bounds() const {
 }
 
 Object& Scene::add(Mesh mesh, Material material, std::string name) {
-  const bool closed = closed_oriented(mesh);
+  // Texture seams split vertices of one closed surface.
+  const bool closed = closed_oriented(mesh.has_uvs() ? welded(mesh) : mesh);
   objects.push_back({std::make_shared<const Mesh>(std::move(mesh)), material, std::move(name), {}, !closed});
   return objects.back();
 }

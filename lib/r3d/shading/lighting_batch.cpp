@@ -6,7 +6,7 @@
 namespace r3d {
 
 void LightingBatch::reserve(std::size_t n) {
-  for (auto* v : {&px, &py, &pz, &pw, &nx, &ny, &nz, &r, &g, &b,
+  for (auto* v : {&px, &py, &pz, &pw, &nx, &ny, &nz, &cr, &cg, &cb, &r, &g, &b,
                   &vx, &vy, &vz, &spec_base, &spec, &squares, &vis})
     if (v->size() < n) v->resize(n);
 }
@@ -49,11 +49,12 @@ R3D_CLONES void view_vectors(std::size_t n, const float* __restrict px, const fl
 }
 
 R3D_CLONES void ambient(std::size_t n, float* __restrict r, float* __restrict g, float* __restrict b,
-                        float ar, float ag, float ab) {
+                        float ka, const float* __restrict cr, const float* __restrict cg,
+                        const float* __restrict cb) {
   for (std::size_t i = 0; i < n; ++i) {
-    r[i] = ar;
-    g[i] = ag;
-    b[i] = ab;
+    r[i] = ka * cr[i];
+    g[i] = ka * cg[i];
+    b[i] = ka * cb[i];
   }
 }
 
@@ -63,15 +64,16 @@ R3D_CLONES void directional(std::size_t n, const float* __restrict nx, const flo
                             const float* __restrict vy, const float* __restrict vz,
                             float* __restrict r, float* __restrict g, float* __restrict b,
                             float* __restrict spec_base, const float* __restrict vis, float lx, float ly,
-                            float lz, float er, float eg, float eb, float kd, float cr, float cg, float cb) {
+                            float lz, float er, float eg, float eb, float kd, const float* __restrict cr,
+                            const float* __restrict cg, const float* __restrict cb) {
   for (std::size_t i = 0; i < n; ++i) {
     const float ndotl = nx[i] * lx + ny[i] * ly + nz[i] * lz;
     const float lit = ndotl > 0.0f ? ndotl : 0.0f;
     // vis is 1 without a shadow map, and x * 1 is exactly x: the same bytes as before.
     const float d = kd * lit * vis[i];
-    r[i] += er * (d * cr);
-    g[i] += eg * (d * cg);
-    b[i] += eb * (d * cb);
+    r[i] += er * (d * cr[i]);
+    g[i] += eg * (d * cg[i]);
+    b[i] += eb * (d * cb[i]);
     const float hx = lx + vx[i], hy = ly + vy[i], hz = lz + vz[i];
     const float inv = 1.0f / std::sqrt(hx * hx + hy * hy + hz * hz);
     const float ndoth = (nx[i] * hx + ny[i] * hy + nz[i] * hz) * inv;
@@ -110,7 +112,7 @@ R3D_CLONES void add_specular(std::size_t n, const float* __restrict spec, const 
 
 void light_batch(LightingBatch& bt, std::size_t begin, std::size_t end, const Material& m,
                  const std::vector<ShadingLight>& lights, bool perspective, const glm::vec3& eye,
-                 const glm::vec3& view_dir) {
+                 const glm::vec3& view_dir, bool colored) {
   if (end <= begin) return;
   const std::size_t n = end - begin;
   const auto at = [begin](std::vector<float>& v) { return v.data() + begin; };
@@ -122,8 +124,12 @@ void light_batch(LightingBatch& bt, std::size_t begin, std::size_t end, const Ma
     std::fill_n(at(bt.vy), n, view_dir.y);
     std::fill_n(at(bt.vz), n, view_dir.z);
   }
-  const glm::vec3 c(m.color);
-  ambient(n, at(bt.r), at(bt.g), at(bt.b), m.ambient * c.r, m.ambient * c.g, m.ambient * c.b);
+  if (!colored) {
+    std::fill_n(at(bt.cr), n, m.color.r);
+    std::fill_n(at(bt.cg), n, m.color.g);
+    std::fill_n(at(bt.cb), n, m.color.b);
+  }
+  ambient(n, at(bt.r), at(bt.g), at(bt.b), m.ambient, at(bt.cr), at(bt.cg), at(bt.cb));
   const int whole = int(m.shininess);
   const bool is_whole = float(whole) == m.shininess && whole >= 0 && whole <= 1024;
   for (const auto& l : lights) {
@@ -138,7 +144,7 @@ void light_batch(LightingBatch& bt, std::size_t begin, std::size_t end, const Ma
     if (l.directional) {
       directional(n, at(bt.nx), at(bt.ny), at(bt.nz), at(bt.vx), at(bt.vy), at(bt.vz), at(bt.r), at(bt.g),
                   at(bt.b), at(bt.spec_base), vis, l.direction.x, l.direction.y, l.direction.z, e.r, e.g, e.b,
-                  m.diffuse, c.r, c.g, c.b);
+                  m.diffuse, at(bt.cr), at(bt.cg), at(bt.cb));
       if (m.specular <= 0.0f) continue;
       if (is_whole) power(n, at(bt.spec_base), at(bt.spec), at(bt.squares), whole);
       else for (std::size_t i = begin; i < end; ++i) bt.spec[i] = specular_power(bt.spec_base[i], m.shininess);
@@ -149,6 +155,7 @@ void light_batch(LightingBatch& bt, std::size_t begin, std::size_t end, const Ma
       diffuse_specular.ambient = 0.0f;
       const std::vector<ShadingLight> one{l};
       for (std::size_t i = begin; i < end; ++i) {
+        diffuse_specular.color = glm::vec4(bt.cr[i], bt.cg[i], bt.cb[i], m.color.a);
         const glm::vec3 rgb = bt.vis[i] * shade_point(diffuse_specular, one, {bt.px[i], bt.py[i], bt.pz[i]},
                                                       {bt.nx[i], bt.ny[i], bt.nz[i]}, {bt.vx[i], bt.vy[i], bt.vz[i]});
         bt.r[i] += rgb.r;

@@ -18,6 +18,8 @@ struct LightingBatch {
   // Inputs per point: position (world, homogeneous: the point is (px, py, pz) / pw) and normal
   // facing the viewer (any non-zero length).
   std::vector<float> px, py, pz, pw, nx, ny, nz;
+  // The surface colour C per point (linear RGB), read when light_batch is told so (textures).
+  std::vector<float> cr, cg, cb;
   // Output: linear RGB.
   std::vector<float> r, g, b;
   // Scratch.
@@ -28,12 +30,13 @@ struct LightingBatch {
   void reserve(std::size_t n);
 };
 
-// Lights points [begin, end) of the batch, all of one material. A light with a shadow map
+// Lights points [begin, end) of the batch, all of one material; `colored`: with the colours
+// cr, cg, cb of the points rather than the material's colour. A light with a shadow map
 // reaches each point in the fraction its map gives (diffuse and specular alike, as POV-Ray). eye: the camera position
 // (perspective) or, with perspective false, `view_dir` is the constant unit vector towards the
 // viewer.
 void light_batch(LightingBatch& batch, std::size_t begin, std::size_t end, const Material& material,
                  const std::vector<ShadingLight>& lights, bool perspective, const glm::vec3& eye,
-                 const glm::vec3& view_dir);
+                 const glm::vec3& view_dir, bool colored = false);
 
 }  // namespace r3d

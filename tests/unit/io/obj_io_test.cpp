@@ -46,7 +46,8 @@ TEST_CASE("read_obj: the shared data's meshes have the counts their files declar
   for (const auto& c : cases) {
     INFO(c.file);
     const Mesh m = read_obj(data_path(c.file));
-    CHECK(m.vertex_count() == c.vertices);
+    // Spot's texture seams split vertices: joined again they are the file's.
+    CHECK((m.has_uvs() ? welded(m) : m).vertex_count() == c.vertices);
     if (c.triangles) CHECK(m.triangle_count() == c.triangles);
   }
   // Suzanne names a normal at each corner (v//vn, the same number): kept, one per vertex.
@@ -104,6 +105,36 @@ TEST_CASE("read_obj: a vertex used with two normals becomes two vertices (a hard
   const Mesh mixed = read_obj(written(dir, cube + "f 2 3 6\n"));
   CHECK(mixed.vertex_count() == 7);
   CHECK_FALSE(mixed.has_normals());
+}
+
+TEST_CASE("read_obj: vt coordinates are kept, a vertex on a seam becomes two, map_Kd is found", "[io][obj]") {
+  TempDir dir;
+  // Two triangles sharing the edge 2-3, the second with other coordinates at vertex 3 (a seam).
+  std::ofstream(dir.file("m.mtl")) << "newmtl other\nmap_Kd no.png\nnewmtl skin\nKd 1 1 1\nmap_Kd -s 1 1 1 tex/skin.png\n";
+  const std::string path = written(dir,
+                                   "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                                   "vt 0 0\nvt 1 0\nvt 0 1\nvt 0.5 0.25 0\nvt 0.75\n"
+                                   "usemtl skin\nf 1/1 2/2 3/3\nf 2/2 4/4 3/5\n");
+  std::string texture;
+  const Mesh m = read_obj(path, &texture);
+  CHECK(texture == dir.file("tex/skin.png"));
+  REQUIRE(m.has_uvs());
+  REQUIRE(m.vertex_count() == 5);  // vertex 3 with (0, 1) and with (0.75, 0)
+  CHECK(m.uvs[0] == vec2(0, 0));
+  CHECK(m.uvs[3] == vec2(0.5, 0.25));
+  CHECK(m.triangles[1] == uvec3(1, 3, 4));
+  CHECK(m.positions[4] == m.positions[2]);
+  CHECK(m.uvs[4] == vec2(0.75, 0));  // v defaults to 0
+  // Smooth normals join the seam: both copies of vertex 3 get the one normal.
+  const Mesh smooth = with_vertex_normals(m, 30.0);
+  REQUIRE(smooth.has_uvs());
+  for (std::size_t i = 0; i < smooth.vertex_count(); ++i) CHECK(smooth.normals[i] == vec3(0, 0, 1));
+  // No mtllib, or a corner without vt: no texture, no coordinates.
+  std::string none = "x";
+  const Mesh plain = read_obj(written(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2 3\n"), &none);
+  CHECK(none.empty());
+  CHECK_FALSE(plain.has_uvs());
+  CHECK(error_of(dir, "v 0 0 0\nvt 0 x\n") == dir.file("m.obj") + ":2:6: 'vt' takes numbers, not 'x'");
 }
 
 TEST_CASE("read_obj errors name the file and line, and read_mesh checks the rest", "[io][obj]") {

@@ -160,3 +160,27 @@ TEST_CASE("read_ply: malformed files are IoErrors at their line", "[io][ply]") {
   const std::string bin = binary_tetrahedron(false);
   CHECK_THAT(error_of(bin.substr(0, bin.size() - 3)), Catch::Contains("ends before its last element"));
 }
+
+TEST_CASE("read_ply: texture coordinates as u,v or s,t", "[io][ply]") {
+  TempDir dir;
+  for (const char* names : {"u v", "s t", "texture_u texture_v"}) {
+    INFO(names);
+    std::istringstream pair(names);
+    std::string a, b;
+    pair >> a >> b;
+    const std::string path = dir.file("t.ply");
+    write_bytes(path, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                      "property float " + a + "\nproperty float " + b + "\nelement face 1\n"
+                      "property list uchar int vertex_indices\nend_header\n"
+                      "0 0 0 0 0\n1 0 0 1 0\n0 1 0 0.25 1\n3 0 1 2\n");
+    const Mesh m = read_ply(path);
+    REQUIRE(m.has_uvs());
+    CHECK(m.uvs[2] == vec2(0.25, 1));
+  }
+  // Only one of the pair: no coordinates.
+  const std::string half = dir.file("half.ply");
+  write_bytes(half, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                    "property float u\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                    "0 0 0 0\n1 0 0 1\n0 1 0 0\n3 0 1 2\n");
+  CHECK_FALSE(read_ply(half).has_uvs());
+}

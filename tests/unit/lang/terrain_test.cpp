@@ -36,7 +36,7 @@ TEST_CASE("terrain(): size is the solid's exact extent, in every format", "[lang
     const Bounds b = m.bounds();
     CHECK(b.min == vec3(0, 0, 0));
     CHECK(b.max == vec3(60, 86, 20));
-    CHECK(analyze_topology(r3d::test::welded(m)).closed);
+    CHECK(analyze_topology(r3d::welded(m)).closed);
     CHECK(m.triangle_count() == 2 * 60 * 86 + 3 * 2 * (60 + 86));
     // Base 2 (a tenth of 20) under the lowest point (94 m); 18 for the 101 m of relief: the
     // volume is 60 x 86 x (2 + 18 x (mean - 94) / 101), mean height 130.19 m (within the
@@ -85,7 +85,7 @@ TEST_CASE("terrain(): NODATA cells: holes in an open surface, the floor of a sol
   CHECK(mesh_of("terrain(file=\"" + f + "\", closed=false);").triangle_count() == 0);  // every cell touches the hole
   Diagnostics d;
   const Mesh solid = mesh_of("terrain(file=\"" + f + "\");", &d);
-  CHECK(analyze_topology(r3d::test::welded(solid)).closed);
+  CHECK(analyze_topology(r3d::welded(solid)).closed);
   CHECK(d.warnings() == 1);
   // The hole is set to the lowest elevation (5), which is the base (0.4 = relief 4 / 10).
   bool found = false;
@@ -96,7 +96,7 @@ TEST_CASE("terrain(): NODATA cells: holes in an open surface, the floor of a sol
 TEST_CASE("heightfield(): z = f(x, y) of a function literal", "[lang][terrain]") {
   // A plane 3 + x + y over [-1, 1]^2: lowest 1, so the bottom is z = 0; volume 4 x 3.
   const Mesh m = mesh_of("heightfield(function(x, y) 3 + x + y, x=[-1, 1], y=[-1, 1], steps=10);");
-  CHECK(analyze_topology(r3d::test::welded(m)).closed);
+  CHECK(analyze_topology(r3d::welded(m)).closed);
   CHECK(signed_volume(m) == Approx(12).epsilon(1e-12));
   CHECK(m.bounds().max.z == 5);
   CHECK(m.triangle_count() == 2 * 100 + 3 * 40);

@@ -32,7 +32,7 @@ TEST_CASE("Height solid: a closed, outward solid with the exact volume of a plan
   HeightSolidOptions o;
   o.x0 = 0, o.x1 = 4, o.y0 = 0, o.y1 = 3, o.bottom = 0;
   const Mesh m = height_solid(g, o);
-  const MeshTopology t = analyze_topology(r3d::test::welded(m));
+  const MeshTopology t = analyze_topology(r3d::welded(m));
   CHECK(t.closed);
   CHECK(t.boundary_edges == 0);
   // Mean height over the rectangle: 2 + 0.5 * 2 - 0.25 * 1.5 = 2.625; area 12.
