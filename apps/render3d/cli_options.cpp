@@ -2,6 +2,7 @@
 
 #include "r3d/image/color.h"
 #include "r3d/io/texture_file.h"
+#include "r3d/io/atomic_file.h"
 #include "r3d/text/text_mesh.h"
 
 #include <CLI/CLI.hpp>
@@ -42,6 +43,8 @@ void add_scene_options(CLI::App& cmd, RenderArgs& a, const std::string& output_h
   cmd.add_option("scene", a.scene, "scene (.scad .r3d) or mesh file (.stl .obj .off .ply)")->required();
   cmd.add_option("-D", a.defines, "name=value: set a variable of the scene, as OpenSCAD's -D")->allow_extra_args(false);
   cmd.add_option("-o,--output", a.output, output_help)->required();
+  // (-D '$t=...' comes after the scene's own assignments, too late for them: OpenSCAD's too.)
+  cmd.add_option("--t", a.time, "T: $t, the animation time (frames of N: T = i/N)");
   cmd.add_option("--threads", a.threads, "worker threads (0 = all); the output is the same");
   cmd.add_flag("-q,--quiet", a.quiet, "print no warnings");
   cmd.add_option("--diagnostics", a.diagnostics,
@@ -49,6 +52,29 @@ void add_scene_options(CLI::App& cmd, RenderArgs& a, const std::string& output_h
       ->check(CLI::IsMember({"text", "json"}));
   cmd.add_flag("--werror", a.werror, "treat warnings as errors: exit 1 and write nothing");
   cmd.add_option("--timeout", a.timeout, "S: stop after S seconds (exit 1, nothing written)");
+  cmd.add_option("-d,--deps", a.deps_file, "F: write the files the scene read as a make rule (as OpenSCAD's -d)");
+}
+
+namespace {
+
+// A file name in a make rule: spaces and '#' escaped, '$' doubled.
+std::string make_word(const std::string& path) {
+  std::string out;
+  for (const char c : path) {
+    if (c == ' ' || c == '#' || c == '\\') out += '\\';
+    if (c == '$') out += '$';
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_deps_file(const RenderArgs& args, const std::vector<std::string>& files) {
+  if (args.deps_file.empty()) return;
+  std::string text = make_word(args.output) + ":";
+  for (const auto& f : files) text += " \\\n  " + make_word(f);
+  r3d::write_text_atomically(args.deps_file, text + "\n");
 }
 
 void add_render_options(CLI::App& cmd, RenderArgs& a, bool image_output) {
@@ -65,11 +91,19 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, bool image_output) {
   cmd.add_option("--background", a.background, "colour (#rrggbb, name, r,g,b linear) or transparent");
   cmd.add_option("--color", a.color, "R,G,B linear 0..1: the object colour");
   cmd.add_option("--texture", a.texture, "FILE: an image on a mesh file's texture coordinates (OBJ vt, PLY u,v)");
+  cmd.add_option("--texture-filter", a.texture_filter,
+                 "anisotropic (default), trilinear, bilinear or closest: how --texture's texels are filtered "
+                 "(bilinear, closest: at one point of the full-size image, as POV-Ray's image_map)");
   cmd.add_option("--light", a.light, "DX,DY,DZ: direction towards a white directional light");
   cmd.add_flag("--shadows", a.shadows, "shadows from every light (a shadow map per light)");
   cmd.add_flag("--no-shadows", a.no_shadows, "no shadows, whatever the scene's lights say");
   cmd.add_flag("--axes", a.axes, "draw the coordinate axes (red x, green y, blue z), fitted to the scene");
   cmd.add_flag("--scanline", a.scanline, "scan-line mode: rows are written as they are made, so memory stays bounded whatever the image size (same pixels)");
+  cmd.add_option("--max-depth", a.max_depth, "N: reflected, refracted and see-through rays per path (ray tracing; 0..64, default 16)");
+  // (export takes them too, so that one command line serves both: the POV-Ray scene is ray traced.)
+  cmd.add_option("--renderer", a.renderer, "raster|raytrace: the scanline rasterizer (default) or the Embree ray tracer (exact shadows, reflect, ior, area lights)");
+  cmd.add_option("--ao", a.ao, "N: ambient occlusion with N rays per hit (ray tracing; 0 = off)");
+  cmd.add_option("--ao-distance", a.ao_distance, "D: occluders count within D world units (default: a fifth of the scene's radius)");
   if (image_output) {
     cmd.add_option("--aov", a.aov_spec, "depth=F.exr,id=F.png,normal=F.exr");
     cmd.add_option("--stereo", a.stereo, "anaglyph|side-by-side: a stereo pair (parallel eyes, off-axis frustums)");
@@ -110,12 +144,6 @@ r3d::Camera parse_camera(const std::string& text, const std::string& what) {
   return *camera;
 }
 
-r3d::Projection parse_projection(const std::string& text, const std::string& what) {
-  if (text == "perspective" || text == "p") return r3d::Projection::perspective;
-  if (text == "parallel" || text == "o" || text == "ortho") return r3d::Projection::parallel;
-  throw UsageError(what + ": expected perspective or parallel, got '" + text + "'");
-}
-
 int checked_aa(int aa, const std::string& what) {
   if (aa < 1 || aa > 16) throw UsageError(what + ": expected 1..16, got " + std::to_string(aa));
   return aa;
@@ -126,6 +154,13 @@ r3d::RenderOptions render_options(const RenderArgs& a) {
   std::tie(o.width, o.height) = parse_imgsize(a.imgsize, "--imgsize");
   o.aa = checked_aa(a.aa, "--aa");
   o.threads = a.threads;
+  o.renderer = r3d::parse_renderer(a.renderer, "--renderer");
+  if (a.max_depth < 0 || a.max_depth > 64) throw UsageError("--max-depth: expected 0..64, got " + std::to_string(a.max_depth));
+  o.max_depth = a.max_depth;
+  if (a.ao < 0 || a.ao > 1024) throw UsageError("--ao: expected 0..1024 rays, got " + std::to_string(a.ao));
+  o.ao_samples = a.ao;
+  if (!(a.ao_distance >= 0) || !std::isfinite(a.ao_distance)) throw UsageError("--ao-distance: expected a distance >= 0");
+  o.ao_distance = a.ao_distance;
   if (a.shadows && a.no_shadows) throw UsageError("--shadows and --no-shadows contradict each other");
   if (a.shadows) o.shadows = true;
   if (a.no_shadows) o.shadows = false;
@@ -136,7 +171,7 @@ r3d::RenderOptions render_options(const RenderArgs& a) {
   if (!a.view.empty()) o.view.named_view = r3d::parse_named_view(a.view, "--view");
   o.view.viewall = a.viewall;
   o.view.autocenter = a.autocenter;
-  if (!a.projection.empty()) o.view.projection = parse_projection(a.projection, "--projection");
+  if (!a.projection.empty()) o.view.projection = r3d::parse_projection(a.projection, "--projection");
   if (a.fov) {
     if (!(*a.fov > 0 && *a.fov < 180)) throw UsageError("--fov: expected degrees in (0, 180)");
     o.view.fov = *a.fov;
@@ -225,7 +260,25 @@ void apply_scene_overrides(const RenderArgs& a, r3d::Scene& scene) {
     r3d::TextureFile file = r3d::open_texture_file(a.texture);
     t->image = std::move(file.sampler);
     t->srgb = file.srgb;
-    for (auto& o : scene.objects) o.material.texture = t;
+    bool placed = false;
+    for (auto& o : scene.objects)
+      if (o.mesh && o.mesh->has_uvs()) o.material.texture = t, placed = true;
+    if (!placed)
+      throw UsageError("--texture: the scene has no texture coordinates to put '" + a.texture +
+                       "' on (an OBJ's vt, a PLY's u,v or s,t)");
+  }
+  if (!a.texture_filter.empty()) {
+    const auto filter = r3d::parse_texture_filter(a.texture_filter);
+    if (!filter)
+      throw UsageError("--texture-filter: expected anisotropic, trilinear, bilinear or closest, got '" +
+                       a.texture_filter + "'");
+    // Every image texture of the scene, however it was given.
+    for (auto& o : scene.objects)
+      if (o.material.texture && !o.material.texture->is_checker()) {
+        auto t = std::make_shared<r3d::Texture>(*o.material.texture);
+        t->filter = *filter;
+        o.material.texture = std::move(t);
+      }
   }
   if (!a.light.empty()) {
     const auto d = numbers(a.light, "--light");

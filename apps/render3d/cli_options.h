@@ -25,6 +25,7 @@ struct RenderArgs {
   std::string imgsize = "800,600";
   std::string camera, view, projection, shading, background, aov_spec, color, light;
   std::string texture;                       // --texture FILE: an image on the mesh's texture coordinates
+  std::string texture_filter;                // --texture-filter NAME
   bool viewall = false, autocenter = false, quiet = false, scanline = false;
   bool shadows = false, no_shadows = false;  // --shadows / --no-shadows
   bool axes = false;                         // --axes
@@ -36,7 +37,13 @@ struct RenderArgs {
   std::optional<double> fov;
   int aa = 1;
   unsigned threads = 0;
+  std::string renderer = "raster";   // --renderer raster|raytrace
+  int max_depth = 16;                // --max-depth N (ray tracing; export: POV-Ray's max_trace_level - 1)
+  int ao = 0;                        // --ao N: ambient occlusion rays per hit (ray tracing)
+  double ao_distance = 0;            // --ao-distance D
   std::vector<std::string> defines;  // -D name=value
+  double time = 0;                   // --t T: $t
+  std::string deps_file;             // -d F: the files the scene read, as a make rule
 };
 
 struct DiffArgs {
@@ -60,7 +67,6 @@ r3d::RenderOptions render_options(const RenderArgs& args);
 // editor's JSON carries them too; UsageError naming `what` when malformed.
 std::pair<int, int> parse_imgsize(const std::string& text, const std::string& what);
 r3d::Camera parse_camera(const std::string& text, const std::string& what);
-r3d::Projection parse_projection(const std::string& text, const std::string& what);
 int checked_aa(int aa, const std::string& what);
 // --timeout S: a positive number of seconds (at most 1e6), or nothing.
 std::optional<double> timeout_seconds(const RenderArgs& args);
@@ -68,6 +74,9 @@ std::optional<double> timeout_seconds(const RenderArgs& args);
 std::optional<r3d::StereoOptions> stereo_options(const RenderArgs& args);
 // --aov depth=F.exr,id=F.png,normal=F.exr
 AovPaths parse_aov(const std::string& spec);
+// -d F (as OpenSCAD's): "OUTPUT: FILE ..." for make, FILE each file the scene read
+// (written atomically, after the output).
+void write_deps_file(const RenderArgs& args, const std::vector<std::string>& files);
 // --color, --texture and --light.
 void apply_scene_overrides(const RenderArgs& args, r3d::Scene& scene);
 // Warnings and notes on stderr in the --diagnostics form (none with --quiet). With --werror

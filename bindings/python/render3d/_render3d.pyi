@@ -203,8 +203,11 @@ class Light:
         color: _Color = (1, 1, 1),
         intensity: float = 1.0,
         shadows: bool = True,
+        size: float = 0.0,
+        samples: int = 1,
     ) -> None:
-        """direction: towards the light (directional); position: world units (point light)."""
+        """direction: towards the light (directional); position: world units (point light);
+        size > 0: an area light of that side, samples x samples points (ray traced)."""
     @property
     def kind(self) -> Literal["directional", "point"]: ...
     direction: Tuple[float, float, float]
@@ -212,6 +215,10 @@ class Light:
     color: Tuple[float, float, float]
     intensity: float
     shadows: bool
+    @property
+    def size(self) -> float: ...
+    @property
+    def samples(self) -> int: ...
 
 class Texture:
     """An image placed by a mapping, or the checker pattern (Texture.checker)."""
@@ -222,6 +229,7 @@ class Texture:
         mapping: Literal["uv", "planar", "cylindrical", "spherical"] = "uv",
         scale: Union[float, Sequence[float]] = 1,
         wrap: Literal["repeat", "clamp", "black"] = "repeat",
+        filter: Literal["anisotropic", "trilinear", "bilinear", "closest"] = "anisotropic",
     ) -> None: ...
     @staticmethod
     def checker(*, colors: Sequence[Sequence[float]] = ((1, 1, 1), (0, 0, 0)),
@@ -232,6 +240,8 @@ class Texture:
     def mapping(self) -> str: ...
     @property
     def scale(self) -> Tuple[float, float, float]: ...
+    @property
+    def filter(self) -> str: ...
 
 class Material:
     def __init__(
@@ -244,9 +254,12 @@ class Material:
         shininess: float = 32.0,
         alpha: Optional[float] = None,
         shading: _ShadingName = "phong",
+        reflect: float = 0.0,
+        ior: float = 1.0,
         texture: Union[None, Texture, str, "os.PathLike[str]", npt.ArrayLike] = None,
     ) -> None:
-        """I = ambient*C + sum intensity*(diffuse*C*(N.L) + specular*(N.H)^shininess)."""
+        """I = ambient*C + sum intensity*(diffuse*C*(N.L) + specular*(N.H)^shininess);
+        reflect and ior: ray traced (renderer="raytrace") only."""
     color: Tuple[float, float, float]
     alpha: float
     ambient: float
@@ -254,6 +267,8 @@ class Material:
     specular: float
     shininess: float
     shading: str
+    reflect: float
+    ior: float
     texture: Optional[Texture]
 
 class Object:
@@ -293,9 +308,11 @@ def load_scene(
     library_paths: Optional[Sequence[_PathLike]] = None,
     t: float = 0.0,
     echo: _Echo = None,
+    files: Optional[list[str]] = None,
 ) -> Scene:
     """.scad/.r3d scenes and mesh files. defines: {name: value} or ['name=expr'] (-D);
-    t: $t; echo: None prints ECHO lines, a callable gets each, False drops them."""
+    t: $t; echo: None prints ECHO lines, a callable gets each, False drops them; files: a list
+    the files the scene read are appended to (as render3d -d lists them)."""
 
 # ---- CSG ------------------------------------------------------------------------------------
 
@@ -358,12 +375,17 @@ class _RenderKeywords(TypedDict, total=False):
     stereo: Optional[Literal["anaglyph", "side-by-side"]]
     eye_separation: Optional[float]
     axes: bool
+    renderer: Literal["raster", "raytrace"]
+    max_depth: int
+    ao: int
+    ao_distance: float
 
 class _RenderFileKeywords(_RenderKeywords, total=False):
     defines: _Defines
     library_paths: Optional[Sequence[_PathLike]]
     t: float
     echo: _Echo
+    files: Optional[list[str]]
 
 # aov=None -> Image; one name -> its array; a list of names -> a dict.
 @overload

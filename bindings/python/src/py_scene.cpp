@@ -43,13 +43,7 @@ std::string scad_literal(py::handle v, const std::string& name) {
   throw UsageError("defines: cannot write " + name + " = " + std::string(py::repr(v)) + " in the scene language");
 }
 
-const char* projection_name(Projection p) { return p == Projection::parallel ? "parallel" : "perspective"; }
-
-Projection to_projection(const std::string& s) {
-  if (s == "perspective" || s == "p") return Projection::perspective;
-  if (s == "parallel" || s == "o" || s == "ortho") return Projection::parallel;
-  throw UsageError("projection: expected 'perspective' or 'parallel', got '" + s + "'");
-}
+Projection to_projection(const std::string& s) { return parse_projection(s, "projection"); }
 
 double to_fov(py::handle v) {
   const double fov = to_finite(v, "fov");
@@ -64,6 +58,22 @@ double non_negative(py::handle v, const char* what) {
 }
 
 py::tuple color3(const glm::vec4& c) { return py::make_tuple(c.r, c.g, c.b); }
+
+// The ray tracer's parts of a material and light, checked as the language checks them.
+void set_ray_finish(Material& m, float reflect, float ior) {
+  if (!(reflect >= 0 && reflect <= 1)) throw UsageError("Material: reflect must be between 0 and 1");
+  if (!(ior > 0) || !std::isfinite(ior)) throw UsageError("Material: ior must be a positive number (glass: 1.5)");
+  m.reflect = reflect;
+  m.ior = ior;
+}
+
+void set_area(Light& l, double size, int samples) {
+  if (!(size >= 0) || !std::isfinite(size)) throw UsageError("Light: size must be a number >= 0");
+  if (size > 0 && l.kind != Light::Kind::point) throw UsageError("Light: an area light (size > 0) needs position=");
+  if (samples < 1 || samples > 64) throw UsageError("Light: samples must be 1..64 (per side of the square)");
+  l.size = size;
+  l.samples = samples;
+}
 
 void set_material_color(Material& m, py::handle value) {
   const bool has_alpha = !py::isinstance<py::str>(value) && py::hasattr(value, "__len__") && py::len(value) == 4;
@@ -98,7 +108,9 @@ LoadOptions load_options(py::handle defines, py::handle library_paths, double t)
   return o;
 }
 
-Scene load_scene_checked(const std::string& path, const LoadOptions& options, py::handle echo) {
+Scene load_scene_checked(const std::string& path, const LoadOptions& options, py::handle echo, py::handle files) {
+  if (!files.is_none() && !py::isinstance<py::list>(files))
+    throw UsageError("files: expected a list (the files the scene reads are appended to it)");
   Diagnostics diagnostics;
   LoadResult r;
   auto report = [&] {
@@ -118,6 +130,8 @@ Scene load_scene_checked(const std::string& path, const LoadOptions& options, py
   } else if (!(py::isinstance<py::bool_>(echo) && !py::cast<bool>(echo))) {
     for (const auto& line : r.echo) echo(line);
   }
+  if (!files.is_none())
+    for (const auto& f : r.files) files.attr("append")(py::str(f));
   return std::move(r.scene);
 }
 
@@ -187,7 +201,8 @@ the eye (0: fitted to the scene).)doc")
   py::class_<Light>(m, "Light", R"doc(
 A directional light (direction: towards the light, world space) or a point light (position:
 world units). color is linear RGB; the light adds intensity * (diffuse + specular) terms.)doc")
-      .def(py::init([](py::handle direction, py::handle position, py::handle color, py::handle intensity, bool shadows) {
+      .def(py::init([](py::handle direction, py::handle position, py::handle color, py::handle intensity, bool shadows,
+                       double size, int samples) {
              Light l;
              if (!direction.is_none() && !position.is_none())
                throw UsageError("Light: give direction= or position=, not both");
@@ -201,11 +216,14 @@ world units). color is linear RGB; the light adds intensity * (diffuse + specula
              l.color = vec3(glm::vec3(to_color(color, "color")));
              l.intensity = non_negative(intensity, "intensity");
              l.shadows = shadows;
+             set_area(l, size, samples);
              return l;
            }),
            py::kw_only(), py::arg("direction") = py::none(), py::arg("position") = py::none(),
            py::arg("color") = py::make_tuple(1, 1, 1), py::arg("intensity") = 1.0, py::arg("shadows") = true,
-           "direction=(dx, dy, dz) (towards the light) or position=(x, y, z); neither: directional from +z.")
+           py::arg("size") = 0.0, py::arg("samples") = 1,
+           "direction=(dx, dy, dz) (towards the light) or position=(x, y, z); neither: directional from +z. "
+           "size > 0 (point lights): an area light, a square of that side sampled samples x samples (ray traced).")
       .def_property_readonly("kind", [](const Light& l) { return l.kind == Light::Kind::point ? "point" : "directional"; },
                              "'directional' or 'point'")
       .def_property("direction", [](const Light& l) { return to_tuple(l.direction); },
@@ -217,6 +235,8 @@ world units). color is linear RGB; the light adds intensity * (diffuse + specula
       .def_property("intensity", [](const Light& l) { return l.intensity; },
                     [](Light& l, py::handle v) { l.intensity = non_negative(v, "intensity"); })
       .def_readwrite("shadows", &Light::shadows)
+      .def_property_readonly("size", [](const Light& l) { return l.size; }, "area light side (0: a point)")
+      .def_property_readonly("samples", [](const Light& l) { return l.samples; }, "area light samples per side")
       .def("__repr__", [](const Light& l) {
         return std::string(py::str("Light({}={}, color={}, intensity={}, shadows={})")
                                .format(l.kind == Light::Kind::point ? "position" : "direction",
@@ -229,7 +249,7 @@ Surface appearance, the seed's lighting model (POV-Ray's finish):
 I = ambient*C + sum over lights intensity*(diffuse*C*(N.L) + specular*(N.H)^shininess),
 C = color (linear RGB, 0..1), specular untinted. alpha is the opacity (0..1).)doc")
       .def(py::init([](py::handle color, float ambient, float diffuse, float specular, float shininess,
-                       py::handle alpha, const std::string& shading, py::handle texture) {
+                       py::handle alpha, const std::string& shading, float reflect, float ior, py::handle texture) {
              Material mat;
              if (!color.is_none()) set_material_color(mat, color);
              if (!alpha.is_none()) mat.color.a = float(to_finite(alpha, "alpha"));
@@ -238,12 +258,13 @@ C = color (linear RGB, 0..1), specular untinted. alpha is the opacity (0..1).)do
              mat.specular = specular;
              mat.shininess = shininess;
              set_shading(mat, parse_shading(shading, "shading"));
+             set_ray_finish(mat, reflect, ior);
              mat.texture = to_texture(texture);
              return mat;
            }),
            py::kw_only(), py::arg("color") = py::none(), py::arg("ambient") = 0.1f, py::arg("diffuse") = 0.7f,
            py::arg("specular") = 0.3f, py::arg("shininess") = 32.0f, py::arg("alpha") = py::none(),
-           py::arg("shading") = "phong", py::arg("texture") = py::none(),
+           py::arg("shading") = "phong", py::arg("reflect") = 0.0f, py::arg("ior") = 1.0f, py::arg("texture") = py::none(),
            "texture: a render3d.Texture, or an image file or float array on the mesh's texture coordinates. "
            "color: (r, g, b[, a]) linear 0..1 or a colour string ('#f9d72c', 'red'; sRGB as OpenSCAD's color()); "
            "default OpenSCAD's yellow. shading: 'flat', 'gouraud', 'phong', 'wireframe' or 'hidden-line'.")
@@ -251,6 +272,12 @@ C = color (linear RGB, 0..1), specular untinted. alpha is the opacity (0..1).)do
                     [](Material& mat, py::handle v) { set_material_color(mat, v); }, "(r, g, b) linear 0..1")
       .def_property("alpha", [](const Material& mat) { return mat.color.a; },
                     [](Material& mat, py::handle v) { mat.color.a = float(to_finite(v, "alpha")); }, "opacity 0..1")
+      .def_property("reflect", [](const Material& mat) { return mat.reflect; },
+                    [](Material& mat, float v) { set_ray_finish(mat, v, mat.ior); },
+                    "fraction of the mirrored ray added (ray traced; POV-Ray's reflection)")
+      .def_property("ior", [](const Material& mat) { return mat.ior; },
+                    [](Material& mat, float v) { set_ray_finish(mat, mat.reflect, v); },
+                    "index of refraction of a see-through material (ray traced; Fresnel)")
       .def_property("texture", [](const Material& mat) { return std::const_pointer_cast<Texture>(mat.texture); },
                     [](Material& mat, py::handle v) { mat.texture = to_texture(v); },
                     "a render3d.Texture or None (set also from a path or an array)")
@@ -333,12 +360,13 @@ material) with a Material (default OpenSCAD's yellow). Returns the (last) Object
       .def("_repr_png_", [](const Scene& s) { return scene_png(s); },
            "PNG bytes of the scene rendered at 480 x 360 pixels with its own camera and lights, for Jupyter.");
 
-  m.def("load_scene", [](py::handle path, py::handle defines, py::handle library_paths, double t, py::handle echo) {
+  m.def("load_scene", [](py::handle path, py::handle defines, py::handle library_paths, double t, py::handle echo,
+                         py::handle files) {
           const std::string p = to_path(path);
-          return std::make_shared<Scene>(load_scene_checked(p, load_options(defines, library_paths, t), echo));
+          return std::make_shared<Scene>(load_scene_checked(p, load_options(defines, library_paths, t), echo, files));
         },
         py::arg("path"), py::kw_only(), py::arg("defines") = py::none(), py::arg("library_paths") = py::none(),
-        py::arg("t") = 0.0, py::arg("echo") = py::none(), R"doc(
+        py::arg("t") = 0.0, py::arg("echo") = py::none(), py::arg("files") = py::none(), R"doc(
 Loads a scene file (r3d::load_scene_file): .scad/.r3d scenes (evaluated, CSG evaluated exactly,
 the GIL released) and mesh files (.stl .obj .off .ply, one object).
 
@@ -346,6 +374,8 @@ defines: OpenSCAD's -D overrides, a dict {name: value} of Python values (numbers
 strings, lists, None = undef) or a list of 'name=expression' strings.
 library_paths: folders searched by include <f> / use <f>. t: $t.
 echo: None prints the ECHO lines, a callable receives each, False drops them.
+files: a list to which the files the scene read are appended (the scene, include/use files,
+import() and surface() data), as `render3d -d` lists them (render3d.batch's up-to-date check).
 Warnings go to the warnings module (SceneWarning). Raises IoError (missing or unreadable),
 ParseError / EvalError (with file, line, column and notes) or GeometryError.)doc");
 }

@@ -52,11 +52,24 @@ vec3 to_scale(py::handle value, const char* what) {
   return s;
 }
 
-TexturePtr image_texture(py::handle source, const std::string& mapping, py::handle scale, const std::string& wrap) {
+const char* filter_name(TextureFilter f) {
+  switch (f) {
+    case TextureFilter::trilinear: return "trilinear";
+    case TextureFilter::bilinear: return "bilinear";
+    case TextureFilter::closest: return "closest";
+    default: return "anisotropic";
+  }
+}
+
+TexturePtr image_texture(py::handle source, const std::string& mapping, py::handle scale, const std::string& wrap,
+                         const std::string& filter) {
   auto t = std::make_shared<Texture>();
   t->mapping = parse_mapping(mapping);
   t->scale = to_scale(scale, "scale");
   t->wrap = parse_wrap(wrap);
+  const auto f = parse_texture_filter(filter);
+  if (!f) throw UsageError("filter: expected 'anisotropic', 'trilinear', 'bilinear' or 'closest', got '" + filter + "'");
+  t->filter = *f;
   TextureFile file;
   if (py::isinstance<py::array>(source)) {
     const std::shared_ptr<Image> pixels = image_from_array(py::reinterpret_borrow<py::array>(source));
@@ -76,7 +89,7 @@ TexturePtr image_texture(py::handle source, const std::string& mapping, py::hand
 std::shared_ptr<const Texture> to_texture(py::handle value) {
   if (value.is_none()) return nullptr;
   if (py::isinstance<Texture>(value)) return py::cast<TexturePtr>(value);
-  return image_texture(value, "uv", py::int_(1), "repeat");
+  return image_texture(value, "uv", py::int_(1), "repeat", "anisotropic");
 }
 
 void declare_texture(py::module_& m) {
@@ -86,9 +99,11 @@ What colours a surface point by point: an image placed by a mapping, or the chec
 'uv' (the mesh's texture coordinates, Mesh(uvs=...) or an OBJ's vt), 'planar' (the image on
 the x-y plane, one copy per unit square), 'cylindrical' (round z), 'spherical'. scale: the
 size of one copy (a number or per axis). wrap: 'repeat', 'clamp' or 'black' outside the image.
-The image goes through OpenImageIO's TextureSystem (MIP-mapped, anisotropic filtering).)doc")
+The image goes through OpenImageIO's TextureSystem; filter: 'anisotropic' (MIP-mapped, along
+the footprint), 'trilinear', 'bilinear' or 'closest' (the full-size image at one point, as
+POV-Ray's image_map).)doc")
       .def(py::init(&image_texture), py::arg("source"), py::kw_only(), py::arg("mapping") = "uv",
-           py::arg("scale") = 1, py::arg("wrap") = "repeat",
+           py::arg("scale") = 1, py::arg("wrap") = "repeat", py::arg("filter") = "anisotropic",
            "source: an image file (str or os.PathLike; sRGB files are decoded as OpenImageIO says) or a float "
            "array (H, W) or (H, W, C) of linear values, row 0 the image's top. Raises IoError for a missing "
            "or damaged file.")
@@ -112,6 +127,7 @@ The image goes through OpenImageIO's TextureSystem (MIP-mapped, anisotropic filt
       }, "the image file ('<array>' for pixels from an array), None for the checker")
       .def_property_readonly("mapping", [](const Texture& t) { return mapping_name(t.mapping); })
       .def_property_readonly("scale", [](const Texture& t) { return to_tuple(t.scale); })
+      .def_property_readonly("filter", [](const Texture& t) { return filter_name(t.filter); })
       .def("__repr__", [](const Texture& t) {
         if (t.is_checker())
           return std::string(py::str("Texture.checker(colors=({}, {}), size={})")

@@ -43,7 +43,16 @@ NodePtr with_material(NodePtr node, const Material& material) {
   auto n = std::make_shared<Node>(*node);
   // The inner material wins (color("red") color("blue") cube() is blue): the new material is
   // applied from outside, so a node that already carries one keeps it.
-  if (!n->material) n->material = material;
+  if (n->material) return n;
+  n->material = material;
+  // A texture lies where the material is applied, outside the node's own transform; it is
+  // kept in the node's coordinates (inside it), which later transforms folded into the node
+  // leave alone.
+  if (material.texture && n->transform != mat4(1.0)) {
+    auto t = std::make_shared<Texture>(*material.texture);
+    t->frame = t->frame * n->transform;
+    n->material->texture = std::move(t);
+  }
   return n;
 }
 

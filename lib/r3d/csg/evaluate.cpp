@@ -8,6 +8,7 @@
 // apart, so differences and pairwise intersections keep the property.
 #include "r3d/csg/evaluate.h"
 
+#include "r3d/core/cancel.h"
 #include "r3d/core/progress.h"
 
 #include "r3d/csg/evaluate_2d.h"
@@ -206,15 +207,15 @@ class Evaluator {
     return static_cast<int>(materials_.size() - 1);
   }
 
-  // The material with its texture placed: a texture lies in the frame of the node that made it
-  // (texture(), checker()), the outermost node it is met on; the nodes inside that inherit it
-  // share that placement.
+  // The material with its texture placed in the world: a node's texture lies in the node's
+  // coordinates (csg::with_material), which xf takes to the world. A texture met on several
+  // nodes (inherited by an inner color()) is placed by the outermost, met first.
   Material framed(Material m, const mat4& xf) {
     if (!m.texture) return m;
     auto [it, added] = framed_.try_emplace(m.texture.get());
     if (added) {
       auto t = std::make_shared<Texture>(*m.texture);
-      t->frame = glm::inverse(xf) * t->frame;
+      t->frame = t->frame * glm::inverse(xf);
       it->second = std::move(t);
     }
     m.texture = it->second;
@@ -282,6 +283,7 @@ class Evaluator {
   }
 
   Component run(Component& a, Component& b, BoolOp op, const Node& n) {
+    check_cancelled();  // between booleans; corefinement also checks inside (exact_mesh.cpp)
     cgal::BooleanInfo info;
     Component r;
     r.exact = cgal::boolean(exact(a), exact(b), op, opt_.force_nef, origin_of(&n), &info);

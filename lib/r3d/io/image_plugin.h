@@ -12,7 +12,7 @@
 namespace r3d::image_plugin {
 
 // Bumped whenever Api or the types below change: a stale plugin is refused, not called.
-inline constexpr int abi_version = 2;
+inline constexpr int abi_version = 3;
 
 enum class PixelType { uint8, uint16, float32, other };
 
@@ -46,6 +46,7 @@ struct TextureInfo {
   bool srgb = false;  // OpenImageIO says the file is sRGB-encoded (the texture holds them decoded)
 };
 enum class Wrap { repeat, clamp, black };
+enum class Filter { anisotropic, trilinear, bilinear, closest };  // image/texture_sampler.h's
 // One filtered look-up per point (s, t: 0..1 across the image, t = 0 at the top), with the
 // derivatives of s and t per sample in x and y; rgb gets 3 * count linear values (an sRGB
 // file's decoded before filtering), a one-channel image repeated in all three.
@@ -66,6 +67,10 @@ struct Api {
   bool (*read)(const std::string& path, ReadResult& out, std::string& error);
   // The size the file's header announces, without decoding the pixels.
   bool (*read_size)(const std::string& path, int& width, int& height, std::string& error);
+  // Image files of one size (`frames`, in order) as one animation in a multi-image format
+  // (GIF), `fps` frames a second, looping; `file` is a temporary name as for open_writer.
+  bool (*write_animation)(const std::vector<std::string>& frames, const std::string& format_path,
+                          const std::string& file, double fps, std::string& error);
   // A texture handle valid for the life of the process (null on failure: no such file, not
   // an image, a damaged one), checked by reading the file's header and its first tile.
   void* (*open_texture)(const std::string& path, TextureInfo& info, std::string& error);
@@ -73,8 +78,8 @@ struct Api {
   // written MIP-mapped to a temporary file that lives as long as the process.
   void* (*open_texture_pixels)(int width, int height, int channels, const float* pixels, TextureInfo& info,
                                std::string& error);
-  // Trilinear, anisotropic look-ups; false (the rest filled with 0) when a tile cannot be read.
-  bool (*sample_texture)(void* texture, Wrap wrap, const TextureQuery& query, std::string& error);
+  // Filtered look-ups; false (the rest filled with 0) when a tile cannot be read.
+  bool (*sample_texture)(void* texture, Wrap wrap, Filter filter, const TextureQuery& query, std::string& error);
 };
 
 // The plugin's file (core/plugin.h says where it is looked for) and its one exported symbol.

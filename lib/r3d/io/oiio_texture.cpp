@@ -37,11 +37,16 @@ OIIO::TextureOpt::Wrap oiio_wrap(Wrap w) {
   }
 }
 
-OIIO::TextureOpt options(Wrap wrap) {
+OIIO::TextureOpt options(Wrap wrap, Filter filter) {
   OIIO::TextureOpt opt;
   opt.swrap = opt.twrap = oiio_wrap(wrap);
-  opt.mipmode = OIIO::TextureOpt::MipModeAniso;
-  opt.interpmode = OIIO::TextureOpt::InterpBilinear;
+  switch (filter) {
+    case Filter::trilinear: opt.mipmode = OIIO::TextureOpt::MipModeTrilinear; break;
+    case Filter::bilinear:
+    case Filter::closest: opt.mipmode = OIIO::TextureOpt::MipModeNoMIP; break;
+    default: opt.mipmode = OIIO::TextureOpt::MipModeAniso;
+  }
+  opt.interpmode = filter == Filter::closest ? OIIO::TextureOpt::InterpClosest : OIIO::TextureOpt::InterpBilinear;
   return opt;
 }
 
@@ -113,7 +118,7 @@ void* open_as_stored(const std::string& path, TextureInfo& info, std::string& er
   auto* out = new Handle{h, spec.nchannels >= 3 ? 3 : 1};
   // One look-up over the whole image reads every pixel (to make the MIP levels): a damaged file
   // fails here, before any rendering.
-  OIIO::TextureOpt opt = options(Wrap::clamp);
+  OIIO::TextureOpt opt = options(Wrap::clamp, Filter::anisotropic);
   float rgb[3];
   if (!ts.texture(h, nullptr, opt, 0.5f, 0.5f, 1.0f, 0.0f, 0.0f, 1.0f, out->channels, rgb)) {
     error = ts.geterror();
@@ -127,11 +132,11 @@ void* open_as_stored(const std::string& path, TextureInfo& info, std::string& er
   return nullptr;
 }
 
-bool sample_texture(void* texture, Wrap wrap, const TextureQuery& q, std::string& error) try {
+bool sample_texture(void* texture, Wrap wrap, Filter filter, const TextureQuery& q, std::string& error) try {
   OIIO::TextureSystem& ts = texture_system();
   const Handle& h = *static_cast<const Handle*>(texture);
   OIIO::TextureSystem::Perthread* thread = ts.get_perthread_info();
-  OIIO::TextureOpt opt = options(wrap);
+  OIIO::TextureOpt opt = options(wrap, filter);
   bool ok = true;
   for (std::size_t i = 0; i < q.count; ++i) {
     float* out = q.rgb + 3 * i;

@@ -8,6 +8,6 @@ namespace r3d::image_plugin {
 void* open_texture(const std::string& path, TextureInfo& info, std::string& error);
 void* open_texture_pixels(int width, int height, int channels, const float* pixels, TextureInfo& info,
                           std::string& error);
-bool sample_texture(void* texture, Wrap wrap, const TextureQuery& query, std::string& error);
+bool sample_texture(void* texture, Wrap wrap, Filter filter, const TextureQuery& query, std::string& error);
 
 }  // namespace r3d::image_plugin

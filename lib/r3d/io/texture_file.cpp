@@ -21,12 +21,12 @@ class PluginTexture final : public TextureSampler {
  public:
   PluginTexture(const image_plugin::Api& api, void* handle) : api_(api), handle_(handle) {}
 
-  void sample(const TextureLookups& q, TextureWrap wrap, float* rgb) const noexcept override {
+  void sample(const TextureLookups& q, TextureWrap wrap, TextureFilter filter, float* rgb) const noexcept override {
     const image_plugin::TextureQuery query{q.count, q.s, q.t, q.dsdx, q.dtdx, q.dsdy, q.dtdy, rgb};
     std::string error;
     // The file was read through when opened: a failure now (a file changed under us) leaves
     // black texels rather than stopping the render half way.
-    api_.sample_texture(handle_, plugin_wrap(wrap), query, error);
+    api_.sample_texture(handle_, plugin_wrap(wrap), image_plugin::Filter(int(filter)), query, error);
   }
 
  private:

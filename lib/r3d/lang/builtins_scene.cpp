@@ -2,6 +2,7 @@
 // light(). Colour arguments are OpenSCAD colours everywhere: [r, g, b(, a)] in 0..1 as
 // displayed (sRGB), "name" (CSS/SVG) or "#rgb", "#rgba", "#rrggbb", "#rrggbbaa"; they are
 // converted to the linear colours Material and Light hold.
+#include "r3d/core/error.h"
 #include "r3d/image/color.h"
 #include "r3d/io/texture_file.h"
 #include "r3d/lang/evaluator.h"
@@ -12,6 +13,9 @@
 
 namespace r3d::lang {
 namespace {
+
+// The ray tracer's bound (raytrace/ray_tracer.h kMaxAreaSamples; lang does not include it).
+constexpr int kMaxLightSamples = 64;
 
 // Parses an OpenSCAD colour value into linear RGBA; false when it is not one.
 bool parse_color_value(const Value& v, glm::vec4& out) {
@@ -86,7 +90,7 @@ vec3 vec3_arg(ModuleCall& c, const Value& v, const char* name, const vec3& def) 
 }
 
 csg::NodePtr m_material(ModuleCall& c) {
-  auto a = c.bind({"color", "ambient", "diffuse", "specular", "shininess", "alpha", "shading"});
+  auto a = c.bind({"color", "ambient", "diffuse", "specular", "shininess", "alpha", "shading"}, {"reflect", "ior"});
   Material m = c.ev.material();
   if (!a[0].is_undef()) {
     glm::vec4 col;
@@ -103,6 +107,11 @@ csg::NodePtr m_material(ModuleCall& c) {
     if (!l) c.fail("material(): shading must be \"flat\", \"gouraud\" or \"phong\", not " + a[6].to_echo());
     m.lighting = *l;
   }
+  // Ray tracing: a mirrored fraction, and the index of refraction of see-through materials.
+  m.reflect = number_arg(c, a[7], "reflect", m.reflect);
+  if (!(m.reflect >= 0 && m.reflect <= 1)) c.fail("material(): reflect must be between 0 and 1");
+  m.ior = number_arg(c, a[8], "ior", m.ior);
+  if (!(m.ior > 0) || !std::isfinite(m.ior)) c.fail("material(): ior must be a positive number (glass: 1.5)");
   return with_appearance(c, m);
 }
 
@@ -126,9 +135,9 @@ vec3 scale_arg(ModuleCall& c, const Value& v, const char* name) {
   return out;
 }
 
-// texture(file, mapping, scale, wrap) { ... }: an image colours the children's surfaces.
+// texture(file, mapping, scale, wrap, filter) { ... }: an image colours the children's surfaces.
 csg::NodePtr m_texture(ModuleCall& c) {
-  auto a = c.bind({"file", "mapping", "scale", "wrap"});
+  auto a = c.bind({"file", "mapping", "scale", "wrap", "filter"});
   if (!a[0].is_string()) c.fail("texture() needs file = \"name.png\" (an image OpenImageIO reads)");
   auto t = std::make_shared<Texture>();
   t->file = data_file_path(a[0].as_string(), c.loc());
@@ -147,6 +156,13 @@ csg::NodePtr m_texture(ModuleCall& c) {
     else if (w == "clamp") t->wrap = TextureWrap::clamp;
     else if (w == "black") t->wrap = TextureWrap::black;
     else c.fail("texture(): wrap must be \"repeat\", \"clamp\" or \"black\", not " + a[3].to_echo());
+  }
+  if (!a[4].is_undef()) {
+    const std::optional<TextureFilter> f = a[4].is_string() ? parse_texture_filter(a[4].as_string()) : std::nullopt;
+    if (!f)
+      c.fail("texture(): filter must be \"anisotropic\", \"trilinear\", \"bilinear\" or \"closest\", not " +
+             a[4].to_echo());
+    t->filter = *f;
   }
   TextureFile file;
   try {
@@ -197,10 +213,12 @@ csg::NodePtr m_camera(ModuleCall& c) {
   cam.up = vec3_arg(c, a[2], "up", cam.up);
   cam.fov = number_arg(c, a[3], "fov", float(cam.fov));
   if (!a[4].is_undef()) {
-    const std::string p = a[4].is_string() ? a[4].as_string() : std::string();
-    if (p == "perspective" || p == "p") cam.projection = Projection::perspective;
-    else if (p == "parallel" || p == "o" || p == "ortho" || p == "orthogonal") cam.projection = Projection::parallel;
-    else c.fail("camera(): projection must be \"perspective\" or \"parallel\", not " + a[4].to_echo());
+    if (!a[4].is_string()) c.fail("camera(): projection must be a string, not " + a[4].to_echo());
+    try {
+      cam.projection = parse_projection(a[4].as_string(), "camera(): projection");
+    } catch (const UsageError& e) {
+      c.fail(e.what());
+    }
   }
   if (glm::length(cam.center - cam.eye) == 0) c.fail("camera(): eye and center are the same point");
   if (!(cam.fov > 0 && cam.fov < 180)) c.fail("camera(): fov must be between 0 and 180 degrees");
@@ -209,7 +227,7 @@ csg::NodePtr m_camera(ModuleCall& c) {
 }
 
 csg::NodePtr m_light(ModuleCall& c) {
-  auto a = c.bind({"direction", "position", "color", "intensity", "shadows"});
+  auto a = c.bind({"direction", "position", "color", "intensity", "shadows"}, {"size", "samples"});
   c.warn_if_children();
   Light l;
   if (!a[0].is_undef() && !a[1].is_undef()) c.fail("light(): give direction= or position=, not both");
@@ -232,6 +250,17 @@ csg::NodePtr m_light(ModuleCall& c) {
   if (!a[4].is_undef()) {
     if (!a[4].is_bool()) c.fail("light(): shadows must be true or false, not " + a[4].to_echo());
     l.shadows = a[4].as_bool();
+  }
+  // An area light (soft shadows when ray traced): a square of side `size`, samples x samples points.
+  l.size = number_arg(c, a[5], "size", 0.0f);
+  if (!(l.size >= 0) || !std::isfinite(l.size)) c.fail("light(): size must be a number >= 0");
+  if (l.size > 0 && l.kind != Light::Kind::point) c.fail("light(): an area light (size > 0) needs position=");
+  if (!a[6].is_undef()) {
+    const double n = number_arg(c, a[6], "samples", 1.0f);
+    if (!(n >= 1 && n <= kMaxLightSamples) || n != std::floor(n))
+      c.fail("light(): samples must be a whole number from 1 to " + std::to_string(kMaxLightSamples) +
+             " (per side of the light's square)");
+    l.samples = int(n);
   }
   c.ev.add_light(l);
   return nullptr;

@@ -1,5 +1,7 @@
 #include "r3d/raster/rasterizer.h"
 
+#include "r3d/core/simd_clones.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -18,6 +20,22 @@ std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return -floor_div(-a, b)
 
 // Rounds half away from zero, like lround, without a library call.
 std::int32_t round_fixed(double v) { return std::int32_t(v + (v >= 0 ? 0.5 : -0.5)); }
+
+// Writes the triangle's key into columns [lo, hi] of a row where it is nearer. Every sample
+// is stored (the old key where that is nearer) so that the loop vectorizes; the depth is the
+// same double expression per sample as in the narrow path. Unsigned keys are compared as
+// signed ones with the top bit flipped, which AVX2 has an instruction for.
+R3D_CLONES void fill_span(VisKey* __restrict keys, int lo, int hi, double zrow, float dzdx,
+                          std::uint32_t prim) noexcept {
+  constexpr VisKey flip = VisKey(1) << 63;
+  for (int col = lo; col <= hi; ++col) {
+    float z = float(zrow + double(dzdx) * (double(col) + 0.5));
+    z = z < 0.0f ? 0.0f : (1.0f < z ? 1.0f : z);  // std::clamp's comparisons, NaN kept alike
+    const VisKey key = make_key(z, prim);
+    const VisKey old = keys[col];
+    keys[col] = std::int64_t(key ^ flip) < std::int64_t(old ^ flip) ? key : old;
+  }
+}
 
 }  // namespace
 
@@ -71,24 +89,31 @@ bool setup_triangle(const ScreenVertex& a, const ScreenVertex& b, const ScreenVe
 }
 
 void BinnedTriangles::bin(int bands, int band_rows) {
-  // Counting sort.
+  // Counting sort. Each triangle's first and last band are found once (two integer
+  // divisions, which cost more than the rest).
+  std::vector<std::pair<int, int>> span(tris.size());
   band_start.assign(std::size_t(bands) + 1, 0);
-  for (const auto& st : tris)
-    for (int b = st.row_min / band_rows; b <= st.row_max / band_rows; ++b) ++band_start[b + 1];
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    span[i] = {tris[i].row_min / band_rows, tris[i].row_max / band_rows};
+    for (int b = span[i].first; b <= span[i].second; ++b) ++band_start[b + 1];
+  }
   for (int b = 0; b < bands; ++b) band_start[b + 1] += band_start[b];
   order.resize(band_start[bands]);
   std::vector<std::uint32_t> fill(band_start.begin(), band_start.end() - 1);
   for (std::uint32_t i = 0; i < tris.size(); ++i)
-    for (int b = tris[i].row_min / band_rows; b <= tris[i].row_max / band_rows; ++b) order[fill[b]++] = i;
+    for (int b = span[i].first; b <= span[i].second; ++b) order[fill[b]++] = i;
 }
 
 namespace {
 
 // Calls visit(sample, key) for every sample of the band the triangle covers (sample =
-// (row - y0) * width + column) with the triangle's key there: the one coverage walk of
-// rasterize and rasterize_fragments, so both cover exactly the same samples.
-template <class Visit>
-inline void for_each_sample(const ScreenTriangle& t, const VisBand& band, Visit&& visit) {
+// (row - y0) * width + column) with the triangle's key there, or for a wide triangle's rows
+// span(row_index, lo, hi, zrow) for columns [lo, hi]: the one coverage walk of rasterize and
+// rasterize_fragments, so both cover exactly the same samples. Widens `covered` (if any) by
+// the columns each row may write.
+template <class Visit, class Span>
+inline void for_each_sample(const ScreenTriangle& t, const VisBand& band, RowSpan* covered, Visit&& visit,
+                            Span&& span) {
   const int row_begin = std::max(t.row_min, band.y0);
   const int row_end = std::min(t.row_max, band.y1 - 1);
   if (row_begin > row_end) return;
@@ -121,6 +146,7 @@ inline void for_each_sample(const ScreenTriangle& t, const VisBand& band, Visit&
     const double zrow = double(t.z0) + double(t.dzdy) * (row + 0.5);
     const std::size_t row_index = std::size_t(row - band.y0) * std::size_t(band.width);
     if (narrow) {
+      if (covered) covered[row - band.y0].add(col_lo, col_hi);
       std::int64_t e[3], step[3];
       for (int i = 0; i < 3; ++i) {
         step[i] = -dy[i] * kSubpixel;
@@ -146,26 +172,35 @@ inline void for_each_sample(const ScreenTriangle& t, const VisBand& band, Visit&
       else if (base < 0) { lo = 1; hi = 0; }
     }
     if (lo > hi) continue;
-    for (std::int64_t col = lo; col <= hi; ++col) {
-      float z = float(zrow + double(t.dzdx) * (double(col) + 0.5));
-      z = std::clamp(z, 0.0f, 1.0f);
-      visit(row_index + std::size_t(col), make_key(z, t.prim));
-    }
+    if (covered) covered[row - band.y0].add(std::int32_t(lo), std::int32_t(hi));
+    span(row_index, lo, hi, zrow);
   }
 }
 
 }  // namespace
 
 void rasterize(const ScreenTriangle& t, const VisBand& band) noexcept {
-  for_each_sample(t, band, [&](std::size_t sample, VisKey key) {
-    VisKey& k = band.keys[sample];
-    if (key < k) k = key;
-  });
+  for_each_sample(
+      t, band, band.covered,
+      [&](std::size_t sample, VisKey key) {
+        VisKey& k = band.keys[sample];
+        if (key < k) k = key;
+      },
+      [&](std::size_t row_index, std::int64_t lo, std::int64_t hi, double zrow) {
+        fill_span(band.keys + row_index, int(lo), int(hi), zrow, t.dzdx, t.prim);
+      });
 }
 
 void rasterize_fragments(const ScreenTriangle& t, const VisBand& opaque, std::vector<Fragment>& out) {
-  for_each_sample(t, opaque, [&](std::size_t sample, VisKey key) {
+  const auto visit = [&](std::size_t sample, VisKey key) {
     if (key < opaque.keys[sample]) out.push_back({key, std::uint32_t(sample)});
+  };
+  for_each_sample(t, opaque, nullptr, visit, [&](std::size_t row_index, std::int64_t lo, std::int64_t hi, double zrow) {
+    for (std::int64_t col = lo; col <= hi; ++col) {
+      float z = float(zrow + double(t.dzdx) * (double(col) + 0.5));
+      z = std::clamp(z, 0.0f, 1.0f);
+      visit(row_index + std::size_t(col), make_key(z, t.prim));
+    }
   });
 }
 

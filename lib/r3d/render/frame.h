@@ -1,6 +1,7 @@
 // The renderer's per-frame working data (internal to lib/r3d/render).
 #pragma once
 
+#include "r3d/core/uninit_vector.h"
 #include "r3d/raster/lines.h"
 #include "r3d/raster/rasterizer.h"
 #include "r3d/render/renderer.h"
@@ -28,11 +29,13 @@ struct PreparedObject {
   // premultiplied by alpha (so lighting gives POV-Ray's a*(ambient + diffuse) + specular).
   bool see_through = false;
   std::uint32_t first_prim = 0;
-  std::vector<glm::vec4> clip;      // per vertex, clip space
-  std::vector<std::uint8_t> outcode;   // per vertex, planes it is outside of (raster/clip.h)
-  std::vector<ScreenVertex> screen;    // per vertex, projected (valid where outcode is 0)
-  std::vector<glm::vec3> pos;       // per vertex, world space
-  std::vector<glm::vec3> nrm;       // per vertex, world space (phong, gouraud)
+  // Per-vertex arrays are filled in parallel by the vertex stage, so they are sized without
+  // being zeroed first.
+  UninitVector<glm::vec4> clip;      // per vertex, clip space
+  UninitVector<std::uint8_t> outcode;   // per vertex, planes it is outside of (raster/clip.h)
+  UninitVector<ScreenVertex> screen;    // per vertex, projected (valid where outcode is 0)
+  UninitVector<glm::vec3> pos;       // per vertex, world space
+  UninitVector<glm::vec3> nrm;       // per vertex, world space (phong, gouraud)
   std::vector<glm::vec3> lit;       // per vertex colour (gouraud): ambient and unshadowed lights
   std::vector<std::vector<glm::vec3>> lit_shadowed;  // per shadowed light (Frame::shadowed), per vertex
   std::vector<std::uint8_t> edges;  // per triangle feature-edge bits (hidden-line, wireframe)
@@ -85,9 +88,10 @@ void texture_colors(const PreparedObject& o, std::size_t count, const glm::vec3*
                     const glm::vec3* below, float* r, float* g, float* b);
 
 // Shades one row of the visibility buffer: rgba[4 * col ...] gets the premultiplied sample
-// colour of every column (the background where keys[col] is empty). layer: the keys are one
-// layer of see-through fragments, shaded without the background (0 where empty).
-void shade_row(const Frame& frame, const VisKey* keys, int row, float* rgba, const RowAovs& aovs,
+// colour of every column (the background where keys[col] is empty, and outside `covered`,
+// whose keys are not read). layer: the keys are one layer of see-through fragments, shaded
+// without the background (0 where empty).
+void shade_row(const Frame& frame, const VisKey* keys, int row, RowSpan covered, float* rgba, const RowAovs& aovs,
                bool layer = false);
 
 }  // namespace r3d::detail

@@ -85,7 +85,7 @@ void texture_colors(const PreparedObject& o, std::size_t count, const glm::vec3*
     l.dtdy[i] = -(y.y - a.y);
   }
   const TextureLookups q{count, l.s.data(), l.t.data(), l.dsdx.data(), l.dtdx.data(), l.dsdy.data(), l.dtdy.data()};
-  tex.image->sample(q, tex.wrap, l.rgb.data());
+  tex.image->sample(q, tex.wrap, tex.filter, l.rgb.data());
   for (std::size_t i = 0; i < count; ++i) {
     r[i] = l.rgb[3 * i] * w;
     g[i] = l.rgb[3 * i + 1] * w;

@@ -9,7 +9,9 @@
 #include <glm/glm.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace r3d {
 
@@ -29,6 +31,7 @@ struct Texture {
   std::shared_ptr<const TextureSampler> image;
   bool srgb = true;  // the file's values are sRGB-encoded (as OpenImageIO says): the export says so
   TextureWrap wrap = TextureWrap::repeat;
+  TextureFilter filter = TextureFilter::anisotropic;
   TextureMapping mapping = TextureMapping::uv;
   // Or, with no image, POV-Ray's checker: cubes of side 1 in the pattern space, alternately
   // colours[0] and colours[1] (linear RGB), colours[0] in the cube at the origin.
@@ -40,5 +43,15 @@ struct Texture {
 
   bool is_checker() const { return !image; }
 };
+
+// "anisotropic", "trilinear", "bilinear" or "closest" (the language's, the CLI's and Python's
+// names); nullopt for anything else.
+inline std::optional<TextureFilter> parse_texture_filter(std::string_view name) {
+  if (name == "anisotropic") return TextureFilter::anisotropic;
+  if (name == "trilinear") return TextureFilter::trilinear;
+  if (name == "bilinear") return TextureFilter::bilinear;
+  if (name == "closest") return TextureFilter::closest;
+  return std::nullopt;
+}
 
 }  // namespace r3d

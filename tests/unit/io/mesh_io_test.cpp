@@ -28,15 +28,20 @@ TEST_CASE("read_mesh: spot (OBJ) has 2930 vertices and 5856 triangles", "[io][me
   const std::string path = data_path("meshes/spot/spot_triangulated.obj");
   REQUIRE(fs::exists(path));
   MeshReadInfo info;
-  const Mesh m = read_mesh(path, &info);
+  const Mesh read = read_mesh(path, &info);
+  // Its texture coordinates split the vertices along the seams (3225 corners with their own
+  // (v, vt)); welded back, the surface is the file's 2930 vertices.
+  CHECK(read.has_uvs());
+  CHECK(read.vertex_count() == 3225);
+  const Mesh m = without_uvs(read);
   CHECK(m.vertex_count() == 2930);
   CHECK(m.triangle_count() == 5856);
   CHECK(info.dropped_faces == 0);
   // A closed genus-0 surface: V - E + F = 2 with E = 3F/2.
   CHECK(analyze_topology(m).closed);
   CHECK(long(m.vertex_count()) - long(m.triangle_count()) * 3 / 2 + long(m.triangle_count()) == 2);
-  for (const auto& t : m.triangles)
-    for (int k = 0; k < 3; ++k) REQUIRE(t[k] < m.vertex_count());
+  for (const auto& t : read.triangles)
+    for (int k = 0; k < 3; ++k) REQUIRE(t[k] < read.vertex_count());
 }
 
 TEST_CASE("read_mesh: the Stanford bunny (OFF) has its declared counts", "[io][mesh]") {

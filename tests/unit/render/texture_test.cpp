@@ -28,7 +28,7 @@ namespace {
 // Colour = (s, t, 0) with s and t wrapped into [0, 1): a pixel shows where it looked.
 class WhereTexture final : public TextureSampler {
  public:
-  void sample(const TextureLookups& q, TextureWrap, float* rgb) const noexcept override {
+  void sample(const TextureLookups& q, TextureWrap, TextureFilter, float* rgb) const noexcept override {
     for (std::size_t i = 0; i < q.count; ++i) {
       rgb[3 * i] = q.s[i] - std::floor(q.s[i]);
       rgb[3 * i + 1] = q.t[i] - std::floor(q.t[i]);

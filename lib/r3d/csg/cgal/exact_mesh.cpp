@@ -1,5 +1,6 @@
 // Exact solids: input checks, corefinement booleans with per-face materials, rounding.
 // One of the files that include CGAL (see sources.cmake).
+#include "r3d/core/cancel.h"
 #include "r3d/csg/cgal/exact_mesh_impl.h"
 
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
@@ -200,6 +201,7 @@ struct MaterialVisitor : PMP::Corefinement::Default_visitor<SurfaceMesh> {
     const SurfaceMesh* mesh[2] = {nullptr, nullptr};
     MaterialMap map[2];
     int pending = 0;
+    std::size_t steps = 0;
   };
   State* state;
   explicit MaterialVisitor(State* s) : state(s) {}
@@ -216,6 +218,15 @@ struct MaterialVisitor : PMP::Corefinement::Default_visitor<SurfaceMesh> {
   void after_subface_created(FaceIndex f, SurfaceMesh& tm) { of(tm)[f] = state->pending; }
   void after_face_copy(FaceIndex src_face, const SurfaceMesh& src, FaceIndex tgt_face, SurfaceMesh& tgt) {
     of(tgt)[tgt_face] = of(src)[src_face];
+  }
+  // Cancellation points inside corefinement's long loops (core/cancel.h).
+  void progress_filtering_intersections(double) const { poll(); }
+  void edge_face_intersections_step() const { poll(); }
+  void intersection_of_coplanar_faces_step() const { poll(); }
+  void triangulating_faces_step() const { poll(); }
+  void build_output_step() const { poll(); }
+  void poll() const {
+    if (++state->steps % 256 == 0) check_cancelled();
   }
 };
 
@@ -449,6 +460,8 @@ ExactMesh boolean(const ExactMesh& a, const ExactMesh& b, BoolOp op, bool force_
       bool done = false;
       try {
         done = corefine(ia, ib, op, out);
+      } catch (const CancelledError&) {
+        throw;
       } catch (const std::exception&) {
         done = false;
       }
@@ -516,14 +529,23 @@ Rounded to_meshes(const ExactMesh& solid, bool check_self_intersections) {
     CGAL::exact(pts[i]);  // tightens the double approximation to the nearest doubles
     rounded[i] = vec3(CGAL::to_double(pts[i].x()), CGAL::to_double(pts[i].y()), CGAL::to_double(pts[i].z()));
   }
-  // Features finer than doubles resolve collapse into clean triangles (the manifold form only:
-  // a non-manifold solid has no halfedge structure to repair on; its welded soup stays).
-  if (solid.impl()->manifold) repair_rounded(rounded, tris);
+  // Features finer than doubles resolve (slivers, vertices an ulp apart) are snapped into clean
+  // triangles (the manifold form only: a non-manifold solid has no halfedge structure to
+  // repair on; its welded soup stays).
+  auto crossings = [&] {
+    if (!check_self_intersections) return std::size_t(0);
+    Mesh all;
+    all.positions = rounded;
+    all.triangles.reserve(tris.size());
+    for (const auto& t : tris) all.triangles.push_back({t.v[0], t.v[1], t.v[2]});
+    return count_self_intersections(all);
+  };
+  out.self_intersections = crossings();
+  if (solid.impl()->manifold && repair_rounded(rounded, tris, out.self_intersections > 0))
+    out.self_intersections = crossings();
   // One mesh per material, in order of first appearance (deterministic).
   std::map<int, std::size_t> part_of;
   std::vector<std::vector<std::uint32_t>> local;  // per part: global vertex -> local + 1
-  Mesh all;
-  all.positions = rounded;
   for (const auto& t : tris) {
     auto [it, added] = part_of.emplace(t.material, out.parts.size());
     if (added) {
@@ -542,9 +564,7 @@ Rounded to_meshes(const ExactMesh& solid, bool check_self_intersections) {
       tri[k] = slot - 1;
     }
     part.mesh.triangles.push_back(tri);
-    all.triangles.push_back({t.v[0], t.v[1], t.v[2]});
   }
-  if (check_self_intersections) out.self_intersections = count_self_intersections(all);
   return out;
 }
 
