@@ -133,6 +133,47 @@ class Cli(unittest.TestCase):
         self.assertIn("texture_map.png\" gamma srgb interpolate 2 map_type 1 }", text)
         self.assertIn("map_type 2", text)
 
+    def test_texture_filters_options_and_refusals(self):
+        # --texture-filter changes the look-ups (bilinear is POV-Ray's point sample, the default
+        # filters the footprint), each filter gives the same bytes at any thread count and in
+        # scan-line mode; bad values, a mesh without texture coordinates and the ray tracer
+        # (which draws no textures yet) are refused with a message, not a crash.
+        spot = os.path.join(DATA, "meshes", "spot", "spot_triangulated.obj")
+        tex = os.path.join(DATA, "meshes", "spot", "spot_texture.png")
+        by_filter = {}
+        for filt in ("anisotropic", "bilinear", "closest"):
+            digests = set()
+            for threads, extra in (("1", []), ("2", ["--scanline"]), ("3", [])):
+                out = self.out(f"spot_{filt}{threads}.png")
+                p = run(spot, "-o", out, "--imgsize", "160,120", "--texture", tex, "--texture-filter", filt,
+                        "--threads", threads, *extra)
+                self.assertEqual(p.returncode, 0, p.stderr)
+                digests.add(hashlib.sha256(open(out, "rb").read()).hexdigest())
+            self.assertEqual(len(digests), 1, filt)
+            by_filter[filt] = digests.pop()
+        self.assertEqual(len(set(by_filter.values())), 3)
+        plain = self.out("spot_plain.png")
+        self.assertEqual(run(spot, "-o", plain, "--imgsize", "160,120").returncode, 0)
+        self.assertNotEqual(hashlib.sha256(open(plain, "rb").read()).hexdigest(), by_filter["anisotropic"])
+        p = run(spot, "-o", self.out("x.png"), "--texture", tex, "--texture-filter", "fuzzy")
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("--texture-filter: expected anisotropic, trilinear, bilinear or closest, got 'fuzzy'", p.stderr)
+        cube = self.out("cube.off")
+        with open(cube, "w") as f:
+            f.write("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+        p = run(cube, "-o", self.out("x.png"), "--texture", tex)
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("--texture: the scene has no texture coordinates", p.stderr)
+        p = run(spot, "-o", self.out("rt.png"), "--texture", tex, "--renderer", "raytrace")
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("the ray tracer does not draw textures yet", p.stderr)
+        self.assertNotIn("Traceback", p.stderr)
+        pov = self.out("closest.pov")
+        self.assertEqual(run("export", spot, "-o", pov, "--texture", tex, "--texture-filter", "closest").returncode, 0)
+        text = open(pov).read()
+        self.assertIn("uv_mapping image_map { png", text)
+        self.assertNotIn("interpolate", text)
+
     def test_same_bytes_whatever_the_heap_layout(self):
         # CGAL's booleans order their output partly by memory address: this wheel (spokes
         # unioned into a rim) once exported in five different byte streams under these malloc
