@@ -143,3 +143,29 @@ def test_material_texture_from_an_array_and_a_file(tmp_path, cli):
     subprocess.run([str(cli), str(obj), "-o", str(out), "--imgsize", "32,24", "--texture", str(png)],
                    check=True, capture_output=True, timeout=120)
     assert np.array_equal(np.asarray(r3d.read_image(out)), mine)
+
+
+def test_texture_filter_and_the_ray_tracers_refusal():
+    # filter: the default looks over each sample's footprint; 'closest' picks one texel, so a
+    # 2 x 2 texture magnified on a square shows hard texel edges, 'bilinear' ramps between them.
+    texels = np.array([[[1, 0, 0], [0, 1, 0]], [[0, 0, 1], [1, 1, 0]]], dtype=np.float32)
+    square = r3d.Mesh([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], [[0, 1, 2], [0, 2, 3]],
+                      uvs=[[0, 0], [1, 0], [1, 1], [0, 1]])
+    cam = r3d.Camera(eye=(0.5, 0.5, 10), center=(0.5, 0.5, 0), up=(0, 1, 0), projection="parallel", view_height=1)
+    assert r3d.Texture(texels).filter == "anisotropic"
+
+    def top_view(texture, **kw):
+        scene = r3d.Scene()
+        scene.add(square, material=r3d.Material(texture=texture, ambient=0, diffuse=1, specular=0))
+        scene.lights = [r3d.Light(direction=(0, 0, 1), shadows=False)]
+        return np.asarray(r3d.render(scene, imgsize=(16, 16), camera=cam, threads=1, **kw))
+
+    closest = top_view(r3d.Texture(texels, wrap="clamp", filter="closest"))
+    bilinear = top_view(r3d.Texture(texels, wrap="clamp", filter="bilinear"))
+    # Closest: the top-left quarter is all texel (0, 0); bilinear blends towards (0, 1) near the middle.
+    assert np.allclose(closest[:8, :8, :3], texels[0, 0], atol=1e-5)
+    assert bilinear[4, 7, 1] > 0.05 and closest[4, 7, 1] < 1e-5
+    with pytest.raises(ValueError, match="filter"):
+        r3d.Texture(texels, filter="fuzzy")
+    with pytest.raises(ValueError, match="the ray tracer does not draw textures yet"):
+        top_view(r3d.Texture(texels), renderer="raytrace")
