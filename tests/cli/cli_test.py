@@ -168,6 +168,13 @@ class Cli(unittest.TestCase):
         self.assertNotEqual(p.returncode, 0)
         self.assertIn("the ray tracer does not draw textures yet", p.stderr)
         self.assertNotIn("Traceback", p.stderr)
+        bad = self.out("filter.scad")
+        with open(bad, "w") as f:
+            f.write(f'cube(1);\ntexture(file = "{tex}", filter = "fuzzy") sphere(1);\n')
+        p = run(bad, "-o", self.out("x.png"))
+        self.assertEqual(p.returncode, 1, p.stderr)
+        self.assertIn('filter.scad:2:1: error: texture(): filter must be "anisotropic", "trilinear", "bilinear" or '
+                      '"closest", not "fuzzy"', p.stderr)
         pov = self.out("closest.pov")
         self.assertEqual(run("export", spot, "-o", pov, "--texture", tex, "--texture-filter", "closest").returncode, 0)
         text = open(pov).read()
