@@ -1,6 +1,7 @@
 #include "cli_options.h"
 
 #include "r3d/image/color.h"
+#include "r3d/io/texture_file.h"
 #include "r3d/io/atomic_file.h"
 #include "r3d/text/text_mesh.h"
 
@@ -89,6 +90,10 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, bool image_output) {
   cmd.add_option("--aa", a.aa, "N: N x N supersampling");
   cmd.add_option("--background", a.background, "colour (#rrggbb, name, r,g,b linear) or transparent");
   cmd.add_option("--color", a.color, "R,G,B linear 0..1: the object colour");
+  cmd.add_option("--texture", a.texture, "FILE: an image on a mesh file's texture coordinates (OBJ vt, PLY u,v)");
+  cmd.add_option("--texture-filter", a.texture_filter,
+                 "anisotropic (default), trilinear, bilinear or closest: how --texture's texels are filtered "
+                 "(bilinear, closest: at one point of the full-size image, as POV-Ray's image_map)");
   cmd.add_option("--light", a.light, "DX,DY,DZ: direction towards a white directional light");
   cmd.add_flag("--shadows", a.shadows, "shadows from every light (a shadow map per light)");
   cmd.add_flag("--no-shadows", a.no_shadows, "no shadows, whatever the scene's lights say");
@@ -248,6 +253,32 @@ void apply_scene_overrides(const RenderArgs& a, r3d::Scene& scene) {
     if (c.size() != 3 || *std::min_element(c.begin(), c.end()) < 0 || *std::max_element(c.begin(), c.end()) > 1)
       throw UsageError("--color: expected R,G,B in 0..1, got '" + a.color + "'");
     for (auto& o : scene.objects) o.material.color = glm::vec4(float(c[0]), float(c[1]), float(c[2]), 1.0f);
+  }
+  if (!a.texture.empty()) {
+    auto t = std::make_shared<r3d::Texture>();
+    t->file = a.texture;
+    r3d::TextureFile file = r3d::open_texture_file(a.texture);
+    t->image = std::move(file.sampler);
+    t->srgb = file.srgb;
+    bool placed = false;
+    for (auto& o : scene.objects)
+      if (o.mesh && o.mesh->has_uvs()) o.material.texture = t, placed = true;
+    if (!placed)
+      throw UsageError("--texture: the scene has no texture coordinates to put '" + a.texture +
+                       "' on (an OBJ's vt, a PLY's u,v or s,t)");
+  }
+  if (!a.texture_filter.empty()) {
+    const auto filter = r3d::parse_texture_filter(a.texture_filter);
+    if (!filter)
+      throw UsageError("--texture-filter: expected anisotropic, trilinear, bilinear or closest, got '" +
+                       a.texture_filter + "'");
+    // Every image texture of the scene, however it was given.
+    for (auto& o : scene.objects)
+      if (o.material.texture && !o.material.texture->is_checker()) {
+        auto t = std::make_shared<r3d::Texture>(*o.material.texture);
+        t->filter = *filter;
+        o.material.texture = std::move(t);
+      }
   }
   if (!a.light.empty()) {
     const auto d = numbers(a.light, "--light");

@@ -24,6 +24,8 @@ struct RenderArgs {
   std::string scene, output;
   std::string imgsize = "800,600";
   std::string camera, view, projection, shading, background, aov_spec, color, light;
+  std::string texture;                       // --texture FILE: an image on the mesh's texture coordinates
+  std::string texture_filter;                // --texture-filter NAME
   bool viewall = false, autocenter = false, quiet = false, scanline = false;
   bool shadows = false, no_shadows = false;  // --shadows / --no-shadows
   bool axes = false;                         // --axes
@@ -75,7 +77,7 @@ AovPaths parse_aov(const std::string& spec);
 // -d F (as OpenSCAD's): "OUTPUT: FILE ..." for make, FILE each file the scene read
 // (written atomically, after the output).
 void write_deps_file(const RenderArgs& args, const std::vector<std::string>& files);
-// --color and --light.
+// --color, --texture and --light.
 void apply_scene_overrides(const RenderArgs& args, r3d::Scene& scene);
 // Warnings and notes on stderr in the --diagnostics form (none with --quiet). With --werror
 // warnings are printed as errors (even with --quiet); returns how many.

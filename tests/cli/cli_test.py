@@ -68,6 +68,119 @@ class Cli(unittest.TestCase):
             digests.add(hashlib.sha256(open(out, "rb").read()).hexdigest())
         self.assertEqual(len(digests), 1)
 
+    def test_transparency_same_bytes_and_shows_what_is_behind(self):
+        # A cube of alpha 0.4 before a red sphere, with shadows through it: any thread count,
+        # scan-line mode, AA; the sphere shows through the cube; the POV-Ray export traces
+        # enough levels for it.
+        scene = os.path.join(SCENES, "transparent_cube_sphere.scad")
+        digests = set()
+        for threads, extra in (("1", []), ("2", []), ("3", ["--scanline"])):
+            out = self.out(f"glass{threads}.png")
+            p = run(scene, "-o", out, "--imgsize", "160,120", "--aa", "2", "--threads", threads, *extra)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            digests.add(hashlib.sha256(open(out, "rb").read()).hexdigest())
+        self.assertEqual(len(digests), 1)
+        opaque = self.out("opaque.scad")
+        with open(scene) as f:
+            text = f.read()
+        with open(opaque, "w") as f:
+            f.write(text.replace("alpha = 0.4", "alpha = 1"))
+        self.assertEqual(run(opaque, "-o", self.out("opaque.png"), "--imgsize", "160,120").returncode, 0)
+        self.assertEqual(run(scene, "-o", self.out("glass.png"), "--imgsize", "160,120").returncode, 0)
+        glass = pngfile.rows(open(self.out("glass.png"), "rb").read())[0]
+        solid = pngfile.rows(open(self.out("opaque.png"), "rb").read())[0]
+        # Where the sphere is behind the cube: red through the glass, blue without.
+        x, y, c = 89, 54, len(glass[0]) // 160
+        self.assertGreater(glass[y][c * x], glass[y][c * x + 2], "the sphere does not show through")
+        self.assertLess(solid[y][c * x], solid[y][c * x + 2])
+        pov = self.out("glass.pov")
+        self.assertEqual(run("export", scene, "-o", pov).returncode, 0)
+        text = open(pov).read()
+        self.assertIn("max_trace_level 256 adc_bailout 0", text)
+        self.assertIn("0.600000024> }", text)  # transmit 1 - alpha
+
+    def test_textures_same_bytes_and_located_errors(self):
+        # The globe scene (spherical and cylindrical image textures) and the checker floor: the
+        # same bytes for any thread count and in scan-line mode; a missing or damaged image is
+        # an error at the texture() call (exit 1), or for --texture a file error (exit 3); the
+        # export names the image for POV-Ray.
+        scene = os.path.join(SCENES, "textured_globe.scad")
+        digests = set()
+        for threads, extra in (("1", []), ("3", []), ("2", ["--scanline"])):
+            out = self.out(f"globe{threads}.png")
+            p = run(scene, "-o", out, "--imgsize", "160,120", "--aa", "2", "--threads", threads, *extra)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            digests.add(hashlib.sha256(open(out, "rb").read()).hexdigest())
+        self.assertEqual(len(digests), 1)
+        damaged = self.out("damaged.png")
+        with open(damaged, "wb") as f:
+            f.write(b"\x89PNG\r\n\x1a\n" + b"x" * 64)
+        for name in ("missing.png", "damaged.png"):
+            bad = self.out("bad.scad")
+            with open(bad, "w") as f:
+                f.write(f'cube(1);\n  texture(file = "{name}") sphere(1);\n')
+            p = run(bad, "-o", self.out("bad.png"))
+            self.assertEqual(p.returncode, 1, p.stderr)
+            self.assertIn(f"bad.scad:2:3: error: cannot read the texture '", p.stderr)
+            self.assertFalse(os.path.exists(self.out("bad.png")))
+        spot = os.path.join(DATA, "meshes", "spot", "spot_triangulated.obj")
+        p = run(spot, "-o", self.out("spot.png"), "--texture", self.out("missing.png"))
+        self.assertEqual(p.returncode, 3, p.stderr)
+        self.assertIn("cannot read the texture", p.stderr)
+        pov = self.out("globe.pov")
+        self.assertEqual(run("export", scene, "-o", pov).returncode, 0)
+        text = open(pov).read()
+        self.assertIn("texture_map.png\" gamma srgb interpolate 2 map_type 1 }", text)
+        self.assertIn("map_type 2", text)
+
+    def test_texture_filters_options_and_refusals(self):
+        # --texture-filter changes the look-ups (bilinear is POV-Ray's point sample, the default
+        # filters the footprint), each filter gives the same bytes at any thread count and in
+        # scan-line mode; bad values, a mesh without texture coordinates and the ray tracer
+        # (which draws no textures yet) are refused with a message, not a crash.
+        spot = os.path.join(DATA, "meshes", "spot", "spot_triangulated.obj")
+        tex = os.path.join(DATA, "meshes", "spot", "spot_texture.png")
+        by_filter = {}
+        for filt in ("anisotropic", "bilinear", "closest"):
+            digests = set()
+            for threads, extra in (("1", []), ("2", ["--scanline"]), ("3", [])):
+                out = self.out(f"spot_{filt}{threads}.png")
+                p = run(spot, "-o", out, "--imgsize", "160,120", "--texture", tex, "--texture-filter", filt,
+                        "--threads", threads, *extra)
+                self.assertEqual(p.returncode, 0, p.stderr)
+                digests.add(hashlib.sha256(open(out, "rb").read()).hexdigest())
+            self.assertEqual(len(digests), 1, filt)
+            by_filter[filt] = digests.pop()
+        self.assertEqual(len(set(by_filter.values())), 3)
+        plain = self.out("spot_plain.png")
+        self.assertEqual(run(spot, "-o", plain, "--imgsize", "160,120").returncode, 0)
+        self.assertNotEqual(hashlib.sha256(open(plain, "rb").read()).hexdigest(), by_filter["anisotropic"])
+        p = run(spot, "-o", self.out("x.png"), "--texture", tex, "--texture-filter", "fuzzy")
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("--texture-filter: expected anisotropic, trilinear, bilinear or closest, got 'fuzzy'", p.stderr)
+        cube = self.out("cube.off")
+        with open(cube, "w") as f:
+            f.write("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+        p = run(cube, "-o", self.out("x.png"), "--texture", tex)
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("--texture: the scene has no texture coordinates", p.stderr)
+        p = run(spot, "-o", self.out("rt.png"), "--texture", tex, "--renderer", "raytrace")
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("the ray tracer does not draw textures yet", p.stderr)
+        self.assertNotIn("Traceback", p.stderr)
+        bad = self.out("filter.scad")
+        with open(bad, "w") as f:
+            f.write(f'cube(1);\ntexture(file = "{tex}", filter = "fuzzy") sphere(1);\n')
+        p = run(bad, "-o", self.out("x.png"))
+        self.assertEqual(p.returncode, 1, p.stderr)
+        self.assertIn('filter.scad:2:1: error: texture(): filter must be "anisotropic", "trilinear", "bilinear" or '
+                      '"closest", not "fuzzy"', p.stderr)
+        pov = self.out("closest.pov")
+        self.assertEqual(run("export", spot, "-o", pov, "--texture", tex, "--texture-filter", "closest").returncode, 0)
+        text = open(pov).read()
+        self.assertIn("uv_mapping image_map { png", text)
+        self.assertNotIn("interpolate", text)
+
     def test_same_bytes_whatever_the_heap_layout(self):
         # CGAL's booleans order their output partly by memory address: this wheel (spokes
         # unioned into a rim) once exported in five different byte streams under these malloc

@@ -69,7 +69,9 @@ def test_mesh_bounds_transform_and_files(tmp_path):
 def test_scene_mesh_is_shared_read_only(spot):
     scene = r3d.load_scene(spot)
     mesh = scene.objects[0].mesh
-    assert mesh.vertices.shape == (2930, 3) and mesh.faces.shape == (5856, 3)
+    # 2930 vertices in the file, split where the texture coordinates have seams.
+    assert mesh.vertices.shape == (3225, 3) and mesh.faces.shape == (5856, 3)
+    assert mesh.uvs.shape == (3225, 2)
     assert int(mesh.faces.max()) < mesh.vertex_count
 
 

@@ -127,9 +127,13 @@ def compare(
 
 class Mesh:
     """Immutable triangle mesh, world units; arrays are read-only zero-copy views."""
-    def __init__(self, vertices: npt.ArrayLike, faces: npt.ArrayLike, normals: Optional[npt.ArrayLike] = None) -> None:
+    def __init__(self, vertices: npt.ArrayLike, faces: npt.ArrayLike, normals: Optional[npt.ArrayLike] = None,
+                 uvs: Optional[npt.ArrayLike] = None) -> None:
         """vertices (N, 3) numbers, faces (M, 3) integer indices in 0..N-1 (counter-clockwise
-        from outside), normals (N, 3). Raises ValueError on bad shapes, dtypes, values."""
+        from outside), normals (N, 3), uvs (N, 2). Raises ValueError on bad shapes, dtypes, values."""
+    @property
+    def uvs(self) -> Optional[npt.NDArray[np.float64]]:
+        """(N, 2) texture coordinates or None"""
     @property
     def vertices(self) -> npt.NDArray[np.float64]:
         """(N, 3)"""
@@ -216,6 +220,29 @@ class Light:
     @property
     def samples(self) -> int: ...
 
+class Texture:
+    """An image placed by a mapping, or the checker pattern (Texture.checker)."""
+    def __init__(
+        self,
+        source: Union[str, "os.PathLike[str]", npt.ArrayLike],
+        *,
+        mapping: Literal["uv", "planar", "cylindrical", "spherical"] = "uv",
+        scale: Union[float, Sequence[float]] = 1,
+        wrap: Literal["repeat", "clamp", "black"] = "repeat",
+        filter: Literal["anisotropic", "trilinear", "bilinear", "closest"] = "anisotropic",
+    ) -> None: ...
+    @staticmethod
+    def checker(*, colors: Sequence[Sequence[float]] = ((1, 1, 1), (0, 0, 0)),
+                size: Union[float, Sequence[float]] = 1) -> "Texture": ...
+    @property
+    def file(self) -> Optional[str]: ...
+    @property
+    def mapping(self) -> str: ...
+    @property
+    def scale(self) -> Tuple[float, float, float]: ...
+    @property
+    def filter(self) -> str: ...
+
 class Material:
     def __init__(
         self,
@@ -229,6 +256,7 @@ class Material:
         shading: _ShadingName = "phong",
         reflect: float = 0.0,
         ior: float = 1.0,
+        texture: Union[None, Texture, str, "os.PathLike[str]", npt.ArrayLike] = None,
     ) -> None:
         """I = ambient*C + sum intensity*(diffuse*C*(N.L) + specular*(N.H)^shininess);
         reflect and ior: ray traced (renderer="raytrace") only."""
@@ -241,6 +269,7 @@ class Material:
     shading: str
     reflect: float
     ior: float
+    texture: Optional[Texture]
 
 class Object:
     """A view of one object of a scene."""

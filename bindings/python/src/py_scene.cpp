@@ -249,7 +249,7 @@ Surface appearance, the seed's lighting model (POV-Ray's finish):
 I = ambient*C + sum over lights intensity*(diffuse*C*(N.L) + specular*(N.H)^shininess),
 C = color (linear RGB, 0..1), specular untinted. alpha is the opacity (0..1).)doc")
       .def(py::init([](py::handle color, float ambient, float diffuse, float specular, float shininess,
-                       py::handle alpha, const std::string& shading, float reflect, float ior) {
+                       py::handle alpha, const std::string& shading, float reflect, float ior, py::handle texture) {
              Material mat;
              if (!color.is_none()) set_material_color(mat, color);
              if (!alpha.is_none()) mat.color.a = float(to_finite(alpha, "alpha"));
@@ -259,11 +259,13 @@ C = color (linear RGB, 0..1), specular untinted. alpha is the opacity (0..1).)do
              mat.shininess = shininess;
              set_shading(mat, parse_shading(shading, "shading"));
              set_ray_finish(mat, reflect, ior);
+             mat.texture = to_texture(texture);
              return mat;
            }),
            py::kw_only(), py::arg("color") = py::none(), py::arg("ambient") = 0.1f, py::arg("diffuse") = 0.7f,
            py::arg("specular") = 0.3f, py::arg("shininess") = 32.0f, py::arg("alpha") = py::none(),
-           py::arg("shading") = "phong", py::arg("reflect") = 0.0f, py::arg("ior") = 1.0f,
+           py::arg("shading") = "phong", py::arg("reflect") = 0.0f, py::arg("ior") = 1.0f, py::arg("texture") = py::none(),
+           "texture: a render3d.Texture, or an image file or float array on the mesh's texture coordinates. "
            "color: (r, g, b[, a]) linear 0..1 or a colour string ('#f9d72c', 'red'; sRGB as OpenSCAD's color()); "
            "default OpenSCAD's yellow. shading: 'flat', 'gouraud', 'phong', 'wireframe' or 'hidden-line'.")
       .def_property("color", [](const Material& mat) { return color3(mat.color); },
@@ -276,6 +278,9 @@ C = color (linear RGB, 0..1), specular untinted. alpha is the opacity (0..1).)do
       .def_property("ior", [](const Material& mat) { return mat.ior; },
                     [](Material& mat, float v) { set_ray_finish(mat, mat.reflect, v); },
                     "index of refraction of a see-through material (ray traced; Fresnel)")
+      .def_property("texture", [](const Material& mat) { return std::const_pointer_cast<Texture>(mat.texture); },
+                    [](Material& mat, py::handle v) { mat.texture = to_texture(v); },
+                    "a render3d.Texture or None (set also from a path or an array)")
       .def_readwrite("ambient", &Material::ambient)
       .def_readwrite("diffuse", &Material::diffuse)
       .def_readwrite("specular", &Material::specular)

@@ -4,12 +4,67 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 
 namespace r3d {
 namespace {
 
 std::string vec(const vec3& v) { return fmt::format("<{:.10g},{:.10g},{:.10g}>", v.x, v.y, v.z); }
+
+// POV-Ray's `matrix` for an affine transform: it maps row vectors, p' = p * M, so its rows are
+// glm's columns (glm is column-major).
+std::string pov_matrix(const mat4& m) {
+  std::string out = "matrix <";
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 3; ++r) out += fmt::format("{}{:.10g}", c || r ? "," : "", m[c][r]);
+  return out + ">";
+}
+
+// POV-Ray's image_map file type keyword for a file's extension.
+std::string pov_image_type(const std::string& file) {
+  std::string ext = std::filesystem::path(file).extension().string();
+  for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  if (ext == ".jpg" || ext == ".jpeg") return "jpeg";
+  if (ext == ".tif" || ext == ".tiff") return "tiff";
+  if (ext == ".png" || ext == ".exr" || ext == ".hdr" || ext == ".gif" || ext == ".tga" || ext == ".ppm" ||
+      ext == ".pgm")
+    return ext.substr(1);
+  throw UsageError("POV-Ray export: POV-Ray cannot read the texture '" + file + "' (" + ext + ")");
+}
+
+// The pigment of a textured material: the same image, mapping, frame and scale (scene/texture.h
+// says how each mapping is POV-Ray's), or the checker; `transmit` the see-through part.
+std::string textured_pigment(const Texture& t, double transmit) {
+  const vec3 s = t.scale;
+  if (t.is_checker())
+    return fmt::format("pigment {{ checker rgbt <{:.9g},{:.9g},{:.9g},{:.9g}>, rgbt <{:.9g},{:.9g},{:.9g},{:.9g}> "
+                       "scale {} {} }}\n",
+                       t.colors[0].r, t.colors[0].g, t.colors[0].b, transmit, t.colors[1].r, t.colors[1].g,
+                       t.colors[1].b, transmit, vec(s), pov_matrix(glm::inverse(t.frame)));
+  const std::string path = std::filesystem::absolute(t.file).string();
+  // Bilinear within the one image (POV-Ray has no MIP levels), or the closest texel; sRGB
+  // files decoded as such.
+  std::string map = fmt::format("image_map {{ {} \"{}\" gamma {}{}{}{} }}", pov_image_type(t.file), path,
+                                t.srgb ? "srgb" : "1.0", t.filter == TextureFilter::closest ? "" : " interpolate 2",
+                                t.wrap == TextureWrap::repeat ? "" : " once",
+                                transmit > 0 ? fmt::format(" transmit all {:.9g}", transmit) : "");
+  switch (t.mapping) {
+    case TextureMapping::uv: return fmt::format("pigment {{ uv_mapping {} scale <{:.10g},{:.10g},1> }}\n", map, s.x, s.y);
+    case TextureMapping::planar:
+      return fmt::format("pigment {{ {} scale {} {} }}\n", map.replace(map.size() - 2, 0, " map_type 0"), vec(s),
+                         pov_matrix(glm::inverse(t.frame)));
+    default: {
+      // POV-Ray wraps around its y axis: y and z swapped (a mirror, so the image reads the
+      // right way round from outside) turns it to our z.
+      const int type = t.mapping == TextureMapping::spherical ? 1 : 2;
+      return fmt::format("pigment {{ {} matrix <1,0,0, 0,0,1, 0,1,0, 0,0,0> scale {} {} }}\n",
+                         map.replace(map.size() - 2, 0, fmt::format(" map_type {}", type)), vec(s),
+                         pov_matrix(glm::inverse(t.frame)));
+    }
+  }
+}
 
 // A see-through material with an index of refraction: the ray tracer refracts through it.
 bool dielectric(const Material& m) { return m.color.a < 1.0f && m.ior != 1.0f; }
@@ -23,14 +78,24 @@ std::string ray_finish(const Material& m) {
   return "";
 }
 
-// POV-Ray's trace depth: one ray per pixel, unless something reflects or refracts (then the
-// ray tracer's depth bound, past which both return black, and POV-Ray's default adc_bailout
-// 1/255, which is the ray tracer's kRayBailout).
+// POV-Ray's trace depth: one ray per pixel, unless something is see-through, reflects or
+// refracts. With reflection or refraction (the ray tracer's materials, whichever renderer is
+// asked for), or see-through surfaces ray traced: the ray tracer's depth bound, past which
+// both return black, and POV-Ray's default adc_bailout 1/255, which is the ray tracer's
+// kRayBailout. See-through surfaces rasterized (every layer composited): each transmitted ray
+// goes on to the next surface (256 levels, POV-Ray's most), never cut short by adaptive depth
+// control.
 std::string trace_settings(const Scene& scene, const RenderOptions& opt) {
-  bool rays = false;
+  bool see_through = false, rays = false;
   for (const auto& obj : scene.objects)
-    if (obj.mesh && !obj.mesh->triangles.empty()) rays |= obj.material.reflect > 0 || dielectric(obj.material);
-  return rays ? fmt::format("max_trace_level {}", opt.max_depth + 1) : "max_trace_level 1";
+    if (obj.mesh && !obj.mesh->triangles.empty()) {
+      const Material drawn = drawn_material(obj, opt);
+      see_through |= drawn.draw == DrawMode::surface && drawn.color.a < 1.0f;
+      rays |= obj.material.reflect > 0 || dielectric(obj.material);
+    }
+  if (rays || (see_through && opt.renderer == RendererKind::raytrace))
+    return fmt::format("max_trace_level {}", opt.max_depth + 1);
+  return see_through ? "max_trace_level 256 adc_bailout 0" : "max_trace_level 1";
 }
 
 std::string area_light(const Light& l, const vec3& target) {
@@ -57,13 +122,23 @@ void write_object(std::string& out, const Object& obj, const Material& drawn, bo
     for (const auto& n : m.normals) out += ",\n    " + vec(n);
     out += "\n  }\n";
   }
+  const Texture* texture = drawn.draw == DrawMode::surface ? mat.texture.get() : nullptr;
+  if (texture && texture->mapping == TextureMapping::uv && !texture->is_checker() && m.has_uvs()) {
+    // As many as the vertices: POV-Ray then takes the face indices for them too.
+    out += fmt::format("  uv_vectors {{ {}", m.uvs.size());
+    for (const auto& t : m.uvs) out += fmt::format(",\n    <{:.10g},{:.10g}>", t.x, t.y);
+    out += "\n  }\n";
+  }
   out += fmt::format("  face_indices {{ {}", m.triangles.size());
   for (const auto& t : m.triangles) out += fmt::format(",\n    <{},{},{}>", t.x, t.y, t.z);
   out += "\n  }\n";
   // A refracting closed mesh gets an inside (any direction serves POV-Ray's test of a closed mesh).
   if (dielectric(mat) && !obj.two_sided) out += "  inside_vector <0,0,1>\n";
-  out += fmt::format("  pigment {{ rgbt <{:.9g},{:.9g},{:.9g},{:.9g}> }}\n", mat.color.r, mat.color.g,
-                     mat.color.b, 1.0f - mat.color.a);
+  if (texture)
+    out += "  " + textured_pigment(*texture, 1.0 - mat.color.a);
+  else
+    out += fmt::format("  pigment {{ rgbt <{:.9g},{:.9g},{:.9g},{:.9g}> }}\n", mat.color.r, mat.color.g,
+                       mat.color.b, 1.0f - mat.color.a);
   // The seed's lighting model term by term: ambient Ka*C (ambient_light 1), Lambert diffuse
   // Kd*C*(N.L), untinted specular Ks*(N.H)^n with roughness = 1/n.
   out += fmt::format("  finish {{ ambient {:.9g} diffuse {:.9g} specular {:.9g} roughness {:.9g}{} }}\n",

@@ -25,6 +25,9 @@ struct PreparedObject {
   Material material;
   CullMode cull = CullMode::back;
   bool casts_shadows = true;
+  // Alpha under 1: drawn into per-sample fragment lists, two-sided, its material colour
+  // premultiplied by alpha (so lighting gives POV-Ray's a*(ambient + diffuse) + specular).
+  bool see_through = false;
   std::uint32_t first_prim = 0;
   // Per-vertex arrays are filled in parallel by the vertex stage, so they are sized without
   // being zeroed first.
@@ -36,12 +39,17 @@ struct PreparedObject {
   std::vector<glm::vec3> lit;       // per vertex colour (gouraud): ambient and unshadowed lights
   std::vector<std::vector<glm::vec3>> lit_shadowed;  // per shadowed light (Frame::shadowed), per vertex
   std::vector<std::uint8_t> edges;  // per triangle feature-edge bits (hidden-line, wireframe)
+  // Textured (material.texture): world -> pattern space (the texture's frame and scale) and,
+  // for the uv mapping, each vertex's (u, v) divided by the scale. Colours from the texture
+  // are weighted by texture_weight (a see-through object's alpha: premultiplied, as its colour).
+  const Texture* texture = nullptr;
+  glm::mat4 pattern{1.0f};
+  std::vector<glm::vec2> uv;
+  float texture_weight = 1.0f;
 };
 
 struct Chunk {
-  std::vector<ScreenTriangle> tris;
-  std::vector<std::uint32_t> band_start;  // band b's entries: order[band_start[b] .. band_start[b+1])
-  std::vector<std::uint32_t> order;
+  BinnedTriangles opaque, see_through;
 };
 
 struct Frame {
@@ -60,6 +68,7 @@ struct Frame {
   std::vector<std::unique_ptr<Object>> extra_objects;  // drawn but not the scene's: the axes
   std::vector<Chunk> chunks;
   std::uint32_t prim_count = 0;
+  bool any_see_through = false;
   // Wireframe edges, drawn over everything; tag = index into line_colors + 1.
   std::vector<ScreenSegment> segments;
   std::vector<glm::vec4> line_colors;  // premultiplied
@@ -72,9 +81,17 @@ struct RowAovs {
   glm::vec3* normal = nullptr;  // width vectors
 };
 
+// The surface colours of `count` samples of textured object o, from each sample's place and
+// its neighbours' one sample to the right and one below (the footprint): uv mapping, (u, v, 0);
+// the others, the world position. Writes linear RGB into r, g, b.
+void texture_colors(const PreparedObject& o, std::size_t count, const glm::vec3* at, const glm::vec3* right,
+                    const glm::vec3* below, float* r, float* g, float* b);
+
 // Shades one row of the visibility buffer: rgba[4 * col ...] gets the premultiplied sample
 // colour of every column (the background where keys[col] is empty, and outside `covered`,
-// whose keys are not read).
-void shade_row(const Frame& frame, const VisKey* keys, int row, RowSpan covered, float* rgba, const RowAovs& aovs);
+// whose keys are not read). layer: the keys are one layer of see-through fragments, shaded
+// without the background (0 where empty).
+void shade_row(const Frame& frame, const VisKey* keys, int row, RowSpan covered, float* rgba, const RowAovs& aovs,
+               bool layer = false);
 
 }  // namespace r3d::detail
