@@ -55,6 +55,7 @@ LoadResult load(const std::string& path, const cli::RenderArgs& args, bool geome
   // Echo lines as they come, as OpenSCAD prints them (on stderr).
   if (geometry) options.eval.on_echo = [](const std::string& line) { std::cerr << line << "\n"; };
   options.csg.progress = !args.quiet;
+  options.csg.threads = args.threads;
   Diagnostics diagnostics;
   LoadResult r;
   try {

@@ -11,6 +11,12 @@ NodePtr leaf(Mesh mesh, SourceLoc loc, std::string name) {
   return n;
 }
 
+NodePtr valid_leaf(Mesh mesh, SourceLoc loc, std::string name) {
+  auto n = std::make_shared<Node>(*leaf(std::move(mesh), std::move(loc), std::move(name)));
+  n->valid_solid = true;
+  return n;
+}
+
 NodePtr leaf2d(Polygon2d shape, SourceLoc loc, std::string name) {
   auto n = std::make_shared<Node>();
   n->op = Op::leaf;

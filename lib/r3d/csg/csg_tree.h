@@ -25,6 +25,9 @@ struct Node {
   // or for a 2D leaf the shape in the leaf's xy plane (exactly one of the two is set).
   std::shared_ptr<const Mesh> mesh;
   std::shared_ptr<const Polygon2d> shape;
+  // The leaf's mesh cannot cross itself, whatever the parameters (render3d's own primitives,
+  // hulls, extrusions without twist): booleans skip its self-intersection test.
+  bool valid_solid = false;
   // Local -> parent transform of this node (applies to the leaf mesh or to all children).
   mat4 transform{1.0};
   // The appearance given by color()/material() on this node; inner ones win.
@@ -39,6 +42,8 @@ struct Node {
 };
 
 NodePtr leaf(Mesh mesh, SourceLoc loc = {}, std::string name = {});
+// A leaf whose mesh is valid by construction (Node::valid_solid).
+NodePtr valid_leaf(Mesh mesh, SourceLoc loc = {}, std::string name = {});
 NodePtr leaf2d(Polygon2d shape, SourceLoc loc = {}, std::string name = {});
 NodePtr make(Op op, std::vector<NodePtr> children, SourceLoc loc = {}, std::string name = {});
 NodePtr transformed(NodePtr node, const mat4& m);

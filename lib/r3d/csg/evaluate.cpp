@@ -9,6 +9,7 @@
 #include "r3d/csg/evaluate.h"
 
 #include "r3d/core/progress.h"
+#include "r3d/core/thread_pool.h"
 
 #include "r3d/csg/evaluate_2d.h"
 #include "r3d/csg/cgal/exact_mesh.h"
@@ -18,10 +19,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <exception>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <optional>
-#include <queue>
 #include <unordered_map>
 #include <unistd.h>
 
@@ -50,6 +52,7 @@ struct Component {
   int material = 0;
   // From a boolean (or a converted leaf): the exact solid with per-face materials.
   std::optional<ExactMesh> exact;
+  bool valid_by_construction = false;  // a leaf whose mesh cannot cross itself (Node::valid_solid)
   const Node* origin = nullptr;  // the leaf, or the boolean node that made it
   Bounds bounds;
   bool assembled = false;  // from an assembly group: implicit unions leave it as it is
@@ -121,7 +124,8 @@ class Evaluator {
         return merge_union(std::move(all), n, n.op == Op::group);
       }
       case Op::difference: {
-        Value a;
+        // a - b - c = a - (b and c): every later child's parts are cut away together.
+        Value a, b;
         bool first = true;
         for (const auto& ch : n.children) {
           if (!ch) continue;
@@ -131,10 +135,10 @@ class Evaluator {
             continue;
           }
           if (a.empty()) break;
-          Value b = eval(*ch, xf, material);
-          a = subtract(std::move(a), b, n);
+          Value v = eval(*ch, xf, material);
+          std::move(v.begin(), v.end(), std::back_inserter(b));
         }
-        return a;
+        return a.empty() || b.empty() ? a : subtract(std::move(a), b, n);
       }
       case Op::intersection: {
         Value a;
@@ -242,6 +246,7 @@ class Evaluator {
       c.mesh = std::move(m);
     }
     c.material = material;
+    c.valid_by_construction = n.valid_solid;
     c.origin = &n;
     c.bounds = c.mesh->bounds();
     Value v;
@@ -251,15 +256,38 @@ class Evaluator {
 
   // The exact solid of a component (a leaf is checked and converted once).
   const ExactMesh& exact(Component& c) {
-    if (!c.exact) {
-      cgal::FromMeshResult r = cgal::from_mesh(*c.mesh, c.material, origin_of(c.origin));
-      if (r.reoriented)
-        diag_.warn(label(c.origin) + ": the mesh was inside out (or inconsistently wound); its faces were reversed",
-                   c.origin ? c.origin->loc : SourceLoc{});
-      c.exact = std::move(r.solid);
-      c.mesh.reset();
-    }
+    if (!c.exact) adopt(c, cgal::from_mesh(*c.mesh, c.material, origin_of(c.origin), c.valid_by_construction));
     return *c.exact;
+  }
+
+  void adopt(Component& c, cgal::FromMeshResult&& r) {
+    if (r.reoriented)
+      diag_.warn(label(c.origin) + ": the mesh was inside out (or inconsistently wound); its faces were reversed",
+                 c.origin ? c.origin->loc : SourceLoc{});
+    c.exact = std::move(r.solid);
+    c.mesh.reset();
+  }
+
+  // exact() of many components at once, the checks in parallel. Warnings come in the order of
+  // `cs`, and so does the error thrown: that of the first component that failed, as one after
+  // the other would have. With `failed`, an error is recorded there instead (its slot set).
+  void exact_all(const std::vector<Component*>& cs, std::vector<std::exception_ptr>* failed = nullptr) {
+    std::vector<std::optional<cgal::FromMeshResult>> done(cs.size());
+    std::vector<std::exception_ptr> errors(cs.size());
+    parallel_for(cs.size(), opt_.threads, [&](std::size_t i) {
+      Component& c = *cs[i];
+      if (c.exact) return;
+      try {
+        done[i] = cgal::from_mesh(*c.mesh, c.material, origin_of(c.origin), c.valid_by_construction);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    });
+    for (std::size_t i = 0; i < cs.size(); ++i) {
+      if (errors[i] && !failed) std::rethrow_exception(errors[i]);
+      if (done[i]) adopt(*cs[i], std::move(*done[i]));
+    }
+    if (failed) *failed = std::move(errors);
   }
 
   Component run(Component& a, Component& b, BoolOp op, const Node& n) {
@@ -325,63 +353,163 @@ class Evaluator {
         out.push_back(std::move(all[cluster[0]]));
         continue;
       }
-      using Entry = std::pair<std::size_t, std::size_t>;  // (size, index into pool)
-      std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-      std::vector<Component> pool;
+      // Leaves are checked and converted first (in parallel); in a plain group one that is not
+      // a valid solid is kept as it is instead of failing the whole scene.
+      std::vector<Component*> members;
       for (std::size_t i : cluster) {
         Component& c = all[i];
-        if (lenient && !c.exact) {
-          // Open surfaces (patches, terrain) are meant to be drawn, not merged: a note only.
-          if (!closed_surface(*c.mesh, welded_ids(*c.mesh))) {
-            diag_.add({Diagnostic::Severity::note,
-                       label(c.origin) + ": an open surface overlapping other objects is drawn as it is, not merged",
-                       c.origin ? c.origin->loc : SourceLoc{}, {}});
-            out.push_back(std::move(c));
-            continue;
-          }
+        // Open surfaces (patches, terrain) are meant to be drawn, not merged: a note only.
+        if (lenient && !c.exact && !closed_surface(*c.mesh, welded_ids(*c.mesh))) {
+          diag_.add({Diagnostic::Severity::note,
+                     label(c.origin) + ": an open surface overlapping other objects is drawn as it is, not merged",
+                     c.origin ? c.origin->loc : SourceLoc{}, {}});
+          out.push_back(std::move(c));
+          continue;
+        }
+        members.push_back(&c);
+      }
+      std::vector<std::exception_ptr> failed;
+      exact_all(members, lenient ? &failed : nullptr);
+      Value pool;
+      for (std::size_t i = 0; i < members.size(); ++i) {
+        if (lenient && failed[i]) {
           try {
-            exact(c);
+            std::rethrow_exception(failed[i]);
           } catch (const GeometryError& e) {
             diag_.warn(e.message() + " (drawn as it is, not merged with the objects it overlaps)", e.loc());
-            out.push_back(std::move(c));
+            out.push_back(std::move(*members[i]));
             continue;
           }
         }
-        queue.push({c.size(), pool.size()});
-        pool.push_back(std::move(c));
+        pool.push_back(std::move(*members[i]));
       }
-      while (queue.size() > 1) {
-        const std::size_t i = queue.top().second;
-        queue.pop();
-        const std::size_t j = queue.top().second;
-        queue.pop();
-        Component r = run(pool[i], pool[j], BoolOp::union_op, n);
-        queue.push({r.size(), pool.size()});
-        pool.push_back(std::move(r));
-      }
-      if (!queue.empty()) {
-        Component& r = pool[queue.top().second];
+      for (auto& r : unite(std::move(pool), n, resolve_threads(opt_.threads)))
         if (r.size() > 0) out.push_back(std::move(r));
-      }
     }
     return out;
   }
 
-  Value subtract(Value a, Value& b, const Node& n) {
+  // The union of exact components, as components apart from each other. Each cluster of
+  // overlapping boxes is halved along its longest side (by the boxes' centres), the halves
+  // united on their own, in parallel while `threads` allows, and then joined: only the parts
+  // of one half whose boxes meet parts of the other take part in that last boolean. A
+  // balanced tree of booleans instead of a chain (1000 touching cubes: 10 levels, not 999
+  // booleans of a growing solid); the tree depends on the boxes alone, so the result does not
+  // depend on the thread count.
+  Value unite(Value all, const Node& n, unsigned threads) {
     Value out;
-    for (auto& ca : a) {
-      bool alive = true;
-      for (auto& cb : b) {
-        if (!overlap(ca.bounds, cb.bounds)) continue;  // apart: nothing to remove
-        ca = run(ca, cb, BoolOp::difference, n);
-        if (ca.size() == 0) {
-          alive = false;
-          break;
-        }
+    for (const auto& cluster : clusters(all)) {
+      if (cluster.size() == 1) {
+        out.push_back(std::move(all[cluster[0]]));
+        continue;
       }
-      if (alive) out.push_back(std::move(ca));
+      Bounds box;
+      for (std::size_t i : cluster) {
+        box.add(all[i].bounds.min);
+        box.add(all[i].bounds.max);
+      }
+      const vec3 extent = box.max - box.min;
+      const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+      std::vector<std::size_t> order = cluster;
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return all[a].bounds.min[axis] + all[a].bounds.max[axis] < all[b].bounds.min[axis] + all[b].bounds.max[axis];
+      });
+      Value half[2];
+      for (std::size_t k = 0; k < order.size(); ++k) half[k < order.size() / 2 ? 0 : 1].push_back(std::move(all[order[k]]));
+      Value united[2];
+      const unsigned each = threads / 2;
+      parallel_each(2, [&](std::size_t h) {
+        united[h] = unite(std::move(half[h]), n, h == 0 ? std::max(1u, each) : std::max(1u, threads - each));
+      }, threads >= 2 ? 2 : 1);
+      Value joined = join(std::move(united[0]), std::move(united[1]), n);
+      std::move(joined.begin(), joined.end(), std::back_inserter(out));
     }
     return out;
+  }
+
+  // a ∪ b, where the parts of a are apart from each other and so are those of b: each cluster
+  // of boxes that mixes the two is one boolean of its a parts (side by side in one solid)
+  // with its b parts.
+  Value join(Value a, Value b, const Node& n) {
+    const std::size_t na = a.size();
+    Value all = std::move(a);
+    std::move(b.begin(), b.end(), std::back_inserter(all));
+    Value out;
+    for (const auto& cluster : clusters(all)) {
+      if (cluster.size() == 1) {
+        out.push_back(std::move(all[cluster[0]]));
+        continue;
+      }
+      std::vector<Component*> side[2];
+      for (std::size_t i : cluster) side[i < na ? 0 : 1].push_back(&all[i]);
+      Component first = side_by_side(side[0]), second = side_by_side(side[1]);
+      out.push_back(run(first, second, BoolOp::union_op, n));
+    }
+    return out;
+  }
+
+  // Exact components apart from each other as one component (the first's origin).
+  static Component side_by_side(const std::vector<Component*>& parts) {
+    if (parts.size() == 1) return *parts[0];
+    std::vector<ExactMesh> solids;
+    for (const Component* c : parts) solids.push_back(*c->exact);
+    Component r;
+    r.exact = cgal::side_by_side(solids);
+    r.origin = parts[0]->origin;
+    r.bounds = r.exact->bounds();
+    return r;
+  }
+
+  // a - b. Each part of a loses the parts of b whose boxes meet its own: those apart from the
+  // rest in one boolean (side by side in one solid: a plate's 400 holes cost one boolean,
+  // not 400 of a plate copied and re-sorted each time), the others (parts of different
+  // children, or of an assembly, that overlap) one at a time. The parts of a are independent
+  // of each other: in parallel.
+  Value subtract(Value a, Value& b, const Node& n) {
+    std::vector<Component*> used;
+    for (auto& ca : a) used.push_back(&ca);
+    for (auto& cb : b)
+      if (std::any_of(a.begin(), a.end(), [&](const Component& ca) { return overlap(ca.bounds, cb.bounds); }))
+        used.push_back(&cb);
+    exact_all(used);
+    std::vector<std::optional<Component>> kept(a.size());
+    parallel_each(a.size(), [&](std::size_t i) {
+      Component& ca = a[i];
+      Value hits;
+      for (const auto& cb : b)
+        if (overlap(ca.bounds, cb.bounds)) hits.push_back(cb);
+      std::vector<Component*> apart;
+      Value cutters;
+      for (const auto& cluster : clusters(hits)) {
+        if (cluster.size() == 1) apart.push_back(&hits[cluster[0]]);
+        else for (std::size_t j : cluster) cutters.push_back(hits[j]);
+      }
+      if (!apart.empty()) cutters.insert(cutters.begin(), side_by_side(apart));
+      for (auto& cutter : cutters) {
+        ca = run(ca, cutter, BoolOp::difference, n);
+        if (ca.size() == 0) return;
+      }
+      kept[i] = std::move(ca);
+    });
+    Value out;
+    for (auto& k : kept)
+      if (k) out.push_back(std::move(*k));
+    return out;
+  }
+
+  // fn(i) for i in [0, count) on the evaluation's threads; of the errors, the one of the lowest
+  // i is thrown, as a loop one after the other would have.
+  void parallel_each(std::size_t count, const std::function<void(std::size_t)>& fn, unsigned threads = 0) {
+    std::vector<std::exception_ptr> errors(count);
+    parallel_for(count, threads ? threads : resolve_threads(opt_.threads), [&](std::size_t i) {
+      try {
+        fn(i);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    });
+    for (auto& e : errors)
+      if (e) std::rethrow_exception(e);
   }
 
   Value intersect(Value& a, Value& b, const Node& n) {

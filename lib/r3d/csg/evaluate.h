@@ -21,6 +21,7 @@ struct Part {
 struct EvaluateOptions {
   bool force_nef = false;  // skip the corefinement fast path (benchmarks, tests)
   bool progress = false;   // progress bar on stderr for long work
+  unsigned threads = 0;    // for independent booleans (0 = all hardware threads); the result is the same for any
 };
 
 // Throws GeometryError (naming the node and its source line) for input CGAL cannot use.

@@ -142,7 +142,10 @@ csg::NodePtr m_linear_extrude(ModuleCall& c) {
                                                                 : children_shape(c);
   // EvalOptions::max_steps: the extrusion makes about a shape's worth of points per slice.
   c.ev.step(c.loc(), shape.point_count() * (std::uint64_t(csg::linear_extrude_slices(shape, p)) + 1));
-  return csg::leaf(csg::linear_extrude(shape, p), c.loc(), c.name());
+  // Planar walls between a clean outline and its scaled copy cannot cross; twisted or
+  // unevenly scaled ones are split into triangles that might.
+  Mesh solid = csg::linear_extrude(shape, p);
+  return p.twist == 0 && p.scale_x == p.scale_y ? csg::valid_leaf(std::move(solid), c.loc(), c.name()) : csg::leaf(std::move(solid), c.loc(), c.name());
 }
 
 csg::NodePtr m_rotate_extrude(ModuleCall& c) {
@@ -163,7 +166,7 @@ csg::NodePtr m_rotate_extrude(ModuleCall& c) {
     return csg::leaf(Mesh{}, c.loc(), c.name());
   }
   c.ev.step(c.loc(), shape.point_count() * (std::uint64_t(csg::rotate_extrude_fragments(shape, angle, res)) + 1));
-  return csg::leaf(csg::rotate_extrude(shape, angle, res), c.loc(), c.name());
+  return csg::valid_leaf(csg::rotate_extrude(shape, angle, res), c.loc(), c.name());
 }
 
 csg::NodePtr m_offset(ModuleCall& c) {

@@ -28,6 +28,7 @@ csg::NodePtr primitive(ModuleCall& c, const char* name, std::shared_ptr<const Me
   auto n = std::make_shared<csg::Node>();
   n->op = csg::Op::leaf;
   n->mesh = std::move(mesh);
+  n->valid_solid = true;  // cube, sphere, cylinder
   n->loc = c.loc();
   n->name = name;
   return n;

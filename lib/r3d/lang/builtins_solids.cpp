@@ -63,7 +63,7 @@ csg::NodePtr m_hull(ModuleCall& c) {
   c.ev.step_exact_csg(*g, c.loc());
   Mesh m = csg::convex_hull(csg::solid_points(g, c.ev.diagnostics()));
   if (m.triangles.empty()) return nullptr;  // the points do not span a volume
-  return csg::leaf(std::move(m), c.loc(), "hull");
+  return csg::valid_leaf(std::move(m), c.loc(), "hull");
 }
 
 csg::NodePtr m_minkowski(ModuleCall& c) {

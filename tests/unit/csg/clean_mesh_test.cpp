@@ -13,6 +13,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <array>
+#include <cmath>
 #include <map>
 #include <random>
 #include <string>
@@ -235,6 +236,43 @@ TEST_CASE("clean meshes: booleans of a cube and the cube turned at random", "[cs
       REQUIRE_NOTHROW(checked = cgal::from_mesh(all, 0, {}));
       CHECK_FALSE(checked.reoriented);
       CHECK(signed_volume(all) == Approx(expected).epsilon(1e-12));
+    }
+  }
+}
+
+TEST_CASE("clean meshes: unions of many parts and plates with many holes, the same at any thread count", "[csg][clean]") {
+  // A grid of touching cubes is united by a tree of booleans over boxes, and a plate loses its
+  // holes in one boolean (evaluate.cpp); the halves run in parallel. The bytes must not
+  // depend on the thread count, and the solids must be what they are.
+  const double pi = 3.14159265358979323846;
+  const double hole = 0.5 * 16 * std::sin(2 * pi / 16);  // a $fn = 16 circle of radius 1
+  const std::pair<const char*, double> scenes[] = {
+      {"union() for (i = [0:4], j = [0:4], k = [0:1]) translate([i, j, k]) cube(1);", 50.0},
+      {"difference() { cube([24, 24, 2]); for (i = [0:5], j = [0:5]) translate([2 + 4 * i, 2 + 4 * j, -1]) "
+       "cylinder(r = 1, h = 4, $fn = 16); translate([-1, 11.5, 1]) cube([26, 1, 2]); }",
+       24.0 * 24 * 2 - 36 * hole * 2 - 24},
+      {"union() { cube([10, 10, 1]); for (i = [0:8]) translate([i + 0.5, 5, 0]) rotate([0, 0, 20 * i]) "
+       "cylinder(r = 0.7, h = 3, $fn = 12); }", 0.0},
+  };
+  for (const auto& [src, volume] : scenes) {
+    INFO(src);
+    std::vector<Mesh> by_threads;
+    for (unsigned threads : {1u, 2u, 3u}) {
+      Diagnostics d;
+      auto r = lang::evaluate_source(src, "test.scad", {}, d);
+      EvaluateOptions o;
+      o.threads = threads;
+      Mesh all;
+      for (const auto& p : evaluate(r.root, d, o)) all.append(p.mesh);
+      CHECK(d.warnings() == 0);
+      by_threads.push_back(std::move(all));
+    }
+    const Mesh& m = by_threads[0];
+    check_clean(m);
+    if (volume > 0) CHECK(signed_volume(m) == Approx(volume).epsilon(1e-12));
+    for (std::size_t t = 1; t < by_threads.size(); ++t) {
+      CHECK(by_threads[t].positions == m.positions);
+      CHECK(by_threads[t].triangles == m.triangles);
     }
   }
 }

@@ -2,6 +2,7 @@
 // One of the files that include CGAL (see sources.cmake).
 #include "r3d/csg/cgal/exact_mesh_impl.h"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -24,6 +25,8 @@
 namespace r3d::csg::cgal {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
+// For checks of double meshes: exact predicates on the doubles as they are.
+using DoubleKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 // ---- ExactMesh ----
 
@@ -233,7 +236,10 @@ bool corefine(const Impl& a, const Impl& b, BoolOp op, SurfaceMesh& out) {
   state.map[1] = material_map(second);
   material_map(out);
   MaterialVisitor visitor(&state);
-  const auto np1 = CGAL::parameters::visitor(visitor).throw_on_self_intersection(true);
+  // No self-intersection test here: every operand passed from_mesh's, or is an earlier exact
+  // result (or one moved by an invertible map), and so cannot cross itself. CGAL's test of
+  // both operands cost as much as the boolean itself.
+  const auto np1 = CGAL::parameters::visitor(visitor);
   bool ok = false;
   switch (op) {
     case BoolOp::union_op: ok = PMP::corefine_and_compute_union(first, second, out, np1); break;
@@ -290,6 +296,13 @@ Kernel::FT exact_volume(const std::vector<Point>& pts, const std::vector<SoupTri
   const Point& o = pts.front();
   for (const auto& t : tris) v += CGAL::volume(o, pts[t.v[0]], pts[t.v[1]], pts[t.v[2]]);
   return v;
+}
+
+// CGAL's test on the doubles as they are (exact predicates, no lazy numbers).
+bool self_intersects(const std::vector<DoubleKernel::Point_3>& points, const std::vector<std::array<std::size_t, 3>>& polys) {
+  CGAL::Surface_mesh<DoubleKernel::Point_3> sm;
+  PMP::polygon_soup_to_polygon_mesh(points, polys, sm);
+  return PMP::does_self_intersect(sm);
 }
 
 std::vector<SoupTriangle> soup_of(const std::vector<std::array<std::size_t, 3>>& polys, int material) {
@@ -357,7 +370,7 @@ void collect_soup(const Impl& m, std::vector<Point>& points, std::vector<SoupTri
   }
 }
 
-FromMeshResult from_mesh(const Mesh& mesh, int material, const Origin& origin) {
+FromMeshResult from_mesh(const Mesh& mesh, int material, const Origin& origin, bool valid_by_construction) {
   try {
     for (const auto& p : mesh.positions)
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
@@ -370,9 +383,12 @@ FromMeshResult from_mesh(const Mesh& mesh, int material, const Origin& origin) {
     points.reserve(dpoints.size());
     for (const auto& p : dpoints) points.emplace_back(p.x, p.y, p.z);
 
+    std::vector<DoubleKernel::Point_3> fast;
+    fast.reserve(dpoints.size());
+    for (const auto& p : dpoints) fast.emplace_back(p.x, p.y, p.z);
     std::size_t degenerate = 0;
     for (const auto& t : polys)
-      if (CGAL::collinear(points[t[0]], points[t[1]], points[t[2]])) ++degenerate;
+      if (CGAL::collinear(fast[t[0]], fast[t[1]], fast[t[2]])) ++degenerate;
     if (degenerate)
       throw input_error(origin, "the mesh has " + std::to_string(degenerate) + " degenerate (zero-area) triangle" +
                                     (degenerate > 1 ? "s" : ""));
@@ -398,7 +414,7 @@ FromMeshResult from_mesh(const Mesh& mesh, int material, const Origin& origin) {
       throw input_error(origin, "the mesh is not closed (" + std::to_string(border) + " edge" +
                                     (border == 1 ? " has" : "s have") + " a triangle on one side only)");
     }
-    if (PMP::does_self_intersect(sm)) throw input_error(origin, "the mesh intersects itself");
+    if (!valid_by_construction && self_intersects(fast, polys)) throw input_error(origin, "the mesh intersects itself");
     // Outward, with nested shells alternating: the orientation that bounds a volume.
     // (Comparing exact volumes before and after would cost an exact evaluation of both sums
     // when nothing changed; the corner order of the faces tells as much for free.)
@@ -464,6 +480,26 @@ ExactMesh boolean(const ExactMesh& a, const ExactMesh& b, BoolOp op, bool force_
   } catch (const std::exception& e) {
     throw GeometryError(who(origin) + ": the exact boolean failed (" + std::string(e.what()) + ")", origin.loc);
   }
+}
+
+ExactMesh side_by_side(const std::vector<ExactMesh>& apart) {
+  std::vector<const ExactMesh*> solids;
+  for (const auto& s : apart)
+    if (!s.empty()) solids.push_back(&s);
+  if (solids.empty()) return ExactMesh();
+  if (solids.size() == 1) return *solids[0];
+  if (!std::all_of(solids.begin(), solids.end(), [](const ExactMesh* s) { return s->impl()->manifold; })) {
+    // A Nef result among them: the regularized union (of solids apart, it only collects them).
+    ExactMesh joined = *solids[0];
+    for (std::size_t i = 1; i < solids.size(); ++i)
+      joined = boolean(joined, *solids[i], BoolOp::union_op, false, {"union", {}});
+    return joined;
+  }
+  SurfaceMesh sm = solids[0]->impl()->sm;
+  material_map(sm);
+  for (std::size_t i = 1; i < solids.size(); ++i) sm.join(solids[i]->impl()->sm);
+  canonical_order(sm);  // as if made in one piece, whatever order the parts came in
+  return ExactMesh(manifold_impl(std::move(sm)));
 }
 
 ExactMesh transformed(const ExactMesh& solid, const mat4& m) {
@@ -561,7 +597,10 @@ std::size_t count_self_intersections(const Mesh& mesh) {
   weld(mesh, dpoints, tris);
   // Triangles that lost a corner (repeated, or merged with another by rounding) are edges.
   std::size_t count = mesh.triangles.size() - tris.size();
-  std::vector<Point> pts;
+  // Doubles in, predicates only: the inexact-constructions kernel's filtered predicates are
+  // exact on them, at a fraction of the cost of the exact kernel's lazy numbers.
+  using K = DoubleKernel;
+  std::vector<K::Point_3> pts;
   pts.reserve(dpoints.size());
   for (const auto& p : dpoints) pts.emplace_back(p.x, p.y, p.z);
 
@@ -593,21 +632,21 @@ std::size_t count_self_intersections(const Mesh& mesh) {
           ti[shared] = j;
           ++shared;
         }
-    const Kernel::Triangle_3 ts(pts[s[0]], pts[s[1]], pts[s[2]]), tt(pts[t[0]], pts[t[1]], pts[t[2]]);
+    const K::Triangle_3 ts(pts[s[0]], pts[s[1]], pts[s[2]]), tt(pts[t[0]], pts[t[1]], pts[t[2]]);
     bool hit = false;
     if (shared == 0) {
       hit = CGAL::do_intersect(ts, tt);
     } else if (shared == 1) {
       // Touching at the common corner is fine; anything else means an opposite edge crosses.
-      const Kernel::Segment_3 es(pts[s[(si[0] + 1) % 3]], pts[s[(si[0] + 2) % 3]]);
-      const Kernel::Segment_3 et(pts[t[(ti[0] + 1) % 3]], pts[t[(ti[0] + 2) % 3]]);
+      const K::Segment_3 es(pts[s[(si[0] + 1) % 3]], pts[s[(si[0] + 2) % 3]]);
+      const K::Segment_3 et(pts[t[(ti[0] + 1) % 3]], pts[t[(ti[0] + 2) % 3]]);
       hit = CGAL::do_intersect(es, tt) || CGAL::do_intersect(et, ts);
     } else if (shared == 2) {
       // A common edge: they overlap only when coplanar with the third corners on one side.
-      const Point& p = pts[s[si[0]]];
-      const Point& q = pts[s[si[1]]];
-      const Point& r = pts[s[3 - si[0] - si[1]]];
-      const Point& u = pts[t[3 - ti[0] - ti[1]]];
+      const K::Point_3& p = pts[s[si[0]]];
+      const K::Point_3& q = pts[s[si[1]]];
+      const K::Point_3& r = pts[s[3 - si[0] - si[1]]];
+      const K::Point_3& u = pts[t[3 - ti[0] - ti[1]]];
       hit = CGAL::coplanar(p, q, r, u) && CGAL::coplanar_orientation(p, q, r, u) == CGAL::POSITIVE;
     } else {
       hit = true;  // the same triangle twice

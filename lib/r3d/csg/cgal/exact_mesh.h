@@ -62,7 +62,13 @@ struct FromMeshResult {
 // Checks and converts a world-space triangle mesh whose faces all get `material`. Throws
 // GeometryError naming `origin` when the mesh does not bound a volume: open (boundary edges),
 // non-manifold, degenerate triangles or self-intersecting. An inside-out mesh is reoriented.
-FromMeshResult from_mesh(const Mesh& mesh, int material, const Origin& origin);
+// valid_by_construction: the mesh cannot cross itself (render3d's own primitives, hulls,
+// extrusions), so the self-intersection test, the costliest check, is skipped.
+FromMeshResult from_mesh(const Mesh& mesh, int material, const Origin& origin, bool valid_by_construction = false);
+
+// Solids apart from each other (no common point) as one solid, exactly: their surfaces side
+// by side. A boolean with it does the work of one boolean with each.
+ExactMesh side_by_side(const std::vector<ExactMesh>& apart);
 
 struct BooleanInfo {
   bool used_nef = false;          // corefinement refused (or force_nef): Nef_polyhedron_3 ran
