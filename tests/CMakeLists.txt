@@ -11,6 +11,7 @@ add_executable(r3d_unit_tests
   unit/core/saturate_test.cpp
   unit/core/diagnostics_test.cpp
   unit/core/thread_pool_test.cpp
+  unit/core/cancel_test.cpp
   unit/csg/csg_test.cpp
   unit/csg/clean_mesh_test.cpp
   unit/csg/solids_test.cpp
@@ -51,6 +52,7 @@ add_executable(r3d_unit_tests
   unit/raster/clip_test.cpp
   unit/raster/lines_test.cpp
   unit/raster/rasterizer_test.cpp
+  unit/raytrace/ray_tracer_test.cpp
   unit/render/renderer_geometry_test.cpp
   unit/render/renderer_lighting_test.cpp
   unit/render/renderer_test.cpp
@@ -86,6 +88,8 @@ if(TARGET render3d_cli)
     --render3d $<TARGET_FILE:render3d_cli> --out ${PROJECT_BINARY_DIR}/gallery --markdown "")
   add_test(NAME drawings COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/docs/drawings.py
     --render3d $<TARGET_FILE:render3d_cli> --out ${PROJECT_BINARY_DIR}/drawings --markdown "")
+  add_test(NAME batch_pictures COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/docs/batch.py
+    --render3d $<TARGET_FILE:render3d_cli> --out ${PROJECT_BINARY_DIR}/batch_pictures --data ${R3D_TEST_DATA_DIR} --quick)
   function(r3d_add_cli_test name script)
     add_test(NAME ${name} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}
       $<TARGET_FILE:render3d_cli>)
@@ -96,6 +100,8 @@ if(TARGET render3d_cli)
   r3d_add_cli_test(cli.molecule_terrain molecule_terrain_test.py)
   r3d_add_cli_test(cli.modeling modeling_test.py)
   r3d_add_cli_test(cli.startup startup_test.py)
+  r3d_add_cli_test(cli.raytrace raytrace_test.py)
+  r3d_add_cli_test(cli.batch batch_test.py)
 endif()
 
 # The library's house rules (tests/lint).
@@ -139,6 +145,11 @@ if(TARGET render3d_cli)
     $<TARGET_FILE:render3d_cli>)
   set_tests_properties(cli.security PROPERTIES LABELS cli TIMEOUT 600
     ENVIRONMENT "R3D_TEST_DATA_DIR=${R3D_TEST_DATA_DIR}")
+  # The editor server's (items 4, 8, 9, 10): deadlines, cancellation, slow clients, other
+  # sites' pages, files outside the scene's folder.
+  add_test(NAME editor.security COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/security/editor_security_test.py
+    $<TARGET_FILE:render3d_cli>)
+  set_tests_properties(editor.security PROPERTIES LABELS "editor;security" TIMEOUT 300 PROCESSORS 2)
 endif()
 
 # The web editor: API, page source model, the page in headless Chromium.

@@ -29,7 +29,7 @@ if(NOT DEFINED SKBUILD_PROJECT_NAME)
   set(R3D_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/render3d)
   set(R3D_PYTHON_PACKAGE_DIR ${R3D_PYTHON_PACKAGE_DIR} PARENT_SCOPE)  # for tests.cmake
   set_target_properties(_render3d PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${R3D_PYTHON_PACKAGE_DIR})
-  foreach(f __init__.py _render3d.pyi py.typed)
+  foreach(f __init__.py batch.py _render3d.pyi py.typed)
     configure_file(${CMAKE_CURRENT_SOURCE_DIR}/render3d/${f} ${R3D_PYTHON_PACKAGE_DIR}/${f} COPYONLY)
   endforeach()
   # The standard library where the wheel has it (a link: edits show without a rebuild).
@@ -46,7 +46,23 @@ else()
 endif()
 install(TARGETS _render3d LIBRARY DESTINATION ${R3D_PYTHON_INSTALL_DIR} COMPONENT python)
 # The image plugin (JPEG, TIFF, EXR) beside the module, where io/image_plugin.cpp looks first.
+# The wheel keeps it but not OpenImageIO's ~250 libraries (tests/wheel/build_wheel.sh): it
+# loads where the system has OpenImageIO 2.4 (Debian's libopenimageio2.4); PNG never needs it.
 install(TARGETS render3d_oiio LIBRARY DESTINATION ${R3D_PYTHON_INSTALL_DIR} COMPONENT python)
+# The ray tracer's Embree plugin likewise (it loads where the system has Embree 3 and TBB).
+if(TARGET render3d_embree)
+  install(TARGETS render3d_embree LIBRARY DESTINATION ${R3D_PYTHON_INSTALL_DIR} COMPONENT python)
+endif()
+# The wheel's fonts, for machines with none installed (text/font_lookup.cpp looks in fonts/
+# beside the module): the Liberation fonts (SIL Open Font License) of the build machine, the
+# same files the CLI's fontconfig finds there, so text() draws the same pixels.
+if(DEFINED SKBUILD_PROJECT_NAME)
+  find_path(R3D_LIBERATION_FONTS LiberationSans-Regular.ttf PATHS /usr/share/fonts/truetype/liberation2 REQUIRED)
+  install(DIRECTORY ${R3D_LIBERATION_FONTS}/ DESTINATION ${R3D_PYTHON_INSTALL_DIR}/fonts COMPONENT python
+    FILES_MATCHING PATTERN "*.ttf")
+  install(FILES /usr/share/doc/fonts-liberation2/copyright DESTINATION ${R3D_PYTHON_INSTALL_DIR}/fonts
+    RENAME LICENSE COMPONENT python)
+endif()
 # The standard library's .scad files (use <render3d/NAME.scad>) go into the package too, where
 # lang/library_folder.cpp looks next to the module: render3d/libraries/render3d/.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/r3d/lang/stdlib/render3d DESTINATION ${R3D_PYTHON_INSTALL_DIR}/libraries

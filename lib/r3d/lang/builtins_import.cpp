@@ -1,6 +1,7 @@
 // import() of meshes (STL, OFF, OBJ, PLY through OpenMesh) and DXF drawings, and the DXF
 // functions dxf_dim() and dxf_cross(), as OpenSCAD 2021.01 has them. A mesh becomes a leaf as
 // it is: an open one is drawn (with a warning) but fails clearly in a boolean.
+#include "r3d/core/cancel.h"
 #include "r3d/csg/evaluate.h"
 #include "r3d/csg/evaluate_2d.h"
 #include "r3d/io/dxf_io.h"
@@ -48,6 +49,7 @@ Polygon2d read_dxf_shape(ModuleCall& c, const std::string& path, const Value& la
   try {
     d = read_dxf(path, dxf_options(layer, origin, scale, c.resolution()), found);
   } catch (const Error& e) {
+    rethrow_if_cancelled();  // a deadline is not the file's error
     c.fail(e.what());
   }
   for (const Diagnostic& w : found.all()) c.warn(w.message);
@@ -66,7 +68,7 @@ Polygon2d extrude_file_shape(ModuleCall& c, const Value& file, const Value& laye
          " will be removed in future releases. Use a child import() instead.");
   c.warn_if_children();
   if (!file.is_string()) c.fail(c.name() + "(file=...) needs the name of a DXF file");
-  const std::string path = data_file_path(file.as_string(), c.loc());
+  const std::string path = c.ev.data_file(file.as_string(), c.loc());
   if (!exists(path)) c.fail("cannot open the DXF file '" + path + "'");
   if (extension_of(path) != ".dxf") c.fail(c.name() + "(file=...) reads DXF files only, not '" + path + "'");
   // Cleaned as a child's shape would be (the drawing's paths may overlap or nest).
@@ -86,7 +88,7 @@ csg::NodePtr m_import(ModuleCall& c) {
   if (layer.is_undef() && a[8].is_string()) layer = a[8];
   c.warn_if_children();
   if (!file.is_string()) c.fail("import() needs file = \"name\" (STL, OFF, OBJ, PLY or DXF)");
-  const std::string path = data_file_path(file.as_string(), c.loc());
+  const std::string path = c.ev.data_file(file.as_string(), c.loc());
   if (!exists(path)) c.fail("cannot open the imported file '" + path + "'");
   const std::string ext = extension_of(path);
   if (ext == ".dxf") {
@@ -100,6 +102,7 @@ csg::NodePtr m_import(ModuleCall& c) {
   try {
     mesh = ext == ".off" ? read_off(path) : read_mesh(path, &info);
   } catch (const Error& e) {
+    rethrow_if_cancelled();  // a deadline is not the file's error
     // A place in the file is the error's own, the call a note under it.
     if (e.loc().line > 0) c.ev.fail(e.message(), e.loc(), {Note("imported", c.loc())});
     c.fail(std::string("cannot import '") + path + "': " + e.message());
@@ -127,7 +130,7 @@ DxfFunctionArgs dxf_function_args(FunctionCall& c, const char* fname) {
   auto a = bind_args(c.ev, c.args, {"file", "layer", "origin", "scale", "name"});
   if (!a[0].is_string()) c.ev.fail(std::string(fname) + "() needs file = \"name.dxf\"", c.args.loc);
   DxfFunctionArgs out;
-  out.path = data_file_path(a[0].as_string(), c.args.loc);
+  out.path = c.ev.data_file(a[0].as_string(), c.args.loc);
   if (!exists(out.path)) c.ev.fail("cannot open the DXF file '" + out.path + "'", c.args.loc);
   Resolution res;
   out.options = dxf_options(a[1], a[2], a[3], res);
@@ -140,6 +143,7 @@ DxfDrawing read_or_fail(FunctionCall& c, const DxfFunctionArgs& a) {
   try {
     return read_dxf(a.path, a.options, ignored);
   } catch (const Error& e) {
+    rethrow_if_cancelled();  // a deadline is not the file's error
     c.ev.fail(e.what(), c.args.loc);
   }
 }

@@ -1,6 +1,7 @@
 // terrain(file, size, base, closed, center, step): an elevation grid (ESRI .asc, .csv, PNG heightmap)
 // as a solid of a predictable size; heightfield(f, x, y, steps, closed, bottom): the surface
 // z = f(x, y) of a function literal over a rectangle.
+#include "r3d/core/cancel.h"
 #include "r3d/io/dem_io.h"
 #include "r3d/lang/solid_modules.h"
 #include "r3d/modeling/height_solid.h"
@@ -39,7 +40,7 @@ csg::NodePtr m_terrain(ModuleCall& c) {
   if (!a[0].is_string()) c.fail("terrain() needs file = \"name.asc\" (or .csv, .png)");
   const bool closed = bool_arg(c, a[3], "closed", true);
   const bool center = bool_arg(c, a[4], "center", false);
-  const std::string path = data_file_path(a[0].as_string(), c.loc());
+  const std::string path = c.ev.data_file(a[0].as_string(), c.loc());
   int step = 1;
   if (!a[5].is_undef()) {
     if (!a[5].is_number() || !(a[5].as_number() >= 1) || a[5].as_number() != std::floor(a[5].as_number()))
@@ -62,6 +63,7 @@ csg::NodePtr m_terrain(ModuleCall& c) {
     try {
       return read();
     } catch (const Error& e) {
+      rethrow_if_cancelled();  // a deadline is not the file's error
       if (e.loc().line == 0) c.fail(e.message());
       c.ev.fail(e.message(), e.loc(), {Note("read by terrain()", c.loc())});
     }

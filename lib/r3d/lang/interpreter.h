@@ -42,6 +42,11 @@ struct EvalOptions {
   // Going over either is an EvalError at the place where it happens.
   std::uint64_t max_steps = 0;
   int max_fragments = 0;
+  // When set (a folder): the scene may read files only inside it, links resolved. include and
+  // use may also read the library folders above; data files (import, surface, terrain,
+  // molecules) only this folder. The editor sets the scene's folder, so that a scene from a
+  // stranger cannot bring the user's other files into its messages.
+  std::string confine_to;
   bool preview = false;  // $preview
   double time = 0;       // $t
   // Called with each "ECHO: ..." line as it is produced (also collected in EvalResult::echo).
@@ -72,6 +77,10 @@ struct EvalResult {
   // root's parts by top-level statement, in order (statements that made nothing are left out;
   // with a '!' modifier, that one subtree).
   std::vector<TopLevelNode> top_level;
+  // Every file the evaluation read, first read first: the main file (evaluate_file), include
+  // and use files, and the data files of import(), surface() and the like (`render3d -d`,
+  // batches' up-to-date check). Fonts are not listed.
+  std::vector<std::string> files;
 };
 
 // Throws IoError when the file cannot be read, ParseError for a syntax error, EvalError for

@@ -10,7 +10,7 @@
 namespace r3d::lang {
 
 // A data file named in a scene: relative names are taken from the folder of the file that
-// names it (as OpenSCAD's import() and surface() do).
+// names it (as OpenSCAD's import() and surface() do). Noted as read (EvalResult::files).
 std::string data_file_path(const std::string& name, const SourceLoc& from);
 
 // linear_extrude(file=...) and rotate_extrude(file=...), deprecated in OpenSCAD but accepted

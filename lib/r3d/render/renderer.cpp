@@ -6,7 +6,9 @@
 
 #include "r3d/render/frame.h"
 #include "r3d/render/axes.h"
+#include "r3d/render/ray_pass.h"
 
+#include "r3d/core/cancel.h"
 #include "r3d/core/progress.h"
 #include "r3d/core/thread_pool.h"
 #include "r3d/geometry/edges.h"
@@ -18,6 +20,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <utility>
 #if defined(__SSE2__)
 #include <immintrin.h>
 #endif
@@ -109,6 +112,7 @@ int shadow_map_size(const RenderOptions& opt, int width, int height) {
 // triangles as the view (wireframes, which show no faces, cast nothing).
 void shadow_pass(Frame& f, const RenderOptions& opt, unsigned threads) {
   if (opt.draw && *opt.draw != DrawMode::surface) return;
+  if (std::none_of(f.lights.begin(), f.lights.end(), [](const ShadingLight& l) { return l.shadows; })) return;
   std::vector<const Mesh*> casters;
   Bounds bounds;
   for (const auto& p : f.objects) {
@@ -156,17 +160,19 @@ void setup_chunk(Frame& f, std::size_t c) {
       if (setup_triangle(poly[0], poly[i], poly[i + 1], f.width, f.height, obj->cull, prim, st))
         chunk.tris.push_back(st);
   }
-  // Counting sort into bands, keeping submission order within each band.
+  // Counting sort into bands, keeping submission order within each band. Each triangle's
+  // first and last band are found once (two integer divisions, which cost more than the rest).
+  std::vector<std::pair<int, int>> bands(chunk.tris.size());
   chunk.band_start.assign(f.bands + 1, 0);
-  for (const auto& st : chunk.tris)
-    for (int b = st.row_min / f.band_rows; b <= st.row_max / f.band_rows; ++b) ++chunk.band_start[b + 1];
+  for (std::size_t i = 0; i < chunk.tris.size(); ++i) {
+    bands[i] = {chunk.tris[i].row_min / f.band_rows, chunk.tris[i].row_max / f.band_rows};
+    for (int b = bands[i].first; b <= bands[i].second; ++b) ++chunk.band_start[b + 1];
+  }
   for (int b = 0; b < f.bands; ++b) chunk.band_start[b + 1] += chunk.band_start[b];
   chunk.order.resize(chunk.band_start[f.bands]);
   std::vector<std::uint32_t> fill(chunk.band_start.begin(), chunk.band_start.end() - 1);
-  for (std::uint32_t i = 0; i < chunk.tris.size(); ++i) {
-    const auto& st = chunk.tris[i];
-    for (int b = st.row_min / f.band_rows; b <= st.row_max / f.band_rows; ++b) chunk.order[fill[b]++] = i;
-  }
+  for (std::uint32_t i = 0; i < chunk.tris.size(); ++i)
+    for (int b = bands[i].first; b <= bands[i].second; ++b) chunk.order[fill[b]++] = i;
 }
 
 // Projects the feature edges of wireframe objects into screen segments.
@@ -207,6 +213,12 @@ std::shared_ptr<const Mesh> shading_mesh(const Object& object, const Material& d
   return object.mesh;
 }
 
+RendererKind parse_renderer(std::string_view name, std::string_view what) {
+  if (name == "raster") return RendererKind::raster;
+  if (name == "raytrace") return RendererKind::raytrace;
+  throw UsageError(std::string(what) + ": expected 'raster' or 'raytrace', got '" + std::string(name) + "'");
+}
+
 RenderResult render(const Scene& scene, const RenderOptions& options) {
   RenderResult result;
   render_into(scene, options, result);
@@ -222,7 +234,8 @@ void prepare_frame(const Scene& scene, const RenderOptions& opt, unsigned thread
   if (std::int64_t(opt.width) * opt.aa > (1 << 16) || std::int64_t(opt.height) * opt.aa > (1 << 16))
     throw UsageError("image too large: at most 65536 samples per side");
   const double aspect = double(opt.width) / opt.height;
-  const double axes = scene.axes > 0 ? scene.axes : opt.axes ? default_axes_length(scene.bounds()) : 0.0;
+  const Bounds bounds = scene.bounds(threads);
+  const double axes = scene.axes > 0 ? scene.axes : opt.axes ? default_axes_length(bounds) : 0.0;
   ViewOptions view = opt.view;
   if (axes > 0)
     for (int i = 0; i < 3; ++i) {
@@ -231,7 +244,7 @@ void prepare_frame(const Scene& scene, const RenderOptions& opt, unsigned thread
       view.also_in_depth.add(end);
       view.also_in_depth.add(-end);
     }
-  cam = resolve_camera(scene, view, aspect);
+  cam = resolve_camera(scene, bounds, view, aspect);
   f.aa = opt.aa;
   f.width = opt.width * opt.aa;
   f.height = opt.height * opt.aa;
@@ -282,6 +295,35 @@ void stream_copy(float* dst, const float* src, std::size_t n) {
   std::copy_n(src, n, dst);
 }
 
+// A thread's visibility buffer, kept from band to band. Only the columns a band covered are
+// reset after it, rather than the whole buffer before each band: most of a frame's samples
+// are often background, written by no triangle.
+class BandKeys {
+ public:
+  VisBand begin(int width, int y0, int y1) {
+    const std::size_t n = std::size_t(y1 - y0) * width;
+    if (!clean_) keys_.assign(std::max(n, keys_.size()), kEmptyKey);
+    else if (keys_.size() < n) keys_.resize(n, kEmptyKey);
+    clean_ = false;  // until end(): an exception in between leaves the buffer to be cleared
+    covered_.assign(std::size_t(y1 - y0), kNoColumns);
+    width_ = width;
+    return {keys_.data(), width, y0, y1, covered_.data()};
+  }
+  void end() {
+    for (std::size_t r = 0; r < covered_.size(); ++r)
+      if (covered_[r].first <= covered_[r].last)
+        std::fill(keys_.begin() + r * width_ + covered_[r].first, keys_.begin() + r * width_ + covered_[r].last + 1,
+                  kEmptyKey);
+    clean_ = true;
+  }
+
+ private:
+  std::vector<VisKey> keys_;
+  std::vector<RowSpan> covered_;
+  std::size_t width_ = 0;
+  bool clean_ = false;  // every key empty
+};
+
 // Band b: scanline Z-buffer, shading, resolve. Pixel row py goes to row py - first_row of
 // out's images.
 void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, RenderResult& out, int first_row) {
@@ -289,12 +331,13 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
   const float inv_samples = 1.0f / float(aa * aa);
   const int y0 = int(b) * f.band_rows, y1 = std::min(f.height, y0 + f.band_rows);
   // A band's visibility buffer is small enough to stay in cache while it is drawn and shaded.
-  thread_local std::vector<VisKey> keys;
-  keys.assign(std::size_t(y1 - y0) * f.width, kEmptyKey);
-  const VisBand band{keys.data(), f.width, y0, y1};
+  thread_local BandKeys band_keys;
+  const VisBand band = band_keys.begin(f.width, y0, y1);
   for (const Chunk& chunk : f.chunks)
-    for (std::uint32_t i = chunk.band_start[b]; i < chunk.band_start[b + 1]; ++i)
+    for (std::uint32_t i = chunk.band_start[b]; i < chunk.band_start[b + 1]; ++i) {
+      if ((i & 16383) == 0) check_cancelled();
       rasterize(chunk.tris[chunk.order[i]], band);
+    }
   thread_local std::vector<std::uint16_t> lines;
   if (!f.segments.empty()) {
     lines.assign(std::size_t(y1 - y0) * f.width, 0);
@@ -310,6 +353,7 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
   id.resize(f.width);
   normal.resize(f.width);
   for (int py = y0 / aa; py < y1 / aa; ++py) {
+    check_cancelled();  // per pixel row: aa x aa samples each
     const int oy = py - first_row;
     float* rgba_out = out.color.pixel(0, oy);
     for (int sy = 0; sy < aa; ++sy) {
@@ -319,7 +363,7 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
                          aov_row && opt.want_id ? id.data() : nullptr,
                          aov_row && opt.want_normal ? normal.data() : nullptr};
       float* row_rgba = samples.data() + std::size_t(sy) * f.width * 4;
-      shade_row(f, keys.data() + std::size_t(row - y0) * f.width, row, row_rgba, aovs);
+      shade_row(f, band.keys + std::size_t(row - y0) * f.width, row, band.covered[row - y0], row_rgba, aovs);
       if (!f.segments.empty()) {
         const std::uint16_t* mask = lines.data() + std::size_t(row - y0) * f.width;
         for (int col = 0; col < f.width; ++col)
@@ -351,6 +395,7 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
           for (int k = 0; k < 3; ++k) out.normal.at(px, oy, k) = normal[c][k];
       }
   }
+  band_keys.end();
 }
 
 }  // namespace
@@ -376,6 +421,17 @@ void render_into(const Scene& scene, const RenderOptions& opt, RenderResult& res
     return;
   }
   const unsigned threads = resolve_threads(opt.threads);
+  if (opt.renderer == RendererKind::raytrace) {
+    std::vector<std::unique_ptr<Object>> extra;
+    const auto tracer = prepare_ray_tracer(scene, opt, threads, result.camera, extra);
+    fit_image(result.color, true, opt.width, opt.height, 4);
+    fit_image(result.depth, opt.want_depth, opt.width, opt.height, 1);
+    fit_image(result.id, opt.want_id, opt.width, opt.height, 1);
+    fit_image(result.normal, opt.want_normal, opt.width, opt.height, 3);
+    Progress progress(opt.progress, std::size_t((opt.height + kRayBandRows - 1) / kRayBandRows), "render", "bands");
+    trace_bands(*tracer, opt, 0, opt.height, result, threads, &progress);
+    return;
+  }
   Frame f;
   prepare_frame(scene, opt, threads, result.camera, f);
   fit_image(result.color, true, opt.width, opt.height, 4);
@@ -394,6 +450,25 @@ void render_into(const Scene& scene, const RenderOptions& opt, RenderResult& res
 
 void render_rows(const Scene& scene, const RenderOptions& opt, const RowSink& sink) {
   const unsigned threads = resolve_threads(opt.threads);
+  if (opt.renderer == RendererKind::raytrace) {
+    // Blocks of rows as the rasterizer's windows: memory bounded by the block, not the frame.
+    std::vector<std::unique_ptr<Object>> extra;
+    RenderResult block;
+    const auto tracer = prepare_ray_tracer(scene, opt, threads, block.camera, extra);
+    const int rows = int(2 * threads) * kBandPixelRows;
+    fit_image(block.color, true, opt.width, rows, 4);
+    fit_image(block.depth, opt.want_depth, opt.width, rows, 1);
+    fit_image(block.id, opt.want_id, opt.width, rows, 1);
+    fit_image(block.normal, opt.want_normal, opt.width, rows, 3);
+    Progress progress(opt.progress, std::size_t((opt.height + rows - 1) / rows), "render", "blocks");
+    for (int first = 0; first < opt.height; first += rows) {
+      const int n = std::min(rows, opt.height - first);
+      trace_bands(*tracer, opt, first, n, block, threads, nullptr);
+      progress.step();
+      sink(first, n, block);
+    }
+    return;
+  }
   Frame f;
   RenderResult block;
   prepare_frame(scene, opt, threads, block.camera, f);

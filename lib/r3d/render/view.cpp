@@ -138,7 +138,10 @@ std::optional<Camera> camera_from_values(const std::vector<double>& v) {
 }
 
 Camera resolve_camera(const Scene& scene, const ViewOptions& options, double aspect) {
-  const Bounds bounds = scene.bounds();
+  return resolve_camera(scene, scene.bounds(), options, aspect);
+}
+
+Camera resolve_camera(const Scene& scene, const Bounds& bounds, const ViewOptions& options, double aspect) {
   const Bounds fit = bounds.empty() ? Bounds{vec3(-1), vec3(1)} : bounds;
   bool viewall = options.viewall, autocenter = options.autocenter;
   Camera cam;
@@ -185,6 +188,19 @@ std::vector<Light> resolve_lights(const Scene& scene, const Camera& camera) {
   // A viewing light, as OpenSCAD's: no shadows unless asked for (RenderOptions::shadows).
   light.shadows = false;
   return {light};
+}
+
+AreaLightAxes area_light_axes(const Light& light, const vec3& target) {
+  AreaLightAxes a;
+  if (light.kind != Light::Kind::point || !(light.size > 0)) return a;
+  vec3 d = target - light.position;
+  d = glm::length(d) > 0 ? glm::normalize(d) : vec3(0, 0, -1);
+  // Any side square to d will do; this one keeps axis1 horizontal unless d is vertical.
+  const vec3 helper = std::abs(d.z) > 0.99 ? vec3(0, 1, 0) : vec3(0, 0, 1);
+  const vec3 u = glm::normalize(glm::cross(d, helper));
+  a.axis1 = u * light.size;
+  a.axis2 = glm::normalize(glm::cross(d, u)) * light.size;
+  return a;
 }
 
 }  // namespace r3d

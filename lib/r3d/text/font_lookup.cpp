@@ -1,10 +1,12 @@
 #include "r3d/text/font_lookup.h"
 
+#include "r3d/core/code_location.h"
 #include "r3d/core/error.h"
 
 #include <fontconfig/fontconfig.h>
 
 #include <cctype>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 
@@ -16,9 +18,40 @@ struct PatternDeleter {
 };
 using Pattern = std::unique_ptr<FcPattern, PatternDeleter>;
 
-// One configuration for the process, loaded from the system's fontconfig files on first use.
+// Where the system has no fontconfig file (a bare container): a cache folder (fontconfig
+// complains without one) and no fonts but the bundled ones.
+constexpr const char* kBareConfig =
+    "<fontconfig><cachedir prefix=\"xdg\">fontconfig</cachedir></fontconfig>";
+
+bool has_cache_folder(FcConfig* c) {
+  FcStrList* folders = FcConfigGetCacheDirs(c);
+  const bool any = folders && FcStrListNext(folders);
+  if (folders) FcStrListDone(folders);
+  return any;
+}
+
+// The system's fontconfig configuration, plus the fonts shipped beside the library (the
+// Python wheel's render3d/fonts/, for machines with no fonts installed). The system file is
+// parsed quietly into a configuration of our own: FcConfigFilename(nullptr) or
+// FcInitLoadConfigAndFonts() would load fontconfig's default one first and print its errors
+// on a machine without /etc/fonts.
+FcConfig* load_config() {
+  FcConfig* c = FcConfigCreate();
+  if (!c) return nullptr;
+  FcConfigParseAndLoad(c, nullptr, FcFalse);  // true even when there is no file
+  if (!has_cache_folder(c))
+    FcConfigParseAndLoadFromMemory(c, reinterpret_cast<const FcChar8*>(kBareConfig), FcFalse);
+  std::error_code ec;
+  const std::filesystem::path bundled = code_folder() / "fonts";
+  if (!code_folder().empty() && std::filesystem::is_directory(bundled, ec))
+    FcConfigAppFontAddDir(c, reinterpret_cast<const FcChar8*>(bundled.c_str()));
+  FcConfigBuildFonts(c);
+  return c;
+}
+
+// One configuration for the process, loaded on first use.
 FcConfig* config() {
-  static FcConfig* c = FcInitLoadConfigAndFonts();
+  static FcConfig* c = load_config();
   return c;
 }
 
