@@ -240,6 +240,52 @@ class Cli(unittest.TestCase):
         self.assertAlmostEqual(volume["difference"] + volume["intersection"], 64, places=9)
         self.assertAlmostEqual(volume["union"] + volume["intersection"], 128, places=9)
 
+    def test_many_part_booleans_same_bytes_any_threads(self):
+        # A plate loses its 36 holes in one boolean and a grid of touching cubes is united by a
+        # tree of booleans over their boxes, halves in parallel (csg/evaluate.cpp): the OFF
+        # must be the same bytes at 1 and 2 threads, closed (every edge once each way) and of
+        # the expected volume. A self-crossing polyhedron() among them is still refused.
+        import math
+        hole = 16 * math.sin(2 * math.pi / 16) / 2  # area of a $fn = 16 circle of radius 1
+        cases = {
+            "plate": ("difference() { cube([24, 24, 2]); for (i = [0:5], j = [0:5]) "
+                      "translate([2 + 4 * i, 2 + 4 * j, -1]) cylinder(r = 1, h = 4, $fn = 16); }",
+                      24 * 24 * 2 - 36 * hole * 2),
+            "cubes": ("union() for (i = [0:5], j = [0:5], k = [0:2]) translate([i, j, k]) cube(1);", 108.0),
+        }
+        for name, (src, volume) in cases.items():
+            with self.subTest(case=name):
+                path = self.out(name + ".scad")
+                open(path, "w").write(src + "\n")
+                outs = []
+                for threads in ("1", "2"):
+                    off = self.out(f"{name}.{threads}.off")
+                    p = run("export", path, "-o", off, "--werror", "--threads", threads)
+                    self.assertEqual((p.returncode, p.stderr), (0, ""))
+                    outs.append(open(off, "rb").read())
+                self.assertEqual(outs[0], outs[1])
+                words = outs[0].decode().split()
+                nv, nf = int(words[1]), int(words[2])
+                points = [tuple(float(x) for x in words[4 + 3 * i:7 + 3 * i]) for i in range(nv)]
+                at = 4 + 3 * nv
+                edges, total = {}, 0.0
+                for i in range(nf):
+                    a, b, c = (points[int(x)] for x in words[at + 4 * i + 1:at + 4 * i + 4])
+                    for e in ((a, b), (b, c), (c, a)):
+                        edges[e] = edges.get(e, 0) + 1
+                    total += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                              a[2] * (b[0] * c[1] - b[1] * c[0])) / 6
+                self.assertTrue(all(n == 1 and edges.get((e[1], e[0])) == 1 for e, n in edges.items()))
+                self.assertAlmostEqual(total, volume, places=9)
+        bad = self.out("bad.scad")
+        open(bad, "w").write("union() { cube(3);\n  polyhedron(points = [[0,0,0],[2,0,0],[0,2,0],[0,0,2],"
+                             "[0.5,0.5,0.5],[2.5,0.5,0.5],[0.5,2.5,0.5],[0.5,0.5,2.5]], faces = [[0,1,2],[0,3,1],"
+                             "[0,2,3],[1,3,2],[4,5,6],[4,7,5],[4,6,7],[5,7,6]]); }\n")
+        p = run("export", bad, "-o", self.out("bad.off"))
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("bad.scad:2:", p.stderr)
+        self.assertIn("intersects itself", p.stderr)
+
     def test_2d_export_dxf_and_svg(self):
         scad = self.out("ring.scad")
         open(scad, "w").write("difference() { square(10, center=true); square(4, center=true); }\n")

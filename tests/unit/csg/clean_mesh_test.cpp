@@ -270,6 +270,14 @@ TEST_CASE("clean meshes: unions of many parts and plates with many holes, the sa
     const Mesh& m = by_threads[0];
     check_clean(m);
     if (volume > 0) CHECK(signed_volume(m) == Approx(volume).epsilon(1e-12));
+    // The oracle: every boolean by Nef_polyhedron_3 instead of corefinement.
+    Diagnostics d;
+    auto r = lang::evaluate_source(src, "test.scad", {}, d);
+    EvaluateOptions nef;
+    nef.force_nef = true;
+    Mesh by_nef;
+    for (const auto& p : evaluate(r.root, d, nef)) by_nef.append(p.mesh);
+    CHECK(signed_volume(m) == Approx(signed_volume(by_nef)).epsilon(1e-12));
     for (std::size_t t = 1; t < by_threads.size(); ++t) {
       CHECK(by_threads[t].positions == m.positions);
       CHECK(by_threads[t].triangles == m.triangles);
