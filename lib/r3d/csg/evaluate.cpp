@@ -391,6 +391,31 @@ class Evaluator {
     return out;
   }
 
+  // A cluster in two for unite(): its members by box centre along an axis, and how many go
+  // first. The cut falls between two distinct centres, nearest the middle, on the longest axis
+  // that has one: a grid of touching cubes splits between layers, so each half is a box, not a
+  // staircase whose cubes meet at edges only (a non-manifold union, which only the slow Nef
+  // path takes). Without any such cut, the middle.
+  static std::pair<std::vector<std::size_t>, std::size_t> halves(const Value& all, const std::vector<std::size_t>& cluster,
+                                                                 const Bounds& box) {
+    const vec3 extent = box.max - box.min;
+    int axes[3] = {0, 1, 2};
+    std::stable_sort(axes, axes + 3, [&](int a, int b) { return extent[a] > extent[b]; });
+    auto centre = [&](std::size_t i, int axis) { return all[i].bounds.min[axis] + all[i].bounds.max[axis]; };
+    std::vector<std::size_t> order;
+    for (int axis : axes) {
+      order = cluster;
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return centre(a, axis) < centre(b, axis); });
+      const std::size_t mid = order.size() / 2;
+      for (std::size_t d = 0; d <= mid; ++d) {
+        // Between k - 1 and k, for k = mid - d and mid + d, the lower first.
+        for (std::size_t k : {mid - d, mid + d})
+          if (k > 0 && k < order.size() && centre(order[k - 1], axis) < centre(order[k], axis)) return {order, k};
+      }
+    }
+    return {order, order.size() / 2};
+  }
+
   // The union of exact components, as components apart from each other. Each cluster of
   // overlapping boxes is halved along its longest side (by the boxes' centres), the halves
   // united on their own, in parallel while `threads` allows, and then joined: only the parts
@@ -410,14 +435,9 @@ class Evaluator {
         box.add(all[i].bounds.min);
         box.add(all[i].bounds.max);
       }
-      const vec3 extent = box.max - box.min;
-      const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
-      std::vector<std::size_t> order = cluster;
-      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        return all[a].bounds.min[axis] + all[a].bounds.max[axis] < all[b].bounds.min[axis] + all[b].bounds.max[axis];
-      });
+      const auto [order, cut] = halves(all, cluster, box);
       Value half[2];
-      for (std::size_t k = 0; k < order.size(); ++k) half[k < order.size() / 2 ? 0 : 1].push_back(std::move(all[order[k]]));
+      for (std::size_t k = 0; k < order.size(); ++k) half[k < cut ? 0 : 1].push_back(std::move(all[order[k]]));
       Value united[2];
       const unsigned each = threads / 2;
       parallel_each(2, [&](std::size_t h) {

@@ -287,10 +287,15 @@ class Merger {
     mark_nesting_depths(cdt);
 
     // The new triangles must cover what the old ones did: equal projected areas, exactly.
-    auto area2 = [&](const Point& a, const Point& b, const Point& c) {
+    // On the exact numbers themselves (the points are settled): a sum of lazy numbers would
+    // be a chain as long as the region, evaluated node by node (a plate with 400 holes: a
+    // third of its boolean's time).
+    using ExactFT = Kernel::Exact_kernel::FT;  // a value, not one of gmpxx's expression templates
+    auto area2 = [&](const Point& pa, const Point& pb, const Point& pc) -> ExactFT {
+      const auto &a = CGAL::exact(pa), &b = CGAL::exact(pb), &c = CGAL::exact(pc);
       return (b[u] - a[u]) * (c[w] - a[w]) - (b[w] - a[w]) * (c[u] - a[u]);
     };
-    Kernel::FT before = 0, after = 0;
+    ExactFT before = 0, after = 0;
     for (FaceIndex f : region_faces_[r]) {
       const HalfedgeIndex h = sm_.halfedge(f);
       before += area2(point(sm_.source(h)), point(sm_.target(h)), point(sm_.target(sm_.next(h))));
