@@ -316,6 +316,43 @@ bool self_intersects(const std::vector<DoubleKernel::Point_3>& points, const std
   return PMP::does_self_intersect(sm);
 }
 
+// Whether the triangles form a closed, consistently oriented 2-manifold: every directed edge
+// once, its reverse once, and the triangles at each vertex one fan. Strictly stronger than
+// CGAL's is_polygon_soup_a_polygon_mesh (which also allows borders), and a hash map instead
+// of its ordered sets: for a valid input a fraction of its time. False says nothing; the
+// caller then asks CGAL's test.
+bool closed_oriented_manifold(std::size_t points, const std::vector<std::array<std::size_t, 3>>& polys) {
+  std::unordered_map<std::uint64_t, std::uint32_t> face_of;  // directed edge -> triangle
+  face_of.reserve(polys.size() * 3);
+  auto key = [](std::size_t a, std::size_t b) { return (std::uint64_t(a) << 32) | std::uint64_t(b); };
+  if (points >= (std::size_t(1) << 32)) return false;
+  std::vector<std::uint32_t> fans(points, 0);  // triangles at each vertex
+  for (std::size_t f = 0; f < polys.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      if (!face_of.emplace(key(polys[f][k], polys[f][(k + 1) % 3]), std::uint32_t(f)).second) return false;
+      ++fans[polys[f][k]];
+    }
+  std::vector<char> seen(points, 0);
+  for (std::size_t f = 0; f < polys.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t v = polys[f][k];
+      if (seen[v]) continue;
+      seen[v] = 1;
+      // Around v: from the triangle (v, x, y) to the one holding x -> v, until back at f.
+      std::size_t g = f, steps = 0;
+      do {
+        const auto& t = polys[g];
+        const int at = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+        const auto it = face_of.find(key(t[(at + 1) % 3], v));
+        if (it == face_of.end()) return false;  // a border
+        g = it->second;
+        if (++steps > fans[v]) return false;
+      } while (g != f);
+      if (steps != fans[v]) return false;  // more than one fan: a pinched vertex
+    }
+  return true;
+}
+
 std::vector<SoupTriangle> soup_of(const std::vector<std::array<std::size_t, 3>>& polys, int material) {
   std::vector<SoupTriangle> out;
   out.reserve(polys.size());
@@ -405,7 +442,7 @@ FromMeshResult from_mesh(const Mesh& mesh, int material, const Origin& origin, b
                                     (degenerate > 1 ? "s" : ""));
 
     FromMeshResult result;
-    if (!PMP::is_polygon_soup_a_polygon_mesh(polys)) {
+    if (!closed_oriented_manifold(dpoints.size(), polys) && !PMP::is_polygon_soup_a_polygon_mesh(polys)) {
       // Inconsistent winding can be fixed: orient_polygon_soup then adds no points. Where it
       // would have to (an edge with more than two triangles, a vertex with several fans of
       // them), closed shells may be touching.
