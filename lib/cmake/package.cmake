@@ -11,7 +11,8 @@ set(R3D_PUBLIC_HEADERS
   r3d/math/types.h
   r3d/geometry/mesh.h r3d/geometry/polygon2d.h
   r3d/image/image.h r3d/image/color.h r3d/image/compare.h
-  r3d/scene/camera.h r3d/scene/light.h r3d/scene/material.h r3d/scene/scene.h
+  r3d/scene/camera.h r3d/scene/light.h r3d/scene/material.h r3d/scene/scene.h r3d/scene/texture.h
+  r3d/image/texture_sampler.h
   r3d/render/renderer.h r3d/render/view.h r3d/render/stereo.h
   r3d/csg/csg_tree.h r3d/csg/evaluate.h
   r3d/lang/interpreter.h r3d/lang/library_folder.h
