@@ -11,8 +11,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdlib>
+#include <deque>
 #include <exception>
 #include <filesystem>
+#include <mutex>
 #include <unistd.h>
 
 namespace r3d::image_plugin {
@@ -99,6 +101,16 @@ struct Handle {
   int channels;  // looked up: 1 (grey) or 3
 };
 
+// The handles live as long as the process (the TextureSystem owns the files): kept here, so
+// that they stay reachable and are never freed under a renderer still holding one.
+Handle* keep(const Handle& h) {
+  static std::mutex mutex;
+  static std::deque<Handle> handles;
+  const std::lock_guard lock(mutex);
+  handles.push_back(h);
+  return &handles.back();
+}
+
 }  // namespace
 
 void* open_as_stored(const std::string& path, TextureInfo& info, std::string& error) try {
@@ -115,18 +127,17 @@ void* open_as_stored(const std::string& path, TextureInfo& info, std::string& er
   info.channels = spec.nchannels;
   const std::string space = spec.get_string_attribute("oiio:ColorSpace");
   info.srgb = OIIO::Strutil::icontains(space, "srgb");
-  auto* out = new Handle{h, spec.nchannels >= 3 ? 3 : 1};
+  const Handle out{h, spec.nchannels >= 3 ? 3 : 1};
   // One look-up over the whole image reads every pixel (to make the MIP levels): a damaged file
   // fails here, before any rendering.
   OIIO::TextureOpt opt = options(Wrap::clamp, Filter::anisotropic);
   float rgb[3];
-  if (!ts.texture(h, nullptr, opt, 0.5f, 0.5f, 1.0f, 0.0f, 0.0f, 1.0f, out->channels, rgb)) {
+  if (!ts.texture(h, nullptr, opt, 0.5f, 0.5f, 1.0f, 0.0f, 0.0f, 1.0f, out.channels, rgb)) {
     error = ts.geterror();
     if (error.empty()) error = "its pixels cannot be read";
-    delete out;
     return nullptr;
   }
-  return out;
+  return keep(out);
 } catch (const std::exception& e) {
   error = e.what();
   return nullptr;
