@@ -16,6 +16,7 @@ R3D = None
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
 import pngfile  # noqa: E402
+from scratch import ScratchDirTest  # noqa: E402
 SCENES = os.path.join(HERE, "..", "..", "reference", "scenes")
 DATA = os.path.join(HERE, "..", "..", "..", "shared", "data")
 
@@ -466,21 +467,8 @@ class Cli(unittest.TestCase):
         self.assertEqual(run("diff", a, self.out("missing.png")).returncode, 3)
 
 
-class DiagnosticsOutput(unittest.TestCase):
+class DiagnosticsOutput(ScratchDirTest):
     """--diagnostics text|json and --werror (SPEC section 3, docs/testing.md)."""
-
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.dir = self.tmp.name
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
-    def scene(self, name, text):
-        path = os.path.join(self.dir, name)
-        with open(path, "w") as f:
-            f.write(text)
-        return path
 
     def json_lines(self, stderr):
         """Every stderr line that is not echo output is one JSON object."""

@@ -7,8 +7,9 @@ import hashlib
 import os
 import subprocess
 import sys
-import tempfile
 import unittest
+
+from scratch import ScratchDirTest
 
 R3D = None
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -25,20 +26,7 @@ def run(*args, env=None):
     return subprocess.run([R3D, *args], capture_output=True, text=True, env=env)
 
 
-class RayTrace(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.dir = self.tmp.name
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
-    def scene(self, name, text):
-        path = os.path.join(self.dir, name)
-        with open(path, "w") as f:
-            f.write(text)
-        return path
-
+class RayTrace(ScratchDirTest):
     def digest(self, path):
         with open(path, "rb") as f:
             return hashlib.sha256(f.read()).hexdigest()

@@ -8,9 +8,10 @@ import os
 import struct
 import subprocess
 import sys
-import tempfile
 import unittest
 import xml.etree.ElementTree as ET
+
+from scratch import ScratchDirTest
 
 R3D = None
 SVG = "{http://www.w3.org/2000/svg}"
@@ -50,20 +51,7 @@ def box(lines):
     return min(xs), min(ys), max(xs), max(ys)
 
 
-class Views(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.dir = self.tmp.name
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
-    def scene(self, name, text):
-        path = os.path.join(self.dir, name)
-        with open(path, "w") as f:
-            f.write(text)
-        return path
-
+class Views(ScratchDirTest):
     def test_cube_has_four_visible_lines_per_view(self):
         scene = self.scene("cube.scad", "cube(10);")
         out = os.path.join(self.dir, "cube.svg")

@@ -12,6 +12,21 @@ double default_axes_length(const Bounds& b) {
   return 1.2 * extent;
 }
 
+double axes_length(const Scene& scene, const Bounds& bounds, bool asked) {
+  return scene.axes > 0 ? scene.axes : asked ? default_axes_length(bounds) : 0.0;
+}
+
+ViewOptions view_with_axes(ViewOptions view, double length) {
+  if (length > 0)
+    for (int i = 0; i < 3; ++i) {
+      vec3 end(0);
+      end[i] = length;
+      view.also_in_depth.add(end);
+      view.also_in_depth.add(-end);
+    }
+  return view;
+}
+
 std::vector<Object> axes_objects(double length, const Camera& cam, double aspect, int width, int height,
                                  double pixel, const AxisLabel& label) {
   const mat4 m = camera_matrix(cam, aspect);

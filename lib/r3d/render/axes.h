@@ -7,6 +7,7 @@
 // exactly their colour) and cast no shadows.
 #pragma once
 
+#include "r3d/render/view.h"
 #include "r3d/scene/scene.h"
 
 #include <functional>
@@ -27,5 +28,13 @@ std::vector<Object> axes_objects(double length, const Camera& camera, double asp
 
 // The length --axes draws: a little beyond the scene's farthest extent along any axis.
 double default_axes_length(const Bounds& bounds);
+
+// The length of the axes a render draws (0: none): the scene's axes(), else the default for its
+// bounds when the options ask for axes.
+double axes_length(const Scene& scene, const Bounds& bounds, bool asked);
+
+// The view with the axes' ends kept within the camera's depth range (their letters, past the
+// ends, may still be clipped as before).
+ViewOptions view_with_axes(ViewOptions view, double length);
 
 }  // namespace r3d

@@ -56,16 +56,9 @@ std::unique_ptr<RayTracer> prepare_ray_tracer(const Scene& scene, const RenderOp
                                               Camera& cam, std::vector<std::unique_ptr<Object>>& extra) {
   check_options(opt);
   const double aspect = double(opt.width) / opt.height;
-  const double axes = scene.axes > 0 ? scene.axes : opt.axes ? default_axes_length(scene.bounds()) : 0.0;
-  ViewOptions view = opt.view;
-  if (axes > 0)
-    for (int i = 0; i < 3; ++i) {
-      vec3 end(0);
-      end[i] = axes;
-      view.also_in_depth.add(end);
-      view.also_in_depth.add(-end);
-    }
-  cam = resolve_camera(scene, view, aspect);
+  const Bounds bounds = scene.bounds(threads);
+  const double axes = axes_length(scene, bounds, opt.axes);
+  cam = resolve_camera(scene, bounds, view_with_axes(opt.view, axes), aspect);
   TraceSetup s;
   s.width = opt.width;
   s.height = opt.height;

@@ -269,16 +269,8 @@ void prepare_frame(const Scene& scene, const RenderOptions& opt, unsigned thread
     throw UsageError("image too large: at most 65536 samples per side");
   const double aspect = double(opt.width) / opt.height;
   const Bounds bounds = scene.bounds(threads);
-  const double axes = scene.axes > 0 ? scene.axes : opt.axes ? default_axes_length(bounds) : 0.0;
-  ViewOptions view = opt.view;
-  if (axes > 0)
-    for (int i = 0; i < 3; ++i) {
-      vec3 end(0);
-      end[i] = axes;
-      view.also_in_depth.add(end);
-      view.also_in_depth.add(-end);
-    }
-  cam = resolve_camera(scene, bounds, view, aspect);
+  const double axes = axes_length(scene, bounds, opt.axes);
+  cam = resolve_camera(scene, bounds, view_with_axes(opt.view, axes), aspect);
   f.aa = opt.aa;
   f.width = opt.width * opt.aa;
   f.height = opt.height * opt.aa;
