@@ -212,6 +212,12 @@ class Security(unittest.TestCase):
         blank_png(self.path("s.png"), 4000, 4000)
         self.refused_quickly('surface(file="s.png");\n', "over the 2048 x 2048 a surface may have", seconds=5)
 
+    # 6. A 400 KB PNG texture of 20000 x 20000 (44 s and 3.4 GB when it was read whole).
+    def test_huge_png_texture_is_refused_before_decoding(self):
+        blank_png(self.path("t.png"), 20000, 20000)
+        self.refused_quickly('texture(file="t.png", mapping="planar") cube(1);\n',
+                             "over the 8192 x 8192 a texture may have", seconds=5)
+
     # 6. A CSV DEM of 2 x 3 million points.
     def test_huge_csv_dem_is_refused(self):
         with open(self.path("dem.csv"), "w") as f:

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <cstdlib>
 #include <deque>
 #include <exception>
@@ -103,6 +104,8 @@ struct Handle {
 
 // The handles live as long as the process (the TextureSystem owns the files): kept here, so
 // that they stay reachable and are never freed under a renderer still holding one.
+constexpr std::int64_t kMaxTexturePixels = std::int64_t(8192) * 8192;
+
 Handle* keep(const Handle& h) {
   static std::mutex mutex;
   static std::deque<Handle> handles;
@@ -120,6 +123,13 @@ void* open_as_stored(const std::string& path, TextureInfo& info, std::string& er
   if (!h || !ts.get_imagespec(h, nullptr, 0, spec)) {
     error = ts.geterror();
     if (error.empty()) error = "not an image OpenImageIO can read";
+    return nullptr;
+  }
+  // From the header, before a pixel is read: the first look-up below reads them all (a 400 KB
+  // PNG of 20000 x 20000 took 44 s and 3.4 GB), as would the sRGB decoding.
+  if (std::int64_t(spec.width) * spec.height > kMaxTexturePixels) {
+    error = std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+            " pixels, over the 8192 x 8192 a texture may have";
     return nullptr;
   }
   info.width = spec.width;
