@@ -1,8 +1,12 @@
 // Shared test utilities: temporary folders and the shared data location.
 #pragma once
 
+#include "r3d/image/image.h"
+
 #include <atomic>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <unistd.h>
 
@@ -38,6 +42,16 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+inline void write_file(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+// Equal size, channels and float bits.
+inline bool same_bytes(const Image& a, const Image& b) {
+  return a.width() == b.width() && a.height() == b.height() && a.channels() == b.channels() &&
+         std::memcmp(a.data(), b.data(), sizeof(float) * std::size_t(a.width()) * a.height() * a.channels()) == 0;
+}
 
 inline std::string data_path(const std::string& relative) {
   return std::string(R3D_TEST_DATA_DIR) + "/" + relative;

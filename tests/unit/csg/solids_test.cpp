@@ -13,7 +13,7 @@ using r3d::test::signed_volume;
 
 namespace {
 
-Mesh box(vec3 lo, vec3 hi) {
+Mesh box_mesh(vec3 lo, vec3 hi) {
   Mesh m = make_cube(hi - lo, false);
   for (auto& p : m.positions) p += lo;
   return m;
@@ -92,8 +92,8 @@ TEST_CASE("solids: convexity test", "[csg][solids]") {
   CHECK(csg::is_convex(make_cube(vec3(1, 2, 3), true)));
   CHECK(csg::is_convex(make_sphere(2, {12, 0, 0})));
   CHECK_FALSE(csg::is_convex(l_shape()));
-  Mesh two = box(vec3(0), vec3(1));
-  two.append(box(vec3(3), vec3(4)));
+  Mesh two = box_mesh(vec3(0), vec3(1));
+  two.append(box_mesh(vec3(3), vec3(4)));
   CHECK_FALSE(csg::is_convex(two));  // two pieces
   Mesh inside_out = make_cube(vec3(1), false);
   for (auto& t : inside_out.triangles) std::swap(t.y, t.z);
@@ -103,18 +103,18 @@ TEST_CASE("solids: convexity test", "[csg][solids]") {
 TEST_CASE("solids: Minkowski sums of convex and non-convex solids", "[csg][solids]") {
   SourceLoc loc{"test.scad", 1, 1};
   // Box + box: a box with the sizes added.
-  Mesh s = csg::minkowski({box(vec3(0), vec3(2, 3, 4)), box(vec3(-1), vec3(1))}, loc, "minkowski");
+  Mesh s = csg::minkowski({box_mesh(vec3(0), vec3(2, 3, 4)), box_mesh(vec3(-1), vec3(1))}, loc, "minkowski");
   CHECK(signed_volume(s) == Approx(4 * 5 * 6).epsilon(1e-12));
   CHECK(s.bounds().min == vec3(-1));
   // The L (non-convex, Nef path) with a 2x2x2 cube centred at the origin: each arm grows by
   // one on every side; by hand: 12x4x4 + 4x6x4 (the second arm beyond the first) = 192 + 96.
-  Mesh l = csg::minkowski({l_shape(), box(vec3(-1), vec3(1))}, loc, "minkowski");
+  Mesh l = csg::minkowski({l_shape(), box_mesh(vec3(-1), vec3(1))}, loc, "minkowski");
   CHECK(signed_volume(l) == Approx(12 * 4 * 4 + 4 * 6 * 4).epsilon(1e-12));
   // Non-convex on either side gives the same solid.
-  Mesh r = csg::minkowski({box(vec3(-1), vec3(1)), l_shape()}, loc, "minkowski");
+  Mesh r = csg::minkowski({box_mesh(vec3(-1), vec3(1)), l_shape()}, loc, "minkowski");
   CHECK(signed_volume(r) == Approx(signed_volume(l)).epsilon(1e-12));
   // An open operand is refused, naming the operation.
-  Mesh open = box(vec3(0), vec3(1));
+  Mesh open = box_mesh(vec3(0), vec3(1));
   open.triangles.pop_back();
   try {
     csg::minkowski({l_shape(), open}, loc, "minkowski");

@@ -71,15 +71,6 @@ std::string png_file(int w, int h, int depth, int colour_type, const std::string
          png_chunk("IEND", "");
 }
 
-void write_file(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
-
-bool same_bytes(const Image& a, const Image& b) {
-  return a.width() == b.width() && a.height() == b.height() && a.channels() == b.channels() &&
-         std::memcmp(a.data(), b.data(), sizeof(float) * std::size_t(a.width()) * a.height() * a.channels()) == 0;
-}
-
 }  // namespace
 
 TEST_CASE("PNG round trip: 8-bit sRGB within half a code", "[io][image]") {

@@ -12,6 +12,7 @@
 using namespace r3d;
 using r3d::test::error_of;
 using r3d::test::eval_scad;
+using r3d::test::write_file;
 
 namespace {
 
@@ -22,7 +23,6 @@ vec3 first_vertex(const csg::NodePtr& leaf, const mat4& parent = mat4(1.0)) {
   return vec3(parent * leaf->transform * vec4(leaf->mesh->positions.front(), 1.0));
 }
 
-void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 }  // namespace
 
@@ -164,9 +164,9 @@ TEST_CASE("geometry: include and use with OpenSCAD's search rules", "[lang][geom
   r3d::test::TempDir dir;
   std::filesystem::create_directories(dir.path() / "lib");
   std::filesystem::create_directories(dir.path() / "sys");
-  write(dir.file("lib/shapes.scad"), "size = 3;\nmodule box() cube(size);\nfunction twice(x) = 2 * x;\necho(\"lib top\");\n");
-  write(dir.file("sys/extra.scad"), "include <../lib/shapes.scad>\nmodule pin() cylinder(h = size);\n");
-  write(dir.file("main.scad"),
+  write_file(dir.file("lib/shapes.scad"), "size = 3;\nmodule box() cube(size);\nfunction twice(x) = 2 * x;\necho(\"lib top\");\n");
+  write_file(dir.file("sys/extra.scad"), "include <../lib/shapes.scad>\nmodule pin() cylinder(h = size);\n");
+  write_file(dir.file("main.scad"),
         "use <lib/shapes.scad>\ninclude <extra.scad>\necho(twice(size));\nbox();\npin();\n");
   lang::EvalOptions o;
   o.library_paths = {dir.file("sys")};
@@ -178,16 +178,16 @@ TEST_CASE("geometry: include and use with OpenSCAD's search rules", "[lang][geom
   REQUIRE(r.root->op == csg::Op::group);
   CHECK(r.root->children.size() == 2);  // box() and pin(); echo makes no geometry
   // use does not import variables.
-  write(dir.file("bad.scad"), "use <lib/shapes.scad>\necho(size);\n");
+  write_file(dir.file("bad.scad"), "use <lib/shapes.scad>\necho(size);\n");
   try {
     lang::evaluate_file(dir.file("bad.scad"), o, d);
     FAIL("no error");
   } catch (const EvalError& e) {
     CHECK(e.message() == "unknown variable 'size'");
   }
-  write(dir.file("missing.scad"), "include <nowhere.scad>\n");
+  write_file(dir.file("missing.scad"), "include <nowhere.scad>\n");
   CHECK_THROWS_AS(lang::evaluate_file(dir.file("missing.scad"), o, d), IoError);
-  write(dir.file("cycle.scad"), "include <cycle.scad>\n");
+  write_file(dir.file("cycle.scad"), "include <cycle.scad>\n");
   CHECK_THROWS_WITH(lang::evaluate_file(dir.file("cycle.scad"), o, d), Catch::Contains("include cycle"));
   CHECK_THROWS_AS(lang::evaluate_file(dir.file("does-not-exist.scad"), o, d), IoError);
 }

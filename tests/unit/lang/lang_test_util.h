@@ -2,6 +2,7 @@
 #pragma once
 
 #include "r3d/core/diagnostics.h"
+#include "r3d/csg/evaluate.h"
 #include "r3d/lang/interpreter.h"
 
 #include <string>
@@ -12,6 +13,13 @@ inline lang::EvalResult eval_scad(const std::string& src, const lang::EvalOption
                                   Diagnostics* diagnostics = nullptr) {
   Diagnostics local;
   return lang::evaluate_source(src, "test.scad", options, diagnostics ? *diagnostics : local);
+}
+
+// The snippet's parts, evaluated to meshes.
+inline std::vector<csg::Part> parts_of(const std::string& src, Diagnostics* diagnostics = nullptr) {
+  Diagnostics local;
+  Diagnostics& d = diagnostics ? *diagnostics : local;
+  return csg::evaluate(lang::evaluate_source(src, "test.scad", {}, d).root, d);
 }
 
 // The echo lines, each followed by '\n' (as OpenSCAD's .echo files).

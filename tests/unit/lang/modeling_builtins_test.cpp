@@ -11,15 +11,10 @@
 using namespace r3d;
 using r3d::test::echo_of;
 using r3d::test::error_of;
+using r3d::test::parts_of;
 using r3d::test::signed_volume;
 
 namespace {
-
-std::vector<csg::Part> parts_of(const std::string& src) {
-  Diagnostics d;
-  auto r = lang::evaluate_source(src, "test.scad", {}, d);
-  return csg::evaluate(r.root, d);
-}
 
 double volume_of(const std::string& src) {
   double v = 0;

@@ -14,19 +14,13 @@
 using namespace r3d;
 using r3d::test::error_of;
 using r3d::test::eval_scad;
+using r3d::test::parts_of;
 using r3d::test::signed_volume;
 using r3d::test::TempDir;
 
 namespace {
 
 const std::string kMol = std::string(R3D_TEST_DATA_DIR) + "/molecules/";
-
-std::vector<csg::Part> parts_of(const std::string& src, Diagnostics* diag = nullptr) {
-  Diagnostics local;
-  Diagnostics& d = diag ? *diag : local;
-  auto r = lang::evaluate_source(src, "test.scad", {}, d);
-  return csg::evaluate(r.root, d);
-}
 
 glm::vec4 linear(std::uint32_t rgb) {
   return {srgb_to_linear(((rgb >> 16) & 255) / 255.0f), srgb_to_linear(((rgb >> 8) & 255) / 255.0f),

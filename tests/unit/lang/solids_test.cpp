@@ -16,12 +16,12 @@
 using namespace r3d;
 using r3d::test::error_of;
 using r3d::test::eval_scad;
+using r3d::test::write_file;
 using r3d::test::signed_volume;
 using r3d::test::TempDir;
 
 namespace {
 
-void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 double volume_of(const std::string& src, const std::string& file = "test.scad") {
   Diagnostics d;
@@ -106,7 +106,7 @@ TEST_CASE("solids: minkowski() convex and non-convex", "[lang][solids]") {
 
 TEST_CASE("solids: surface() of a .dat height map as OpenSCAD builds it", "[lang][solids]") {
   TempDir dir;
-  write(dir.file("h.dat"), "# comment\n1 2 3\n4 5 6.5\n");
+  write_file(dir.file("h.dat"), "# comment\n1 2 3\n4 5 6.5\n");
   // Measured on OpenSCAD 2021.01's STL: base at min(0, lowest - 1) = 0; each cell is four
   // triangles around the mean of its corners, so the volume is the mean-corner rule.
   const double cell1 = (1 + 2 + 4 + 5) / 4.0, cell2 = (2 + 3 + 5 + 6.5) / 4.0;
@@ -119,14 +119,14 @@ TEST_CASE("solids: surface() of a .dat height map as OpenSCAD builds it", "[lang
   n = eval_scad("surface(\"" + dir.file("h.dat") + "\", center = true);").root;
   CHECK(n->mesh->bounds().min == vec3(-1, -0.5, 0));
   // Negative values lower the base to the lowest - 1.
-  write(dir.file("n.dat"), "-3 6 7\n8 9 10\n");
+  write_file(dir.file("n.dat"), "-3 6 7\n8 9 10\n");
   n = eval_scad("surface(\"" + dir.file("n.dat") + "\");").root;
   CHECK(n->mesh->bounds().min.z == -4);
   // Relative to the scene file; missing files and bad numbers are errors at the call.
-  write(dir.file("main.scad"), "surface(\"h.dat\");");
+  write_file(dir.file("main.scad"), "surface(\"h.dat\");");
   CHECK(volume_of("surface(\"h.dat\");", dir.file("main.scad")) == Approx(cell1 + cell2));
   CHECK(error_of("\n  surface(\"missing.dat\");").find("test.scad:2:3: error: cannot open the surface file") == 0);
-  write(dir.file("bad.dat"), "1 2\n3 x\n");
+  write_file(dir.file("bad.dat"), "1 2\n3 x\n");
   CHECK(error_of("surface(\"" + dir.file("bad.dat") + "\");").find("bad.dat:2: 'x' is not a number") !=
         std::string::npos);
 }
@@ -159,11 +159,11 @@ TEST_CASE("solids: import() of STL, OFF, OBJ and PLY meshes", "[lang][solids]") 
   // Relative to the importing file.
   CHECK(volume_of("import(\"c.stl\");", dir.file("main.scad")) == Approx(24));
   // OFF as OpenSCAD writes it: the counts on the header line, polygon faces.
-  write(dir.file("t.off"), "OFF 5 5 0\n0 0 0\n2 0 0\n2 2 0\n0 2 0\n1 1 3\n4 0 3 2 1\n3 0 1 4\n3 1 2 4\n3 2 3 4\n3 3 0 4\n");
+  write_file(dir.file("t.off"), "OFF 5 5 0\n0 0 0\n2 0 0\n2 2 0\n0 2 0\n1 1 3\n4 0 3 2 1\n3 0 1 4\n3 1 2 4\n3 2 3 4\n3 3 0 4\n");
   CHECK(volume_of("import(\"" + dir.file("t.off") + "\");") == Approx(4.0));  // 2 * 2 * 3 / 3
-  write(dir.file("bad.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  write_file(dir.file("bad.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
   CHECK(error_of("import(\"" + dir.file("bad.off") + "\");").find("bad.off:6:7: error: bad vertex index in a face\nnote: imported at test.scad:1:1") != std::string::npos);
-  write(dir.file("x.3mf"), "not read");
+  write_file(dir.file("x.3mf"), "not read");
   CHECK(error_of("import(\"" + dir.file("x.3mf") + "\");").find("cannot read '.3mf' files") != std::string::npos);
   CHECK(error_of("import(\"nope.stl\");").find("test.scad:1:1: error: cannot open the imported file") == 0);
   // An open mesh: drawn with a warning, a clear error in a boolean.
@@ -196,7 +196,7 @@ TEST_CASE("solids: import() of DXF lines, polylines, circles and layers", "[lang
                                                                {10, "20"}, {20, "3"}},
                       std::vector<std::pair<int, std::string>>{{0, "CIRCLE"}, {8, "c"}, {10, "30"}, {20, "0"},
                                                                {30, "0"}, {40, "1"}});
-  write(dir.file("d.dxf"), dxf(entities));
+  write_file(dir.file("d.dxf"), dxf(entities));
   auto shape = [&](const std::string& args) {
     auto n = eval_scad("import(\"" + dir.file("d.dxf") + "\"" + args + ");").root;
     REQUIRE(n);
@@ -210,7 +210,7 @@ TEST_CASE("solids: import() of DXF lines, polylines, circles and layers", "[lang
   // Points go to OpenSCAD's 1/1024 grid.
   CHECK(shape(", layer = \"c\", $fn = 3").outlines[0][1] == vec2(std::round((30 - 0.5) * 1024) / 1024, std::round(std::sqrt(0.75) * 1024) / 1024));
   // POLYLINE is not read (as in OpenSCAD 2021.01), with its warning.
-  write(dir.file("p.dxf"), dxf({{0, "POLYLINE"}, {8, "0"}, {66, "1"}, {70, "1"}, {0, "VERTEX"}, {8, "0"}, {10, "0"},
+  write_file(dir.file("p.dxf"), dxf({{0, "POLYLINE"}, {8, "0"}, {66, "1"}, {70, "1"}, {0, "VERTEX"}, {8, "0"}, {10, "0"},
                                 {20, "0"}, {0, "VERTEX"}, {8, "0"}, {10, "1"}, {20, "0"}, {0, "VERTEX"}, {8, "0"},
                                 {10, "0"}, {20, "1"}, {0, "SEQEND"}, {8, "0"}}));
   Diagnostics d;

@@ -10,7 +10,7 @@ using namespace r3d;
 
 namespace {
 
-constexpr int W = 48, H = 40;
+constexpr int kImageW = 48, kImageH = 40;
 
 // Distance from (px, py) to the segment (x0, y0)-(x1, y1), in double precision.
 double segment_distance(double px, double py, double x0, double y0, double x1, double y1) {
@@ -22,13 +22,13 @@ double segment_distance(double px, double py, double x0, double y0, double x1, d
 
 // Checks the mask of one segment against the analytic distance of every sample centre.
 void check_capsule(const ScreenSegment& s, float hw) {
-  std::vector<std::uint16_t> mask(std::size_t(W) * H, 0);
-  rasterize_segment(s, hw, mask.data(), W, 0, H);
+  std::vector<std::uint16_t> mask(std::size_t(kImageW) * kImageH, 0);
+  rasterize_segment(s, hw, mask.data(), kImageW, 0, kImageH);
   int marked = 0;
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
+  for (int y = 0; y < kImageH; ++y)
+    for (int x = 0; x < kImageW; ++x) {
       const double d = segment_distance(x + 0.5, y + 0.5, s.x0, s.y0, s.x1, s.y1);
-      const std::uint16_t m = mask[std::size_t(y) * W + x];
+      const std::uint16_t m = mask[std::size_t(y) * kImageW + x];
       INFO("sample " << x << ", " << y << " at distance " << d);
       if (d < hw - 1e-3) CHECK(m == s.tag);
       if (d > hw + 1e-3) CHECK(m == 0);
@@ -62,17 +62,17 @@ TEST_CASE("rasterize_segment is exact for segments that end far off the target",
 
 TEST_CASE("rasterize_segment writes only the rows of its band", "[lines]") {
   const ScreenSegment s{2.0f, 1.0f, 45.0f, 38.0f, 9};
-  std::vector<std::uint16_t> whole(std::size_t(W) * H, 0), banded;
-  rasterize_segment(s, 1.0f, whole.data(), W, 0, H);
-  for (int y0 = 0; y0 < H; y0 += 16) {
-    const int y1 = std::min(H, y0 + 16);
-    std::vector<std::uint16_t> band(std::size_t(y1 - y0 + 2) * W, 0);  // a guard row each side
-    rasterize_segment(s, 1.0f, band.data() + W, W, y0, y1);
-    for (int x = 0; x < W; ++x) {
+  std::vector<std::uint16_t> whole(std::size_t(kImageW) * kImageH, 0), banded;
+  rasterize_segment(s, 1.0f, whole.data(), kImageW, 0, kImageH);
+  for (int y0 = 0; y0 < kImageH; y0 += 16) {
+    const int y1 = std::min(kImageH, y0 + 16);
+    std::vector<std::uint16_t> band(std::size_t(y1 - y0 + 2) * kImageW, 0);  // a guard row each side
+    rasterize_segment(s, 1.0f, band.data() + kImageW, kImageW, y0, y1);
+    for (int x = 0; x < kImageW; ++x) {
       CHECK(band[x] == 0);
-      CHECK(band[std::size_t(y1 - y0 + 1) * W + x] == 0);
+      CHECK(band[std::size_t(y1 - y0 + 1) * kImageW + x] == 0);
     }
-    banded.insert(banded.end(), band.begin() + W, band.end() - W);
+    banded.insert(banded.end(), band.begin() + kImageW, band.end() - kImageW);
   }
   CHECK(banded == whole);
 }
@@ -80,20 +80,20 @@ TEST_CASE("rasterize_segment writes only the rows of its band", "[lines]") {
 TEST_CASE("setup_segment projects and clips at the near and far planes", "[lines]") {
   ScreenSegment s;
   // Inside: NDC (-0.5, 0.5) -> samples (12, 10); (0.5, -0.5) -> (36, 30).
-  REQUIRE(setup_segment({-1, 1, 1, 2}, {0.5f, -0.5f, 0.5f, 1}, W, H, 3, s));
+  REQUIRE(setup_segment({-1, 1, 1, 2}, {0.5f, -0.5f, 0.5f, 1}, kImageW, kImageH, 3, s));
   CHECK(s.x0 == Approx(12));
   CHECK(s.y0 == Approx(10));
   CHECK(s.x1 == Approx(36));
   CHECK(s.y1 == Approx(30));
   CHECK(s.tag == 3);
   // One end behind the near plane: cut where z = 0, halfway here.
-  REQUIRE(setup_segment({0, 0, 0.5f, 1}, {1, 0, -0.5f, 1}, W, H, 1, s));
+  REQUIRE(setup_segment({0, 0, 0.5f, 1}, {1, 0, -0.5f, 1}, kImageW, kImageH, 1, s));
   CHECK(s.x0 == Approx(24));
-  CHECK(s.x1 == Approx((0.5 * 0.5 + 0.5) * W));
+  CHECK(s.x1 == Approx((0.5 * 0.5 + 0.5) * kImageW));
   // One end beyond the far plane (z > w): cut where z = w.
-  REQUIRE(setup_segment({0, 0, 0.5f, 1}, {1, 0, 1.5f, 1}, W, H, 1, s));
-  CHECK(s.x1 == Approx((0.5 * 0.5 + 0.5) * W));
+  REQUIRE(setup_segment({0, 0, 0.5f, 1}, {1, 0, 1.5f, 1}, kImageW, kImageH, 1, s));
+  CHECK(s.x1 == Approx((0.5 * 0.5 + 0.5) * kImageW));
   // Wholly behind or beyond: nothing.
-  CHECK_FALSE(setup_segment({0, 0, -1, 1}, {1, 0, -0.5f, 1}, W, H, 1, s));
-  CHECK_FALSE(setup_segment({0, 0, 2, 1}, {1, 0, 3, 1}, W, H, 1, s));
+  CHECK_FALSE(setup_segment({0, 0, -1, 1}, {1, 0, -0.5f, 1}, kImageW, kImageH, 1, s));
+  CHECK_FALSE(setup_segment({0, 0, 2, 1}, {1, 0, 3, 1}, kImageW, kImageH, 1, s));
 }

@@ -2,10 +2,12 @@
 #pragma once
 
 #include "r3d/render/renderer.h"
+#include "test_util.h"
 
 #include <cmath>
 
 namespace r3d::test {
+
 
 // Looking down -z from (0, 0, distance) at the origin, +y up on screen.
 inline Camera camera_down_z(double distance, Projection projection, double fov_or_height) {

@@ -17,11 +17,6 @@ using namespace r3d::test;
 
 namespace {
 
-bool same_bytes(const Image& a, const Image& b) {
-  return a.width() == b.width() && a.height() == b.height() && a.channels() == b.channels() &&
-         std::memcmp(a.data(), b.data(), sizeof(float) * std::size_t(a.width()) * a.height() * a.channels()) == 0;
-}
-
 // A sphere of more than one setup chunk (16384 triangles), a cube and a ground quad, in
 // front of one another, with the default camera and light.
 Scene busy_scene() {

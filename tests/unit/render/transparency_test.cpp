@@ -19,11 +19,6 @@ using namespace r3d::test;
 
 namespace {
 
-bool same_bytes(const Image& a, const Image& b) {
-  return a.width() == b.width() && a.height() == b.height() && a.channels() == b.channels() &&
-         std::memcmp(a.data(), b.data(), sizeof(float) * std::size_t(a.width()) * a.height() * a.channels()) == 0;
-}
-
 Material lambert(const glm::vec4& color) {
   Material m = lambert_white();
   m.color = color;
