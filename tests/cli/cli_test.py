@@ -272,6 +272,18 @@ class Cli(unittest.TestCase):
         self.assertNotIn(b"tIME", data)
         self.assertNotIn(b"DateTime", data)
 
+    def test_tiff_and_exr_have_no_timestamp(self):
+        # OpenImageIO stamps the time of writing into both unless told not to: the same image
+        # must give the same bytes (TIFF's DateTime tag is "YYYY:MM:DD hh:mm:ss").
+        import re
+        for ext in ("tif", "exr"):
+            out = self.out("x." + ext)
+            p = run(os.path.join(SCENES, "cube.off"), "-o", out, "--imgsize", "32,32")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            data = open(out, "rb").read()
+            self.assertNotIn(b"DateTime", data, ext)
+            self.assertIsNone(re.search(rb"\d{4}:\d\d:\d\d \d\d:\d\d:\d\d", data), ext)
+
     def test_aovs_and_export(self):
         cube = os.path.join(SCENES, "cube.off")
         d, i, n = self.out("d.exr"), self.out("id.png"), self.out("n.exr")

@@ -25,7 +25,9 @@ OIIO::ImageSpec oiio_spec(const Layout& l) {
   spec.alpha_channel = l.alpha_channel;
   if (l.srgb) spec.attribute("oiio:ColorSpace", "sRGB");
   if (l.straight_alpha) spec.attribute("oiio:UnassociatedAlpha", 1);
-  // No timestamp or software tag: the same image gives the same bytes.
+  // No timestamp: the same image gives the same bytes. OpenImageIO's TIFF and OpenEXR writers
+  // stamp the time of writing unless the spec has a DateTime; an empty one is written as none.
+  spec.attribute("DateTime", "");
   return spec;
 }
 
