@@ -12,9 +12,10 @@ set(R3D_scene_SOURCES r3d/scene/camera.cpp r3d/scene/material.cpp r3d/scene/scen
 set(R3D_io_SOURCES r3d/io/atomic_file.cpp r3d/io/image_io.cpp r3d/io/png_io.cpp r3d/io/image_plugin.cpp
   r3d/io/mesh_io.cpp r3d/io/dxf_io.cpp r3d/io/obj_io.cpp r3d/io/off_io.cpp r3d/io/ply_io.cpp r3d/io/molecule_io.cpp
   r3d/io/dem_io.cpp r3d/io/npz_io.cpp r3d/io/animation_io.cpp r3d/io/texture_file.cpp)
-set(R3D_shading_SOURCES r3d/shading/lighting.cpp r3d/shading/lighting_batch.cpp r3d/shading/shadow_map.cpp)
+set(R3D_shading_SOURCES r3d/shading/lighting.cpp r3d/shading/lighting_batch.cpp r3d/shading/shadow_map.cpp
+  r3d/shading/texture_mapping.cpp)
 set(R3D_raytrace_SOURCES r3d/raytrace/ray_tracer.cpp r3d/raytrace/embree_api.cpp)
-set(R3D_render_SOURCES r3d/render/view.cpp r3d/render/renderer.cpp r3d/render/shade_pass.cpp r3d/render/texture_shading.cpp r3d/render/stereo.cpp
+set(R3D_render_SOURCES r3d/render/view.cpp r3d/render/renderer.cpp r3d/render/shade_pass.cpp r3d/render/stereo.cpp
   r3d/render/axes.cpp r3d/render/ray_pass.cpp)
 set(R3D_drawing_SOURCES r3d/drawing/hidden_lines.cpp r3d/drawing/multiview.cpp r3d/drawing/drawing_writer.cpp)
 set(R3D_export_SOURCES r3d/export/pov_writer.cpp r3d/export/shape_writer.cpp)

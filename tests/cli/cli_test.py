@@ -137,8 +137,8 @@ class Cli(unittest.TestCase):
     def test_texture_filters_options_and_refusals(self):
         # --texture-filter changes the look-ups (bilinear is POV-Ray's point sample, the default
         # filters the footprint), each filter gives the same bytes at any thread count and in
-        # scan-line mode; bad values, a mesh without texture coordinates and the ray tracer
-        # (which draws no textures yet) are refused with a message, not a crash.
+        # scan-line mode; bad values and a mesh without texture coordinates are refused with a
+        # message, not a crash.
         spot = os.path.join(DATA, "meshes", "spot", "spot_triangulated.obj")
         tex = os.path.join(DATA, "meshes", "spot", "spot_texture.png")
         by_filter = {}
@@ -165,10 +165,6 @@ class Cli(unittest.TestCase):
         p = run(cube, "-o", self.out("x.png"), "--texture", tex)
         self.assertNotEqual(p.returncode, 0)
         self.assertIn("--texture: the scene has no texture coordinates", p.stderr)
-        p = run(spot, "-o", self.out("rt.png"), "--texture", tex, "--renderer", "raytrace")
-        self.assertNotEqual(p.returncode, 0)
-        self.assertIn("the ray tracer does not draw textures yet", p.stderr)
-        self.assertNotIn("Traceback", p.stderr)
         bad = self.out("filter.scad")
         with open(bad, "w") as f:
             f.write(f'cube(1);\ntexture(file = "{tex}", filter = "fuzzy") sphere(1);\n')

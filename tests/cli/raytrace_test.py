@@ -14,6 +14,7 @@ from scratch import ScratchDirTest
 R3D = None
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCENES = os.path.join(HERE, "..", "..", "reference", "scenes")
+DATA = os.path.join(HERE, "..", "..", "..", "shared", "data")
 
 
 def run(*args, env=None):
@@ -45,6 +46,30 @@ class RayTrace(ScratchDirTest):
                 self.assertEqual(p.returncode, 0, p.stderr)
                 digests.add(self.digest(out))
             self.assertEqual(len(digests), 1, f"{src}: the bytes depend on the threads or scan-line mode")
+
+    def test_textures_same_bytes_for_any_thread_count(self):
+        # Image textures on uv (Spot) and spherical / cylindrical mappings (the globe), each
+        # seen in a mirror too, so the ray differentials go through reflection; the checker.
+        spot = os.path.join(DATA, "meshes", "spot", "spot_triangulated.obj")
+        tex = os.path.join(DATA, "meshes", "spot", "spot_texture.png")
+        with open(os.path.join(SCENES, "textured_globe.scad")) as f:
+            globe = f.read().replace('"texture_map.png"', '"' + os.path.join(SCENES, "texture_map.png") + '"')
+        mirrored = self.scene("mirrored.scad", globe + "material(reflect = 0.6) translate([0, 3, 1]) cube([6, 0.2, 3], center = true);\n")
+        cases = [(spot, ["--texture", tex]), (spot, ["--texture", tex, "--texture-filter", "trilinear"]),
+                 (mirrored, []), (os.path.join(SCENES, "textured_planar.scad"), [])]
+        for src, args in cases:
+            digests = set()
+            for extra in (["--threads", "1"], ["--threads", "2"], ["--threads", "3", "--scanline"]):
+                out = os.path.join(self.dir, "x.png")
+                p = run(src, "-o", out, "--imgsize", "96,72", "--renderer", "raytrace", *args, *extra)
+                self.assertEqual(p.returncode, 0, p.stderr)
+                digests.add(self.digest(out))
+            self.assertEqual(len(digests), 1, f"{src} {args}: the bytes depend on the threads or scan-line mode")
+        plain, textured = os.path.join(self.dir, "plain.png"), os.path.join(self.dir, "textured.png")
+        self.assertEqual(run(spot, "-o", plain, "--imgsize", "96,72", "--renderer", "raytrace").returncode, 0)
+        self.assertEqual(run(spot, "-o", textured, "--imgsize", "96,72", "--renderer", "raytrace", "--texture", tex)
+                         .returncode, 0)
+        self.assertNotEqual(self.digest(plain), self.digest(textured))
 
     def test_raytrace_differs_from_raster_where_it_should(self):
         # The mirror ball reflects the floor only when ray traced.

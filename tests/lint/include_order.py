@@ -19,7 +19,7 @@ MAY_INCLUDE = {
     "scene": ["core", "geometry", "image", "math"],
     "modeling": ["core", "geometry", "math"],
     "io": ["core", "geometry", "image", "math"],
-    "shading": ["core", "geometry", "math", "raster", "scene"],
+    "shading": ["core", "geometry", "image", "math", "raster", "scene"],
     "raytrace": ["core", "geometry", "image", "math", "scene", "shading"],
     "csg": ["core", "geometry", "math", "modeling", "scene"],
     "text": ["core", "csg", "geometry"],

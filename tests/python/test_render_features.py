@@ -145,7 +145,7 @@ def test_material_texture_from_an_array_and_a_file(tmp_path, cli):
     assert np.array_equal(np.asarray(r3d.read_image(out)), mine)
 
 
-def test_texture_filter_and_the_ray_tracers_refusal():
+def test_texture_filter_in_both_renderers():
     # filter: the default looks over each sample's footprint; 'closest' picks one texel, so a
     # 2 x 2 texture magnified on a square shows hard texel edges, 'bilinear' ramps between them.
     texels = np.array([[[1, 0, 0], [0, 1, 0]], [[0, 0, 1], [1, 1, 0]]], dtype=np.float32)
@@ -167,5 +167,8 @@ def test_texture_filter_and_the_ray_tracers_refusal():
     assert bilinear[4, 7, 1] > 0.05 and closest[4, 7, 1] < 1e-5
     with pytest.raises(ValueError, match="filter"):
         r3d.Texture(texels, filter="fuzzy")
-    with pytest.raises(ValueError, match="the ray tracer does not draw textures yet"):
-        top_view(r3d.Texture(texels), renderer="raytrace")
+    # The ray tracer looks up the same texels with the same footprints (its ray differentials
+    # are the next samples' rays), so it draws the same picture.
+    for filt in ("closest", "bilinear", "anisotropic"):
+        texture = r3d.Texture(texels, wrap="clamp", filter=filt)
+        assert np.allclose(top_view(texture, renderer="raytrace"), top_view(texture), atol=1e-4), filt

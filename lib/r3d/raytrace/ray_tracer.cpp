@@ -8,6 +8,7 @@
 #include "r3d/core/thread_pool.h"
 #include "r3d/raytrace/embree_api.h"
 #include "r3d/raytrace/ray_sampling.h"
+#include "r3d/shading/texture_mapping.h"
 
 #include <algorithm>
 #include <cmath>
@@ -35,9 +36,21 @@ struct Viewer {
   glm::vec3 view(const glm::vec3& p) const { return at_point ? glm::normalize(point - p) : to_viewer; }
 };
 
+// A ray differential in finite-difference form (Igehy's, as PBRT keeps it): the rays of the
+// neighbouring samples, one to the right and one below, carried along the path as if each met
+// the same surfaces' planes. Only textures read them (their filter's footprint).
+struct OffsetRay {
+  glm::vec3 org{0}, dir{0};
+};
+
 struct TraceRay {
   glm::vec3 org, dir;  // dir unit
   float tnear = 0, tfar = kInf;
+  bool has_offsets = false;
+  OffsetRay dx, dy;
+  TraceRay(const glm::vec3& o, const glm::vec3& d, float near = 0, float far = kInf)
+      : org(o), dir(d), tnear(near), tfar(far) {}
+  TraceRay() = default;
 };
 
 // The hit's surface: what shading needs.
@@ -50,6 +63,10 @@ struct Surface {
   glm::vec3 face{0};     // unit geometric normal facing the ray's origin
   glm::vec3 n{0};        // unit shading normal facing the ray's origin
   float t = 0;
+  // Where the ray's offset rays meet the triangle's plane (with offsets only): points and
+  // barycentrics (outside the triangle, possibly).
+  bool has_offsets = false;
+  glm::vec3 px{0}, py{0}, bx{0}, by{0};
 };
 
 }  // namespace
@@ -59,6 +76,8 @@ struct RayTracer::Impl {
   const embree::Api* api = nullptr;
   void* scene = nullptr;
   std::vector<MeshData> meshes;
+  std::vector<PlacedTexture> textures;  // per object; texture null: untextured
+  bool any_textured = false;            // camera rays carry offsets (ray differentials)
   // Some object is see-through (alpha < 1) or casts no shadows: shadow rays go surface by surface.
   bool see_through = false;
   float eps = 1e-5f;         // world units: secondary rays start this far off the surface
@@ -80,11 +99,16 @@ struct RayTracer::Impl {
   }
 
   Surface surface(const TraceRay& r, const embree::Hit& h) const;
+  glm::vec3 shading_normal(const Surface& sf, const glm::vec3& bary, float side) const;
+  void meet_offsets(const TraceRay& r, Surface& sf) const;
+  glm::vec3 surface_color(const Surface& sf) const;
+  void offsets_reflected(const TraceRay& r, const Surface& sf, TraceRay& out) const;
+  void offsets_through(const TraceRay& r, const Surface& sf, float eta, TraceRay& out) const;
   float transmittance(TraceRay r) const;
   float light_visibility(const TraceLight& l, const Surface& sf) const;
   float ambient_visibility(const Surface& sf, std::uint32_t sx, std::uint32_t sy) const;
-  glm::vec3 shade(const Surface& sf, const Material& m, const Viewer& viewer, bool ao, std::uint32_t sx,
-                  std::uint32_t sy) const;
+  glm::vec3 shade(const Surface& sf, const Material& m, const glm::vec3& c, const Viewer& viewer, bool ao,
+                  std::uint32_t sx, std::uint32_t sy) const;
   // `known`: the ray's nearest hit when already found (camera rays, a row at a time).
   glm::vec4 trace(const TraceRay& r, const Viewer& viewer, int depth, float weight, std::uint32_t sx,
                   std::uint32_t sy, Surface* first, const embree::Hit* known = nullptr) const;
@@ -94,7 +118,6 @@ Surface RayTracer::Impl::surface(const TraceRay& r, const embree::Hit& h) const 
   Surface sf;
   sf.object = h.mesh;
   sf.t = h.t;
-  const TraceObject& o = s.objects[h.mesh];
   const MeshData& md = meshes[h.mesh];
   sf.tri = uvec3(md.idx[3 * h.triangle], md.idx[3 * h.triangle + 1], md.idx[3 * h.triangle + 2]);
   sf.bary = glm::vec3(1.0f - h.u - h.v, h.u, h.v);
@@ -106,15 +129,59 @@ Surface RayTracer::Impl::surface(const TraceRay& r, const embree::Hit& h) const 
   sf.outward = len > 0 ? nn / len : -r.dir;
   const float side = glm::dot(sf.outward, r.dir) > 0 ? -1.0f : 1.0f;
   sf.face = side * sf.outward;
-  sf.n = sf.face;
+  sf.n = shading_normal(sf, sf.bary, side);
+  if (r.has_offsets) meet_offsets(r, sf);
+  return sf;
+}
+
+// The unit shading normal at barycentrics `bary` of the hit's triangle, turned by `side`
+// (the face normal where the mesh's normals are not drawn).
+glm::vec3 RayTracer::Impl::shading_normal(const Surface& sf, const glm::vec3& bary, float side) const {
+  const TraceObject& o = s.objects[sf.object];
   if (smooth_shaded(o.material) && o.mesh->has_normals()) {
     const auto& nr = o.mesh->normals;
-    const glm::vec3 sn = sf.bary.x * glm::vec3(nr[sf.tri.x]) + sf.bary.y * glm::vec3(nr[sf.tri.y]) +
-                         sf.bary.z * glm::vec3(nr[sf.tri.z]);
+    const glm::vec3 sn =
+        bary.x * glm::vec3(nr[sf.tri.x]) + bary.y * glm::vec3(nr[sf.tri.y]) + bary.z * glm::vec3(nr[sf.tri.z]);
     const float sl = glm::length(sn);
-    if (sl > 0) sf.n = side * sn / sl;
+    if (sl > 0) return side * sn / sl;
   }
-  return sf;
+  return sf.face;
+}
+
+// The offset rays' points on the hit triangle's plane and their barycentrics there. An offset
+// ray (nearly) parallel to the plane leaves the footprint without offsets (a point look-up).
+void RayTracer::Impl::meet_offsets(const TraceRay& r, Surface& sf) const {
+  const MeshData& md = meshes[sf.object];
+  const glm::vec3 p0 = md.position(sf.tri.x), e1 = md.position(sf.tri.y) - p0, e2 = md.position(sf.tri.z) - p0;
+  const glm::vec3 nn = glm::cross(e1, e2);
+  const float nn2 = glm::dot(nn, nn);
+  if (!(nn2 > 0)) return;
+  auto meet = [&](const OffsetRay& o, glm::vec3& p, glm::vec3& b) {
+    const float along = glm::dot(o.dir, nn);
+    if (std::abs(along) <= 1e-6f * std::sqrt(nn2) * glm::length(o.dir)) return false;
+    p = o.org + (glm::dot(p0 - o.org, nn) / along) * o.dir;
+    const glm::vec3 q = p - p0;
+    const float b1 = glm::dot(glm::cross(q, e2), nn) / nn2, b2 = glm::dot(glm::cross(e1, q), nn) / nn2;
+    b = glm::vec3(1.0f - b1 - b2, b1, b2);
+    return std::isfinite(p.x + p.y + p.z);
+  };
+  sf.has_offsets = meet(r.dx, sf.px, sf.bx) && meet(r.dy, sf.py, sf.by);
+}
+
+// The hit's surface colour C before see-through weighting: its texture's at the point, over
+// the footprint between the offset rays' points, or the material's colour.
+glm::vec3 RayTracer::Impl::surface_color(const Surface& sf) const {
+  const PlacedTexture& t = textures[sf.object];
+  const Material& m = s.objects[sf.object].material;
+  if (!t.texture) return glm::vec3(m.color) * m.color.a;
+  const MeshData& md = meshes[sf.object];
+  const glm::vec3 corner[3] = {md.position(sf.tri.x), md.position(sf.tri.y), md.position(sf.tri.z)};
+  const glm::vec3 at = t.place(corner, sf.tri, sf.bary);
+  const glm::vec3 right = sf.has_offsets ? t.place(corner, sf.tri, sf.bx) : at;
+  const glm::vec3 below = sf.has_offsets ? t.place(corner, sf.tri, sf.by) : at;
+  glm::vec3 c;
+  texture_colors(t, 1, &at, &right, &below, &c.r, &c.g, &c.b);
+  return c;
 }
 
 // The light that passes along r: 0 behind an opaque surface, else the product of (1 - alpha)
@@ -138,7 +205,7 @@ float RayTracer::Impl::transmittance(TraceRay r) const {
 // Starts a secondary ray off the surface, on the side it leaves to.
 TraceRay ray_from(const Surface& sf, const glm::vec3& dir, float eps, float tfar = kInf) {
   const glm::vec3 off = glm::dot(dir, sf.outward) >= 0 ? sf.outward : -sf.outward;
-  return TraceRay{sf.p + eps * off, dir, 0.0f, tfar};
+  return TraceRay(sf.p + eps * off, dir, 0.0f, tfar);
 }
 
 float RayTracer::Impl::light_visibility(const TraceLight& l, const Surface& sf) const {
@@ -213,11 +280,12 @@ float RayTracer::Impl::ambient_visibility(const Surface& sf, std::uint32_t sx, s
 // The surface's own colour at the hit: the rasterizer's lighting model with each light weighed
 // by its visibility. A see-through surface is lit with its colour times alpha (so ambient and
 // diffuse are weighted by the opacity, highlights not: POV-Ray's transmit).
-glm::vec3 RayTracer::Impl::shade(const Surface& sf, const Material& m, const Viewer& viewer, bool ao,
-                                 std::uint32_t sx, std::uint32_t sy) const {
-  const glm::vec3 c = glm::vec3(m.color) * m.color.a;
+glm::vec3 RayTracer::Impl::shade(const Surface& sf, const Material& m, const glm::vec3& c, const Viewer& viewer,
+                                 bool ao, std::uint32_t sx, std::uint32_t sy) const {
   const float ambient = ao && s.ao_samples > 0 ? ambient_visibility(sf, sx, sy) : 1.0f;
-  if (m.lighting == Lighting::gouraud && smooth_shaded(m) && s.objects[sf.object].mesh->has_normals()) {
+  // Textured surfaces are lit per point, as the rasterizer lights them (Phong for Gouraud).
+  const bool textured = textures[sf.object].texture != nullptr;
+  if (m.lighting == Lighting::gouraud && !textured && smooth_shaded(m) && s.objects[sf.object].mesh->has_normals()) {
     // Gouraud: each light's term lit at the vertices (their own normals, as the rasterizer's
     // vertex stage) and interpolated, then weighed by the light's visibility at the point.
     const auto& nr = s.objects[sf.object].mesh->normals;
@@ -250,14 +318,24 @@ glm::vec3 RayTracer::Impl::shade(const Surface& sf, const Material& m, const Vie
 // The mirrored direction about the shading normal, kept on the viewer's side of the geometric
 // surface (POV-Ray's fix for interpolated normals: mirrored about the face normal when the
 // shading normal would send it inside).
-glm::vec3 reflected(const glm::vec3& d, const Surface& sf) {
-  glm::vec3 r = d - 2.0f * glm::dot(d, sf.n) * sf.n;
-  const float below = glm::dot(r, sf.face);
+glm::vec3 reflected(const glm::vec3& d, const glm::vec3& n, const glm::vec3& face) {
+  glm::vec3 r = d - 2.0f * glm::dot(d, n) * n;
+  const float below = glm::dot(r, face);
   if (below < 0) {
-    if (glm::dot(r, sf.n) < 0) r = d - 2.0f * glm::dot(d, sf.face) * sf.face;
-    else r -= 2.0f * below * sf.face;
+    if (glm::dot(r, n) < 0) r = d - 2.0f * glm::dot(d, face) * face;
+    else r -= 2.0f * below * face;
   }
   return glm::normalize(r);
+}
+
+// Snell's law in Heckbert's form: d refracted at normal n (facing d's origin), eta the near
+// side's index over the far side's; false past the critical angle.
+bool refracted(const glm::vec3& d, const glm::vec3& n, float eta, glm::vec3& out) {
+  const float c = -glm::dot(d, n);
+  const float k = 1.0f + eta * eta * (c * c - 1.0f);
+  if (k < 0.0f) return false;
+  out = glm::normalize(eta * d + (eta * c - std::sqrt(k)) * n);
+  return true;
 }
 
 // Fresnel's reflectance for unpolarised light at a surface with relative index `rel` (the
@@ -271,6 +349,29 @@ float fresnel(float c, float rel) {
   return std::clamp(0.5f * a * a * (1.0f + b * b), 0.0f, 1.0f);
 }
 
+// The offset rays of the mirrored ray: each offset ray mirrored at its own point on the
+// plane about the normal interpolated there, so the footprint widens on a curved mirror.
+void RayTracer::Impl::offsets_reflected(const TraceRay& r, const Surface& sf, TraceRay& out) const {
+  const float side = glm::dot(sf.face, sf.outward);
+  out.has_offsets = true;
+  out.dx = {sf.px, reflected(r.dx.dir, shading_normal(sf, sf.bx, side), sf.face)};
+  out.dy = {sf.py, reflected(r.dy.dir, shading_normal(sf, sf.by, side), sf.face)};
+}
+
+// The offset rays of the transmitted ray: straight on (eta 0), or each refracted at its own
+// point (an offset past the critical angle takes the main ray's direction).
+void RayTracer::Impl::offsets_through(const TraceRay& r, const Surface& sf, float eta, TraceRay& out) const {
+  const float side = glm::dot(sf.face, sf.outward);
+  auto bend = [&](const OffsetRay& o, const glm::vec3& at, const glm::vec3& bary) {
+    OffsetRay next{at, o.dir};
+    if (eta > 0 && !refracted(o.dir, shading_normal(sf, bary, side), eta, next.dir)) next.dir = out.dir;
+    return next;
+  };
+  out.has_offsets = true;
+  out.dx = bend(r.dx, sf.px, sf.bx);
+  out.dy = bend(r.dy, sf.py, sf.by);
+}
+
 // The colour along r (premultiplied; alpha is the coverage seen through see-through surfaces).
 // `first`, when given, gets the nearest surface (for the AOVs).
 glm::vec4 RayTracer::Impl::trace(const TraceRay& r, const Viewer& viewer, int depth, float weight, std::uint32_t sx,
@@ -280,11 +381,12 @@ glm::vec4 RayTracer::Impl::trace(const TraceRay& r, const Viewer& viewer, int de
   const Surface sf = surface(r, h);
   if (first) *first = sf;
   const Material& m = s.objects[sf.object].material;
-  glm::vec4 out(shade(sf, m, viewer, depth == 0, sx, sy), 1.0f);
+  glm::vec4 out(shade(sf, m, surface_color(sf), viewer, depth == 0, sx, sy), 1.0f);
   const float a = m.color.a;
   float reflect = std::clamp(m.reflect, 0.0f, 1.0f);
   float transmit = 1.0f - std::clamp(a, 0.0f, 1.0f);
   glm::vec3 through = r.dir;
+  float bent_eta = 0;  // refracted: the near side's index over the far side's
   if (transmit > 0 && m.ior != 1.0f) {
     // A dielectric (POV-Ray: reflection { reflect, 1 fresnel on } conserve_energy, interior
     // { ior }): the reflected fraction rises from `reflect` to 1 by Fresnel's law, and what
@@ -295,9 +397,8 @@ glm::vec4 RayTracer::Impl::trace(const TraceRay& r, const Viewer& viewer, int de
     const float f = fresnel(c, 1.0f / eta);
     reflect = f + (1.0f - f) * reflect;
     transmit *= 1.0f - reflect;
-    const float k = 1.0f + eta * eta * (c * c - 1.0f);  // Heckbert's refraction
-    if (k < 0.0f) transmit = 0.0f;
-    else through = glm::normalize(eta * r.dir + (eta * c - std::sqrt(k)) * sf.n);
+    if (!refracted(r.dir, sf.n, eta, through)) transmit = 0.0f;
+    bent_eta = eta;
   }
   // What a secondary ray finds is seen from this hit (straight on, from where this ray was).
   const Viewer from_hit{true, sf.p, {}};
@@ -305,14 +406,17 @@ glm::vec4 RayTracer::Impl::trace(const TraceRay& r, const Viewer& viewer, int de
     glm::vec4 behind(0, 0, 0, 1);  // past the depth bound or the bailout: black, as POV-Ray
     if (depth < s.max_depth && weight * transmit >= kRayBailout) {
       const Viewer& next = through == r.dir ? viewer : from_hit;
-      behind = trace(ray_from(sf, through, eps), next, depth + 1, weight * transmit, sx, sy, nullptr);
+      TraceRay on = ray_from(sf, through, eps);
+      if (sf.has_offsets) offsets_through(r, sf, bent_eta, on);
+      behind = trace(on, next, depth + 1, weight * transmit, sx, sy, nullptr);
     }
     out += glm::vec4(transmit * glm::vec3(behind), 0.0f);
     out.a = 1.0f - transmit * (1.0f - behind.a);
   }
   if (reflect > 0 && depth < s.max_depth && weight * reflect >= kRayBailout) {
-    const glm::vec4 seen = trace(ray_from(sf, reflected(r.dir, sf), eps), from_hit, depth + 1, weight * reflect, sx,
-                                 sy, nullptr);
+    TraceRay mirrored = ray_from(sf, reflected(r.dir, sf.n, sf.face), eps);
+    if (sf.has_offsets) offsets_reflected(r, sf, mirrored);
+    const glm::vec4 seen = trace(mirrored, from_hit, depth + 1, weight * reflect, sx, sy, nullptr);
     out += glm::vec4(reflect * glm::vec3(seen), 0.0f);
   }
   return out;
@@ -336,7 +440,15 @@ RayTracer::RayTracer(TraceSetup setup) : impl_(std::make_unique<Impl>()) {
       for (int c = 0; c < 3; ++c) md.idx[3 * t + c] = m.triangles[t][c];
     views.push_back({md.pos.data(), m.positions.size(), md.idx.data(), m.triangles.size()});
     bounds.add(m.bounds());
-    if (I.s.objects[k].material.color.a < 1.0f || !I.s.objects[k].casts_shadows) I.see_through = true;
+    const Material& mat = I.s.objects[k].material;
+    if (mat.color.a < 1.0f || !I.s.objects[k].casts_shadows) I.see_through = true;
+    if (mat.texture) {
+      // Weighted by alpha when see-through (premultiplied, as the colour is).
+      I.textures.push_back(place_texture(*mat.texture, m, mat.color.a < 1.0f ? std::max(mat.color.a, 0.0f) : 1.0f));
+      I.any_textured = true;
+    } else {
+      I.textures.emplace_back();
+    }
   }
   const float radius = bounds.empty() ? 1.0f : float(std::max(bounds.radius(), 1e-6));
   // Well above float rounding of positions (about 1e-7 of the scene's size), well below a pixel.
@@ -358,14 +470,24 @@ void RayTracer::trace_row(int row, int out_row, const TraceImages& out) const {
   const int sw = I.s.width * aa, sh = I.s.height * aa;
   const float inv = 1.0f / float(aa * aa);
   // The near and far points of the sample rays, unprojected: homogeneous points linear in the
-  // sample's x, so per sample row a base and a step (x = 0 and the first column of the matrix).
-  std::vector<vec4> near0(aa), far0(aa);
+  // sample's x, so per sample row a base and a step (x = 0 and the first column of the matrix);
+  // one sample row more for the offset rays below the last.
+  std::vector<vec4> near0(aa + 1), far0(aa + 1);
   const vec4 step_x = I.clip_to_world[0];
-  for (int sy = 0; sy < aa; ++sy) {
+  for (int sy = 0; sy <= aa; ++sy) {
     const double ny = 1.0 - (row * aa + sy + 0.5) / sh * 2.0;
     near0[sy] = I.clip_to_world * vec4(0.0, ny, 0.0, 1.0);
     far0[sy] = I.clip_to_world * vec4(0.0, ny, 1.0, 1.0);
   }
+  // The ray through the rasterizer's sample centre (col, sample row sy of this pixel row).
+  auto camera_ray = [&](int sy, int col) {
+    const double nx = (col + 0.5) / sw * 2.0 - 1.0;
+    const vec4 a = near0[sy] + nx * step_x, b = far0[sy] + nx * step_x;
+    const vec3 near = vec3(a) / a.w, far = vec3(b) / b.w;
+    const vec3 d = far - near;
+    const double len = glm::length(d);
+    return TraceRay(glm::vec3(near), glm::vec3(d / len), 0.0f, float(len));
+  };
   // The camera rays of the row's samples, found together (coherent rays, Embree's packets).
   thread_local std::vector<TraceRay> rays;
   thread_local std::vector<embree::Ray> queries;
@@ -376,15 +498,16 @@ void RayTracer::trace_row(int row, int out_row, const TraceImages& out) const {
   hits.resize(n);
   for (int sy = 0; sy < aa; ++sy)
     for (int col = 0; col < sw; ++col) {
-      // The rasterizer's sample centre in normalised device coordinates.
-      const double nx = (col + 0.5) / sw * 2.0 - 1.0;
-      const vec4 a = near0[sy] + nx * step_x, b = far0[sy] + nx * step_x;
-      const vec3 near = vec3(a) / a.w, far = vec3(b) / b.w;
-      const vec3 d = far - near;
-      const double len = glm::length(d);
       const std::size_t k = std::size_t(sy) * sw + col;
-      rays[k] = TraceRay{glm::vec3(near), glm::vec3(d / len), 0.0f, float(len)};
-      const TraceRay& r = rays[k];
+      TraceRay& r = rays[k];
+      r = camera_ray(sy, col);
+      if (I.any_textured) {
+        // The ray differential: the next sample's rays to the right and below.
+        const TraceRay x = camera_ray(sy, col + 1), y = camera_ray(sy + 1, col);
+        r.has_offsets = true;
+        r.dx = {x.org, x.dir};
+        r.dy = {y.org, y.dir};
+      }
       queries[k] = {{r.org.x, r.org.y, r.org.z}, {r.dir.x, r.dir.y, r.dir.z}, r.tnear, r.tfar};
     }
   I.api->intersect(I.scene, queries.data(), hits.data(), n);

@@ -6,6 +6,7 @@
 #include "r3d/raster/rasterizer.h"
 #include "r3d/render/renderer.h"
 #include "r3d/shading/lighting.h"
+#include "r3d/shading/texture_mapping.h"
 
 #include <glm/glm.hpp>
 
@@ -39,13 +40,8 @@ struct PreparedObject {
   std::vector<glm::vec3> lit;       // per vertex colour (gouraud): ambient and unshadowed lights
   std::vector<std::vector<glm::vec3>> lit_shadowed;  // per shadowed light (Frame::shadowed), per vertex
   std::vector<std::uint8_t> edges;  // per triangle feature-edge bits (hidden-line, wireframe)
-  // Textured (material.texture): world -> pattern space (the texture's frame and scale) and,
-  // for the uv mapping, each vertex's (u, v) divided by the scale. Colours from the texture
-  // are weighted by texture_weight (a see-through object's alpha: premultiplied, as its colour).
-  const Texture* texture = nullptr;
-  glm::mat4 pattern{1.0f};
-  std::vector<glm::vec2> uv;
-  float texture_weight = 1.0f;
+  // Textured (material.texture): how its texture is placed on it (shading/texture_mapping.h).
+  PlacedTexture texture;
 };
 
 struct Chunk {
@@ -80,12 +76,6 @@ struct RowAovs {
   float* id = nullptr;          // width floats
   glm::vec3* normal = nullptr;  // width vectors
 };
-
-// The surface colours of `count` samples of textured object o, from each sample's place and
-// its neighbours' one sample to the right and one below (the footprint): uv mapping, (u, v, 0);
-// the others, the world position. Writes linear RGB into r, g, b.
-void texture_colors(const PreparedObject& o, std::size_t count, const glm::vec3* at, const glm::vec3* right,
-                    const glm::vec3* below, float* r, float* g, float* b);
 
 // Shades one row of the visibility buffer: rgba[4 * col ...] gets the premultiplied sample
 // colour of every column (the background where keys[col] is empty, and outside `covered`,

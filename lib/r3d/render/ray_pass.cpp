@@ -84,10 +84,6 @@ std::unique_ptr<RayTracer> prepare_ray_tracer(const Scene& scene, const RenderOp
     if (drawn.draw != DrawMode::surface)
       throw UsageError(std::string("the ray tracer draws surfaces only: shading '") + shading_name(drawn) +
                        "' needs --renderer raster");
-    if (drawn.texture)
-      throw UsageError("the ray tracer does not draw textures yet: " +
-                       (obj.name.empty() ? std::string("an object") : "object '" + obj.name + "'") +
-                       " has one, which needs --renderer raster");
     s.objects.push_back({shading_mesh(obj, drawn), drawn, casts});
   };
   for (const Object& obj : scene.objects) add(obj, true);

@@ -32,22 +32,9 @@ using namespace detail;
 
 // A textured object's pattern space and texture coordinates.
 void prepare_texture(PreparedObject& p) {
-  const Texture& t = *p.material.texture;
-  p.texture = &t;
-  p.texture_weight = p.see_through ? p.material.color.a : 1.0f;
+  p.texture = place_texture(*p.material.texture, *p.mesh, p.see_through ? p.material.color.a : 1.0f);
   // Textured surfaces are lit per sample: Gouraud's lit vertices have no texture.
   if (p.material.lighting == Lighting::gouraud) p.material.lighting = Lighting::phong;
-  const vec3 inv_scale = 1.0 / t.scale;
-  if (t.mapping == TextureMapping::uv && !t.is_checker()) {  // the checker is a solid pattern
-    const Mesh& m = *p.mesh;
-    p.uv.resize(m.positions.size(), glm::vec2(0.0f));
-    if (m.has_uvs())
-      for (std::size_t i = 0; i < m.uvs.size(); ++i) p.uv[i] = glm::vec2(m.uvs[i] * vec2(inv_scale));
-  } else {
-    mat4 s(1.0);
-    for (int k = 0; k < 3; ++k) s[k][k] = inv_scale[k];
-    p.pattern = glm::mat4(s * t.frame);
-  }
 }
 
 void prepare_objects(const Scene& scene, const RenderOptions& opt, Frame& f) {

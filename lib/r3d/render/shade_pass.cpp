@@ -195,18 +195,15 @@ void texture_run(const Frame& f, RowScratch& s, std::size_t begin, std::size_t e
     const PreparedObject& o = *tc.obj;
     const float sx = (s.column[i] + 0.5f) / f.width * 2.0f - 1.0f;
     const glm::vec3 b[3] = {barycentrics(tc, sx, sy), barycentrics(tc, sx + dx, sy), barycentrics(tc, sx, sy_below)};
-    glm::vec3 place[3];
     const uvec3 t = tc.tri;
-    for (int k = 0; k < 3; ++k)
-      place[k] = o.uv.empty() ? b[k].x * o.pos[t.x] + b[k].y * o.pos[t.y] + b[k].z * o.pos[t.z]
-                              : glm::vec3(b[k].x * o.uv[t.x] + b[k].y * o.uv[t.y] + b[k].z * o.uv[t.z], 0.0f);
-    s.at[i - begin] = place[0];
-    s.right[i - begin] = place[1];
-    s.below[i - begin] = place[2];
+    const glm::vec3 corner[3] = {o.pos[t.x], o.pos[t.y], o.pos[t.z]};
+    s.at[i - begin] = o.texture.place(corner, t, b[0]);
+    s.right[i - begin] = o.texture.place(corner, t, b[1]);
+    s.below[i - begin] = o.texture.place(corner, t, b[2]);
   }
   load_triangle(f, s.prim[begin], tc);
   LightingBatch& bt = s.batch;
-  texture_colors(*tc.obj, n, s.at.data(), s.right.data(), s.below.data(), bt.cr.data() + begin,
+  texture_colors(tc.obj->texture, n, s.at.data(), s.right.data(), s.below.data(), bt.cr.data() + begin,
                  bt.cg.data() + begin, bt.cb.data() + begin);
 }
 

@@ -1,13 +1,15 @@
 // Surface colours from textures (scene/texture.h): the mappings from a place on the surface to
 // image coordinates, their footprints for the filter, and the checker pattern.
-#include "r3d/render/frame.h"
+#include "r3d/shading/texture_mapping.h"
+
+#include "r3d/image/texture_sampler.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
 
-namespace r3d::detail {
+namespace r3d {
 namespace {
 
 // POV-Ray's checker moves a point on a cell boundary into the cell above it, so that a face
@@ -54,10 +56,28 @@ struct Lookups {
 
 }  // namespace
 
-void texture_colors(const PreparedObject& o, std::size_t count, const glm::vec3* at, const glm::vec3* right,
+PlacedTexture place_texture(const Texture& t, const Mesh& m, float weight) {
+  PlacedTexture p;
+  p.texture = &t;
+  p.weight = weight;
+  const vec3 inv_scale = 1.0 / t.scale;
+  if (t.mapping == TextureMapping::uv && !t.is_checker()) {  // the checker is a solid pattern
+    p.on_uvs = true;
+    p.uv.resize(m.positions.size(), glm::vec2(0.0f));
+    if (m.has_uvs())
+      for (std::size_t i = 0; i < m.uvs.size(); ++i) p.uv[i] = glm::vec2(m.uvs[i] * vec2(inv_scale));
+  } else {
+    mat4 s(1.0);
+    for (int k = 0; k < 3; ++k) s[k][k] = inv_scale[k];
+    p.pattern = glm::mat4(s * t.frame);
+  }
+  return p;
+}
+
+void texture_colors(const PlacedTexture& o, std::size_t count, const glm::vec3* at, const glm::vec3* right,
                     const glm::vec3* below, float* r, float* g, float* b) {
   const Texture& tex = *o.texture;
-  const float w = o.texture_weight;
+  const float w = o.weight;
   if (tex.is_checker()) {
     for (std::size_t i = 0; i < count; ++i) {
       const glm::vec3 q = glm::vec3(o.pattern * glm::vec4(at[i], 1.0f)) + kCheckerTolerance;
@@ -93,4 +113,4 @@ void texture_colors(const PreparedObject& o, std::size_t count, const glm::vec3*
   }
 }
 
-}  // namespace r3d::detail
+}  // namespace r3d
