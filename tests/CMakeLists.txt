@@ -54,6 +54,7 @@ add_executable(r3d_unit_tests
   unit/raster/rasterizer_test.cpp
   unit/raytrace/ray_tracer_test.cpp
   unit/raytrace/ray_texture_test.cpp
+  unit/raytrace/ray_bvh_test.cpp
   unit/render/renderer_geometry_test.cpp
   unit/render/renderer_lighting_test.cpp
   unit/render/renderer_test.cpp

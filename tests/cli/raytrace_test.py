@@ -47,6 +47,19 @@ class RayTrace(ScratchDirTest):
                 digests.add(self.digest(out))
             self.assertEqual(len(digests), 1, f"{src}: the bytes depend on the threads or scan-line mode")
 
+    def test_large_mesh_same_bytes_for_any_thread_count(self):
+        # Over 200k triangles (ray_tracer.h's kFastBvhTriangles) the BVH comes from Embree's
+        # Morton builder, run on the render's threads: the bytes must not change with them.
+        big = self.scene("big.scad", "sphere(1, $fn = 460);\ntranslate([0, 0, -1]) cube([4, 4, 0.1], center = true);\n"
+                                     "light(direction = [1, -1, 2]);\n")
+        digests = set()
+        for threads in ("1", "2", "3"):
+            out = os.path.join(self.dir, "big.png")
+            p = run(big, "-o", out, "--imgsize", "96,72", "--renderer", "raytrace", "--threads", threads)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            digests.add(self.digest(out))
+        self.assertEqual(len(digests), 1)
+
     def test_textures_same_bytes_for_any_thread_count(self):
         # Image textures on uv (Spot) and spherical / cylindrical mappings (the globe), each
         # seen in a mirror too, so the ray differentials go through reflection; the checker.

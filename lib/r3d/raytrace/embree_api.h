@@ -13,7 +13,7 @@
 namespace r3d::embree {
 
 // Bumped whenever Api or the types below change: a stale plugin is refused, not called.
-inline constexpr int abi_version = 1;
+inline constexpr int abi_version = 2;
 
 // World units, single precision (Embree's). A ray covers org + t * dir for t in [tnear, tfar].
 struct Ray {
@@ -41,12 +41,17 @@ struct MeshView {
   std::size_t triangle_count = 0;
 };
 
+// Embree's builders: low is its Morton-code builder (RTC_BUILD_QUALITY_LOW for the scene and
+// every geometry: both are needed), medium its SAH builder (better trees, slower to build).
+enum class BuildQuality : int { low = 0, medium = 1 };
+
 // Functions report failure by returning null with a message in `error`; no exception
 // crosses the plugin boundary. The query functions may be called from many threads at once.
 struct Api {
   int abi_version;
   // Builds the BVH over the meshes with `threads` worker threads.
-  void* (*build)(const MeshView* meshes, std::size_t count, unsigned threads, std::string& error);
+  void* (*build)(const MeshView* meshes, std::size_t count, unsigned threads, BuildQuality quality,
+                 std::string& error);
   void (*release)(void* scene);
   // The nearest hit of each ray.
   void (*intersect)(const void* scene, const Ray* rays, Hit* hits, std::size_t count);

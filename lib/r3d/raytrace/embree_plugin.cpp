@@ -26,7 +26,7 @@ std::string device_error(RTCDevice device, const char* what) {
   return std::string("Embree: ") + what + " failed (error " + std::to_string(int(code)) + ")";
 }
 
-void* build(const MeshView* meshes, std::size_t count, unsigned threads, std::string& error) {
+void* build(const MeshView* meshes, std::size_t count, unsigned threads, BuildQuality quality, std::string& error) {
   auto s = std::make_unique<Scene>();
   // Embree's own worker threads for the build, as many as the render uses.
   const std::string config = "threads=" + std::to_string(threads ? threads : 1) + ",set_affinity=0";
@@ -38,10 +38,13 @@ void* build(const MeshView* meshes, std::size_t count, unsigned threads, std::st
   s->scene = rtcNewScene(s->device);
   // Robust: rays through shared edges and vertices never slip between triangles.
   rtcSetSceneFlags(s->scene, RTC_SCENE_FLAG_ROBUST);
-  rtcSetSceneBuildQuality(s->scene, RTC_BUILD_QUALITY_MEDIUM);
+  const RTCBuildQuality q = quality == BuildQuality::low ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_MEDIUM;
+  rtcSetSceneBuildQuality(s->scene, q);
   for (std::size_t i = 0; i < count; ++i) {
     const MeshView& m = meshes[i];
     RTCGeometry g = rtcNewGeometry(s->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    // The scene's quality alone leaves the SAH builder on: the geometry's picks Morton's.
+    rtcSetGeometryBuildQuality(g, q);
     rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m.positions, 0,
                                3 * sizeof(float), m.vertex_count);
     rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.indices, 0,

@@ -20,12 +20,22 @@ namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-// A mesh in Embree's layout: float positions (padded) and flat indices.
+// A mesh in Embree's layout: float positions (padded) and the mesh's own triangles (three
+// uint32 each, Embree's index layout, so shared rather than copied).
 struct MeshData {
   std::vector<float> pos;
-  std::vector<std::uint32_t> idx;
+  const uvec3* tri = nullptr;
   glm::vec3 position(std::uint32_t i) const { return {pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]}; }
 };
+static_assert(sizeof(uvec3) == 3 * sizeof(std::uint32_t), "Embree reads the triangles in place");
+
+// Vertices converted per chunk, in parallel (a 1M-triangle mesh has 500k).
+constexpr std::size_t kConvertChunk = 65536;
+
+embree::BuildQuality build_quality(BvhBuild b, std::size_t triangles) {
+  if (b == BvhBuild::automatic) b = triangles >= kFastBvhTriangles ? BvhBuild::fast : BvhBuild::thorough;
+  return b == BvhBuild::fast ? embree::BuildQuality::low : embree::BuildQuality::medium;
+}
 
 // Where the shaded point is seen from: the eye for camera rays (as the rasterizer, per point),
 // else the origin of the ray that found it.
@@ -119,7 +129,7 @@ Surface RayTracer::Impl::surface(const TraceRay& r, const embree::Hit& h) const 
   sf.object = h.mesh;
   sf.t = h.t;
   const MeshData& md = meshes[h.mesh];
-  sf.tri = uvec3(md.idx[3 * h.triangle], md.idx[3 * h.triangle + 1], md.idx[3 * h.triangle + 2]);
+  sf.tri = md.tri[h.triangle];
   sf.bary = glm::vec3(1.0f - h.u - h.v, h.u, h.v);
   const glm::vec3 p0 = md.position(sf.tri.x), p1 = md.position(sf.tri.y), p2 = md.position(sf.tri.z);
   // Interpolated as the rasterizer interpolates, not org + t * dir.
@@ -428,17 +438,20 @@ RayTracer::RayTracer(TraceSetup setup) : impl_(std::make_unique<Impl>()) {
   I.api = &embree::load("cannot ray trace");
   Bounds bounds;
   std::vector<embree::MeshView> views;
+  std::size_t triangles = 0;
   I.meshes.resize(I.s.objects.size());
   for (std::size_t k = 0; k < I.s.objects.size(); ++k) {
     const Mesh& m = *I.s.objects[k].mesh;
     MeshData& md = I.meshes[k];
     md.pos.resize(3 * m.positions.size() + 4, 0.0f);  // Embree's padding
-    for (std::size_t i = 0; i < m.positions.size(); ++i)
-      for (int c = 0; c < 3; ++c) md.pos[3 * i + c] = float(m.positions[i][c]);
-    md.idx.resize(3 * m.triangles.size());
-    for (std::size_t t = 0; t < m.triangles.size(); ++t)
-      for (int c = 0; c < 3; ++c) md.idx[3 * t + c] = m.triangles[t][c];
-    views.push_back({md.pos.data(), m.positions.size(), md.idx.data(), m.triangles.size()});
+    const std::size_t n = m.positions.size();
+    parallel_for((n + kConvertChunk - 1) / kConvertChunk, I.s.threads, [&](std::size_t c) {
+      for (std::size_t i = c * kConvertChunk, e = std::min(n, i + kConvertChunk); i < e; ++i)
+        for (int j = 0; j < 3; ++j) md.pos[3 * i + j] = float(m.positions[i][j]);
+    });
+    md.tri = m.triangles.data();
+    views.push_back({md.pos.data(), n, reinterpret_cast<const std::uint32_t*>(md.tri), m.triangles.size()});
+    triangles += m.triangles.size();
     bounds.add(m.bounds());
     const Material& mat = I.s.objects[k].material;
     if (mat.color.a < 1.0f || !I.s.objects[k].casts_shadows) I.see_through = true;
@@ -456,7 +469,7 @@ RayTracer::RayTracer(TraceSetup setup) : impl_(std::make_unique<Impl>()) {
   I.ao_distance = I.s.ao_distance > 0 ? I.s.ao_distance : 0.2f * radius;
   I.clip_to_world = glm::inverse(I.s.world_to_clip);
   std::string error;
-  I.scene = I.api->build(views.data(), views.size(), I.s.threads, error);
+  I.scene = I.api->build(views.data(), views.size(), I.s.threads, build_quality(I.s.bvh, triangles), error);
   if (!I.scene) throw IoError("cannot ray trace: " + error);
 }
 

@@ -40,6 +40,12 @@ inline constexpr int kMaxAoSamples = 1024;
 // default adc_bailout, so exported scenes cut the same rays).
 inline constexpr float kRayBailout = 1.0f / 255.0f;
 
+// How the BVH is built: Embree's Morton-code builder (fast: about 4x quicker to build, a little
+// slower to trace) or its SAH builder (thorough); automatic: fast from kFastBvhTriangles
+// triangles on (docs/pipeline.md, "Embree in a plugin", says why).
+enum class BvhBuild { automatic, fast, thorough };
+inline constexpr std::size_t kFastBvhTriangles = 200000;
+
 struct TraceSetup {
   int width = 0, height = 0;   // output pixels
   int aa = 1;                  // aa x aa samples per pixel at the rasterizer's sample positions
@@ -54,6 +60,7 @@ struct TraceSetup {
   int ao_samples = 0;          // ambient occlusion rays per hit; 0 = off
   float ao_distance = 0;       // world units; 0 = a fifth of the scene's bounding radius
   unsigned threads = 1;
+  BvhBuild bvh = BvhBuild::automatic;
 };
 
 // Output images (any may be null: not wanted), sized width x rows by the caller: colour x 4
