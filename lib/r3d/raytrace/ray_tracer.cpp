@@ -116,6 +116,7 @@ struct RayTracer::Impl {
   void offsets_through(const TraceRay& r, const Surface& sf, float eta, TraceRay& out) const;
   float transmittance(TraceRay r) const;
   float light_visibility(const TraceLight& l, const Surface& sf) const;
+  void occluded_grid(const TraceLight& l, const Surface& sf, int n, float* grid) const;
   float ambient_visibility(const Surface& sf, std::uint32_t sx, std::uint32_t sy) const;
   glm::vec3 shade(const Surface& sf, const Material& m, const glm::vec3& c, const Viewer& viewer, bool ao,
                   std::uint32_t sx, std::uint32_t sy) const;
@@ -218,6 +219,63 @@ TraceRay ray_from(const Surface& sf, const glm::vec3& dir, float eps, float tfar
   return TraceRay(sf.p + eps * off, dir, 0.0f, tfar);
 }
 
+// The visibility (0 or 1) of each of an area light's n x n points from the surface, in an
+// opaque scene: one batch of coherent shadow rays. The rays are set up a component at a time
+// in loops the compiler vectorizes; each value is the same IEEE operation as toward()'s
+// (no contraction), so the bytes are those of one ray at a time.
+void RayTracer::Impl::occluded_grid(const TraceLight& l, const Surface& sf, int n, float* grid) const {
+  const std::size_t count = std::size_t(n) * n;
+  thread_local std::vector<float> fu, fv, d[3], len;
+  thread_local std::vector<embree::Ray> rays;
+  thread_local std::vector<char> blocked;
+  thread_local int table_n = 0;
+  if (table_n != n) {  // each point's fractions of the square's sides
+    fu.resize(count);
+    fv.resize(count);
+    for (int u = 0; u < n; ++u)
+      for (int v = 0; v < n; ++v) {
+        fu[std::size_t(u) * n + v] = float(u) / float(n - 1) - 0.5f;
+        fv[std::size_t(u) * n + v] = float(v) / float(n - 1) - 0.5f;
+      }
+    table_n = n;
+  }
+  for (auto* a : {&d[0], &d[1], &d[2], &len}) a->resize(count);
+  rays.resize(count);
+  blocked.resize(count);
+  const float* const pu = fu.data();
+  const float* const pv = fv.data();
+  for (int c = 0; c < 3; ++c) {
+    const float centre = l.light.position[c], a1 = l.axis1[c], a2 = l.axis2[c], p = sf.p[c];
+    float* const dc = d[c].data();
+    for (std::size_t k = 0; k < count; ++k) dc[k] = ((centre + pu[k] * a1) + pv[k] * a2) - p;
+  }
+  const float *const dx = d[0].data(), *const dy = d[1].data(), *const dz = d[2].data();
+  float* const dist = len.data();
+  for (std::size_t k = 0; k < count; ++k) dist[k] = std::sqrt((dx[k] * dx[k] + dy[k] * dy[k]) + dz[k] * dz[k]);
+  const glm::vec3 o = sf.outward, off = eps * o;
+  const float two_eps = 2 * eps;
+  for (std::size_t k = 0; k < count; ++k) {
+    embree::Ray& r = rays[k];
+    if (!(dist[k] > two_eps)) {  // the point is on the light: lit, the ray is not traced
+      r = {{sf.p.x, sf.p.y, sf.p.z}, {0, 0, 1}, 0.0f, 0.0f};
+      continue;
+    }
+    const float x = dx[k] / dist[k], y = dy[k] / dist[k], z = dz[k] / dist[k];
+    const bool out = (x * o.x + y * o.y) + z * o.z >= 0;  // ray_from's side
+    r.org[0] = sf.p.x + (out ? off.x : -off.x);
+    r.org[1] = sf.p.y + (out ? off.y : -off.y);
+    r.org[2] = sf.p.z + (out ? off.z : -off.z);
+    r.dir[0] = x;
+    r.dir[1] = y;
+    r.dir[2] = z;
+    r.tnear = 0.0f;
+    r.tfar = dist[k] - two_eps;
+  }
+  static_assert(sizeof(bool) == sizeof(char));
+  api->occluded(scene, rays.data(), reinterpret_cast<bool*>(blocked.data()), count);
+  for (std::size_t k = 0; k < count; ++k) grid[k] = rays[k].tfar == 0.0f || !blocked[k] ? 1.0f : 0.0f;
+}
+
 float RayTracer::Impl::light_visibility(const TraceLight& l, const Surface& sf) const {
   if (!l.light.shadows) return 1.0f;
   if (l.light.directional) return transmittance(ray_from(sf, l.light.direction, eps));
@@ -234,32 +292,17 @@ float RayTracer::Impl::light_visibility(const TraceLight& l, const Surface& sf) 
   // a cell is the mean of its corners. Every grid point is some cell's corner, so all are
   // traced first, once each: opaque scenes in one batch of coherent rays.
   thread_local std::vector<float> grid;
-  thread_local std::vector<embree::Ray> rays;
-  thread_local std::vector<bool> near;
-  grid.assign(std::size_t(n) * n, 1.0f);
-  rays.resize(grid.size());
-  near.assign(grid.size(), false);
-  for (int u = 0; u < n; ++u)
-    for (int v = 0; v < n; ++v) {
-      const std::size_t k = std::size_t(u) * n + v;
-      const float fu = float(u) / float(n - 1) - 0.5f, fv = float(v) / float(n - 1) - 0.5f;
-      const glm::vec3 q = l.light.position + fu * l.axis1 + fv * l.axis2;
-      if (see_through) {
-        grid[k] = toward(q);
-        continue;
-      }
-      const glm::vec3 d = q - sf.p;
-      const float dist = glm::length(d);
-      near[k] = !(dist > 2 * eps);
-      const TraceRay r = ray_from(sf, near[k] ? glm::vec3(0, 0, 1) : d / dist, eps, dist - 2 * eps);
-      rays[k] = {{r.org.x, r.org.y, r.org.z}, {r.dir.x, r.dir.y, r.dir.z}, r.tnear, near[k] ? 0.0f : r.tfar};
-    }
-  if (!see_through) {
-    thread_local std::vector<char> blocked;
-    blocked.resize(grid.size());
-    static_assert(sizeof(bool) == sizeof(char));
-    api->occluded(scene, rays.data(), reinterpret_cast<bool*>(blocked.data()), rays.size());
-    for (std::size_t k = 0; k < grid.size(); ++k) grid[k] = near[k] || !blocked[k] ? 1.0f : 0.0f;
+  const std::size_t count = std::size_t(n) * n;
+  grid.resize(count);
+  auto point = [&](int u, int v) {
+    const float fu = float(u) / float(n - 1) - 0.5f, fv = float(v) / float(n - 1) - 0.5f;
+    return l.light.position + fu * l.axis1 + fv * l.axis2;
+  };
+  if (see_through) {
+    for (int u = 0; u < n; ++u)
+      for (int v = 0; v < n; ++v) grid[std::size_t(u) * n + v] = toward(point(u, v));
+  } else {
+    occluded_grid(l, sf, n, grid.data());
   }
   auto at = [&](int u, int v) { return grid[std::size_t(u) * n + v]; };
   auto region = [&](auto&& self, int u1, int v1, int u2, int v2) -> float {
@@ -525,6 +568,7 @@ void RayTracer::trace_row(int row, int out_row, const TraceImages& out) const {
     }
   I.api->intersect(I.scene, queries.data(), hits.data(), n);
   const Viewer viewer{I.s.perspective, I.s.eye, -I.s.forward};
+  Surface first;  // the AOVs' surface (one for the row: it is large, and set per use)
   for (int px = 0; px < I.s.width; ++px) {
     glm::vec4 sum(0);
     for (int sy = 0; sy < aa; ++sy)
@@ -532,7 +576,6 @@ void RayTracer::trace_row(int row, int out_row, const TraceImages& out) const {
         const int col = px * aa + sxi, srow = row * aa + sy;
         const std::size_t k = std::size_t(sy) * sw + col;
         const bool aov = sy == centre && sxi == centre && (out.depth || out.id || out.normal);
-        Surface first;
         first.object = embree::kNoHit;
         sum += I.trace(rays[k], viewer, 0, 1.0f, std::uint32_t(col), std::uint32_t(srow), aov ? &first : nullptr,
                        &hits[k]);
