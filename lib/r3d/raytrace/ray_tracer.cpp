@@ -520,6 +520,48 @@ RayTracer::~RayTracer() {
   if (impl_ && impl_->scene) impl_->api->release(impl_->scene);
 }
 
+namespace {
+
+// Camera rays, a component per array: origins on the near plane, unit directions, lengths to
+// the far plane.
+struct CameraRays {
+  std::vector<float> ox, oy, oz, dx, dy, dz, len;
+  void resize(std::size_t n) {
+    for (auto* v : {&ox, &oy, &oz, &dx, &dy, &dz, &len}) v->resize(n);
+  }
+  glm::vec3 org(std::size_t i) const { return {ox[i], oy[i], oz[i]}; }
+  glm::vec3 dir(std::size_t i) const { return {dx[i], dy[i], dz[i]}; }
+};
+
+// The rays through the rasterizer's sample centres of one sample row, columns [0, cols), into
+// out from index `at`: the unprojected near and far points (homogeneous, linear in the
+// sample's x: base + x * step), divided out, their difference normalised. In double, a
+// component at a time in a loop the compiler vectorizes (the divisions dominate; the same
+// IEEE operations as one ray at a time).
+void camera_row(const vec4& near0, const vec4& far0, const vec4& step, int sw, int cols, CameraRays& out,
+                std::size_t at) {
+  float *ox = out.ox.data() + at, *oy = out.oy.data() + at, *oz = out.oz.data() + at;
+  float *dx = out.dx.data() + at, *dy = out.dy.data() + at, *dz = out.dz.data() + at, *len = out.len.data() + at;
+  for (int col = 0; col < cols; ++col) {
+    const double nx = (col + 0.5) / sw * 2.0 - 1.0;
+    const double aw = near0.w + nx * step.w, bw = far0.w + nx * step.w;
+    const double px = (near0.x + nx * step.x) / aw, py = (near0.y + nx * step.y) / aw,
+                 pz = (near0.z + nx * step.z) / aw;
+    const double ex = (far0.x + nx * step.x) / bw - px, ey = (far0.y + nx * step.y) / bw - py,
+                 ez = (far0.z + nx * step.z) / bw - pz;
+    const double l = std::sqrt((ex * ex + ey * ey) + ez * ez);
+    ox[col] = float(px);
+    oy[col] = float(py);
+    oz[col] = float(pz);
+    dx[col] = float(ex / l);
+    dy[col] = float(ey / l);
+    dz[col] = float(ez / l);
+    len[col] = float(l);
+  }
+}
+
+}  // namespace
+
 void RayTracer::trace_row(int row, int out_row, const TraceImages& out) const {
   const Impl& I = *impl_;
   const int aa = I.s.aa, centre = aa / 2;
@@ -535,16 +577,12 @@ void RayTracer::trace_row(int row, int out_row, const TraceImages& out) const {
     near0[sy] = I.clip_to_world * vec4(0.0, ny, 0.0, 1.0);
     far0[sy] = I.clip_to_world * vec4(0.0, ny, 1.0, 1.0);
   }
-  // The ray through the rasterizer's sample centre (col, sample row sy of this pixel row).
-  auto camera_ray = [&](int sy, int col) {
-    const double nx = (col + 0.5) / sw * 2.0 - 1.0;
-    const vec4 a = near0[sy] + nx * step_x, b = far0[sy] + nx * step_x;
-    const vec3 near = vec3(a) / a.w, far = vec3(b) / b.w;
-    const vec3 d = far - near;
-    const double len = glm::length(d);
-    return TraceRay(glm::vec3(near), glm::vec3(d / len), 0.0f, float(len));
-  };
-  // The camera rays of the row's samples, found together (coherent rays, Embree's packets).
+  // The camera rays of the row's samples, found together (coherent rays, Embree's packets);
+  // with textures one sample column and row more, for the offset rays.
+  const int rows = I.any_textured ? aa + 1 : aa, cols = I.any_textured ? sw + 1 : sw;
+  thread_local CameraRays cam;
+  cam.resize(std::size_t(rows) * cols);
+  for (int sy = 0; sy < rows; ++sy) camera_row(near0[sy], far0[sy], step_x, sw, cols, cam, std::size_t(sy) * cols);
   thread_local std::vector<TraceRay> rays;
   thread_local std::vector<embree::Ray> queries;
   thread_local std::vector<embree::Hit> hits;
@@ -554,15 +592,14 @@ void RayTracer::trace_row(int row, int out_row, const TraceImages& out) const {
   hits.resize(n);
   for (int sy = 0; sy < aa; ++sy)
     for (int col = 0; col < sw; ++col) {
-      const std::size_t k = std::size_t(sy) * sw + col;
+      const std::size_t k = std::size_t(sy) * sw + col, c = std::size_t(sy) * cols + col;
       TraceRay& r = rays[k];
-      r = camera_ray(sy, col);
+      r = TraceRay(cam.org(c), cam.dir(c), 0.0f, cam.len[c]);
       if (I.any_textured) {
         // The ray differential: the next sample's rays to the right and below.
-        const TraceRay x = camera_ray(sy, col + 1), y = camera_ray(sy + 1, col);
         r.has_offsets = true;
-        r.dx = {x.org, x.dir};
-        r.dy = {y.org, y.dir};
+        r.dx = {cam.org(c + 1), cam.dir(c + 1)};
+        r.dy = {cam.org(c + cols), cam.dir(c + cols)};
       }
       queries[k] = {{r.org.x, r.org.y, r.org.z}, {r.dir.x, r.dir.y, r.dir.z}, r.tnear, r.tfar};
     }
