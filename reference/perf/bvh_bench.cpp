@@ -1,6 +1,6 @@
 // The ray tracer's BVH build (Embree, through the plugin) for a 1M-triangle sphere, 2 threads:
 // prints "bvh_1m <median wall ms> <triangles> <median CPU ms>" over seven builds with the
-// default rule (BvhBuild::automatic), then the same for each builder and the time to trace a
+// default rule (BvhBuild::automatic: Morton's), then the same for each builder and the time to trace a
 // 1920 x 1080 frame of the sphere (camera rays and a shadow ray per hit) on its BVH:
 // "bvh_1m_<fast|thorough> <build wall ms> <triangles> <build CPU ms> <trace wall ms> <trace CPU ms>".
 #include "r3d/raytrace/ray_tracer.h"

@@ -48,9 +48,9 @@ class RayTrace(ScratchDirTest):
             self.assertEqual(len(digests), 1, f"{src}: the bytes depend on the threads or scan-line mode")
 
     def test_large_mesh_same_bytes_for_any_thread_count(self):
-        # Over 200k triangles (ray_tracer.h's kFastBvhTriangles) the BVH comes from Embree's
-        # Morton builder, run on the render's threads: the bytes must not change with them.
-        big = self.scene("big.scad", "sphere(1, $fn = 460);\ntranslate([0, 0, -1]) cube([4, 4, 0.1], center = true);\n"
+        # The BVH comes from Embree's Morton builder, run on the render's threads (a large mesh
+        # keeps them all busy): the bytes must not change with them.
+        big = self.scene("big.scad", "sphere(1, $fn = 300);\ntranslate([0, 0, -1]) cube([4, 4, 0.1], center = true);\n"
                                      "light(direction = [1, -1, 2]);\n")
         digests = set()
         for threads in ("1", "2", "3"):

@@ -32,9 +32,8 @@ static_assert(sizeof(uvec3) == 3 * sizeof(std::uint32_t), "Embree reads the tria
 // Vertices converted per chunk, in parallel (a 1M-triangle mesh has 500k).
 constexpr std::size_t kConvertChunk = 65536;
 
-embree::BuildQuality build_quality(BvhBuild b, std::size_t triangles) {
-  if (b == BvhBuild::automatic) b = triangles >= kFastBvhTriangles ? BvhBuild::fast : BvhBuild::thorough;
-  return b == BvhBuild::fast ? embree::BuildQuality::low : embree::BuildQuality::medium;
+embree::BuildQuality build_quality(BvhBuild b) {
+  return b == BvhBuild::thorough ? embree::BuildQuality::medium : embree::BuildQuality::low;
 }
 
 // Where the shaded point is seen from: the eye for camera rays (as the rasterizer, per point),
@@ -481,7 +480,6 @@ RayTracer::RayTracer(TraceSetup setup) : impl_(std::make_unique<Impl>()) {
   I.api = &embree::load("cannot ray trace");
   Bounds bounds;
   std::vector<embree::MeshView> views;
-  std::size_t triangles = 0;
   I.meshes.resize(I.s.objects.size());
   for (std::size_t k = 0; k < I.s.objects.size(); ++k) {
     const Mesh& m = *I.s.objects[k].mesh;
@@ -494,7 +492,6 @@ RayTracer::RayTracer(TraceSetup setup) : impl_(std::make_unique<Impl>()) {
     });
     md.tri = m.triangles.data();
     views.push_back({md.pos.data(), n, reinterpret_cast<const std::uint32_t*>(md.tri), m.triangles.size()});
-    triangles += m.triangles.size();
     bounds.add(m.bounds());
     const Material& mat = I.s.objects[k].material;
     if (mat.color.a < 1.0f || !I.s.objects[k].casts_shadows) I.see_through = true;
@@ -512,7 +509,7 @@ RayTracer::RayTracer(TraceSetup setup) : impl_(std::make_unique<Impl>()) {
   I.ao_distance = I.s.ao_distance > 0 ? I.s.ao_distance : 0.2f * radius;
   I.clip_to_world = glm::inverse(I.s.world_to_clip);
   std::string error;
-  I.scene = I.api->build(views.data(), views.size(), I.s.threads, build_quality(I.s.bvh, triangles), error);
+  I.scene = I.api->build(views.data(), views.size(), I.s.threads, build_quality(I.s.bvh), error);
   if (!I.scene) throw IoError("cannot ray trace: " + error);
 }
 

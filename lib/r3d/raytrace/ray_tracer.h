@@ -40,11 +40,11 @@ inline constexpr int kMaxAoSamples = 1024;
 // default adc_bailout, so exported scenes cut the same rays).
 inline constexpr float kRayBailout = 1.0f / 255.0f;
 
-// How the BVH is built: Embree's Morton-code builder (fast: about 4x quicker to build, a little
-// slower to trace) or its SAH builder (thorough); automatic: fast from kFastBvhTriangles
-// triangles on (docs/pipeline.md, "Embree in a plugin", says why).
+// How the BVH is built: Embree's Morton-code builder (fast: about 4x quicker to build) or its
+// SAH builder (thorough); automatic is fast: measured, its trees trace as fast or faster on
+// the reference scenes (docs/pipeline.md, "Which BVH builder"). Thorough is kept for the
+// benchmark and the tests, which compare the two.
 enum class BvhBuild { automatic, fast, thorough };
-inline constexpr std::size_t kFastBvhTriangles = 200000;
 
 struct TraceSetup {
   int width = 0, height = 0;   // output pixels

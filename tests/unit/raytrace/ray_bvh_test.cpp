@@ -1,6 +1,6 @@
 // The BVH's two builders (BvhBuild: Embree's Morton-code and SAH builders): each gives the
 // same bytes for any thread count (the builder runs on the render's threads), both find the
-// same surfaces, and the automatic rule picks by triangle count.
+// same surfaces, and the automatic rule is the Morton builder.
 #include "r3d/raytrace/ray_tracer.h"
 
 #include "test_meshes.h"
@@ -87,6 +87,6 @@ TEST_CASE("ray traced BVH: each builder gives the same bytes at 1, 2 and 3 threa
     }
   CHECK(covered > 96 * 72 / 2);
   CHECK(differ <= 96 * 72 / 200);
-  // Under kFastBvhTriangles the automatic rule builds with SAH.
-  CHECK(same_bytes(first[1], traced(tiles_and_ball(BvhBuild::automatic, 2))));
+  // The automatic rule is the Morton builder.
+  CHECK(same_bytes(first[0], traced(tiles_and_ball(BvhBuild::automatic, 2))));
 }
