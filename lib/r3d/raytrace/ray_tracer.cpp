@@ -535,17 +535,17 @@ struct CameraRays {
 // sample's x: base + x * step), divided out, their difference normalised. In double, a
 // component at a time in a loop the compiler vectorizes (the divisions dominate; the same
 // IEEE operations as one ray at a time).
-void camera_row(const vec4& near0, const vec4& far0, const vec4& step, int sw, int cols, CameraRays& out,
-                std::size_t at) {
-  float *ox = out.ox.data() + at, *oy = out.oy.data() + at, *oz = out.oz.data() + at;
-  float *dx = out.dx.data() + at, *dy = out.dy.data() + at, *dz = out.dz.data() + at, *len = out.len.data() + at;
+// Kept out of line, with locals and unaliased outputs, so that the loop vectorizes.
+[[gnu::noinline]] void camera_row_into(double n0x, double n0y, double n0z, double n0w, double f0x, double f0y,
+                                       double f0z, double f0w, double sx, double sy, double sz, double sw,
+                                       double samples, int cols, float* __restrict ox, float* __restrict oy,
+                                       float* __restrict oz, float* __restrict dx, float* __restrict dy,
+                                       float* __restrict dz, float* __restrict len) {
   for (int col = 0; col < cols; ++col) {
-    const double nx = (col + 0.5) / sw * 2.0 - 1.0;
-    const double aw = near0.w + nx * step.w, bw = far0.w + nx * step.w;
-    const double px = (near0.x + nx * step.x) / aw, py = (near0.y + nx * step.y) / aw,
-                 pz = (near0.z + nx * step.z) / aw;
-    const double ex = (far0.x + nx * step.x) / bw - px, ey = (far0.y + nx * step.y) / bw - py,
-                 ez = (far0.z + nx * step.z) / bw - pz;
+    const double nx = (col + 0.5) / samples * 2.0 - 1.0;
+    const double aw = n0w + nx * sw, bw = f0w + nx * sw;
+    const double px = (n0x + nx * sx) / aw, py = (n0y + nx * sy) / aw, pz = (n0z + nx * sz) / aw;
+    const double ex = (f0x + nx * sx) / bw - px, ey = (f0y + nx * sy) / bw - py, ez = (f0z + nx * sz) / bw - pz;
     const double l = std::sqrt((ex * ex + ey * ey) + ez * ez);
     ox[col] = float(px);
     oy[col] = float(py);
@@ -555,6 +555,13 @@ void camera_row(const vec4& near0, const vec4& far0, const vec4& step, int sw, i
     dz[col] = float(ez / l);
     len[col] = float(l);
   }
+}
+
+void camera_row(const vec4& near0, const vec4& far0, const vec4& step, int sw, int cols, CameraRays& out,
+                std::size_t at) {
+  camera_row_into(near0.x, near0.y, near0.z, near0.w, far0.x, far0.y, far0.z, far0.w, step.x, step.y, step.z, step.w,
+                  double(sw), cols, out.ox.data() + at, out.oy.data() + at, out.oz.data() + at, out.dx.data() + at,
+                  out.dy.data() + at, out.dz.data() + at, out.len.data() + at);
 }
 
 }  // namespace
