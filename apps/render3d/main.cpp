@@ -88,7 +88,7 @@ int run_render(const cli::RenderArgs& args) {
   const cli::AovPaths aov = cli::parse_aov(args.aov_spec);
   OutputGuard guard;
   if (stereo) {
-    write_image(render_stereo(loaded.scene, opt, *stereo).color, args.output);
+    write_image(render_stereo(loaded.scene, opt, *stereo).color, args.output, opt.threads);
     cli::write_deps_file(args, loaded.files);
     guard.committed = true;
     return 0;
@@ -118,13 +118,13 @@ int run_render(const cli::RenderArgs& args) {
   const RenderResult result = render(loaded.scene, opt);
   auto write_aov = [&](const std::string& path, const Image& im, bool data) {
     if (path.empty()) return;
-    data ? write_data_image(im, path) : write_image(im, path);
+    data ? write_data_image(im, path) : write_image(im, path, opt.threads);
     guard.add(path);
   };
   write_aov(aov.depth, result.depth, true);
   write_aov(aov.id, result.id, true);
   write_aov(aov.normal, result.normal, true);
-  write_image(result.color, args.output);
+  write_image(result.color, args.output, opt.threads);
   guard.add(args.output);
   cli::write_deps_file(args, loaded.files);
   guard.committed = true;

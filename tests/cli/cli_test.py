@@ -63,7 +63,8 @@ class Cli(unittest.TestCase):
         digests = set()
         for threads, extra in (("1", []), ("2", []), ("3", ["--scanline"])):
             out = self.out(f"t{threads}.png")
-            p = run(os.path.join(SCENES, "sphere.obj"), "-o", out, "--imgsize", "200,150",
+            # Over 65536 pixels: the PNG's colour encoding runs in more than one block.
+            p = run(os.path.join(SCENES, "sphere.obj"), "-o", out, "--imgsize", "400,300",
                     "--aa", "2", "--threads", threads, *extra)
             self.assertEqual(p.returncode, 0, p.stderr)
             digests.add(hashlib.sha256(open(out, "rb").read()).hexdigest())

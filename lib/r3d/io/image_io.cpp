@@ -1,6 +1,7 @@
 #include "r3d/io/image_io.h"
 
 #include "r3d/core/error.h"
+#include "r3d/core/thread_pool.h"
 #include "r3d/image/color.h"
 #include "r3d/io/atomic_file.h"
 #include "r3d/io/image_plugin.h"
@@ -83,8 +84,26 @@ FilePlan plan_file(const std::string& path, int w, int h, int nc, bool data) {
   return p;
 }
 
-// Encodes `pixels` pixels of linear premultiplied floats into the file's values.
-void encode(const FilePlan& p, const float* src, std::size_t pixels, std::vector<unsigned char>& out) {
+// sRGB 8-bit values of pixels [begin, end).
+void encode_srgb8(const FilePlan& p, const float* src, std::size_t begin, std::size_t end, unsigned char* out) {
+  const int nc = p.in_channels, out_nc = p.layout.channels;
+  for (std::size_t i = begin; i < end; ++i) {
+    const float* px = src + i * nc;
+    const float a = nc == 4 ? px[3] : 1.0f;
+    for (int c = 0; c < std::min(nc, 3); ++c) {
+      // Straight alpha in the file; JPEG has no alpha and gets the colour as composited.
+      const float v = (p.layout.straight_alpha && a > 0.0f) ? px[c] / a : px[c];
+      out[i * out_nc + c] = linear_to_srgb8(v);
+    }
+    if (p.layout.straight_alpha) out[i * out_nc + 3] = std::uint8_t(std::lround(std::clamp(a, 0.0f, 1.0f) * 255.0f));
+  }
+}
+
+// Encodes `pixels` pixels of linear premultiplied floats into the file's values. The sRGB
+// conversion, a fifth of a 1080p render's process when done serially, runs in blocks of a
+// fixed size on `threads` threads (each pixel's bytes are its own: the same for any count).
+void encode(const FilePlan& p, const float* src, std::size_t pixels, std::vector<unsigned char>& out,
+            unsigned threads = 1) {
   const int nc = p.in_channels, out_nc = p.layout.channels;
   switch (p.encoding) {
     case FilePlan::Encoding::float_values:
@@ -98,27 +117,24 @@ void encode(const FilePlan& p, const float* src, std::size_t pixels, std::vector
         v[i] = std::uint16_t(std::clamp(std::lround(src[i]), 0L, 65535L));
       return;
     }
-    case FilePlan::Encoding::srgb8:
+    case FilePlan::Encoding::srgb8: {
       out.resize(pixels * out_nc);
-      for (std::size_t i = 0; i < pixels; ++i) {
-        const float* px = src + i * nc;
-        const float a = nc == 4 ? px[3] : 1.0f;
-        for (int c = 0; c < std::min(nc, 3); ++c) {
-          // Straight alpha in the file; JPEG has no alpha and gets the colour as composited.
-          const float v = (p.layout.straight_alpha && a > 0.0f) ? px[c] / a : px[c];
-          out[i * out_nc + c] = linear_to_srgb8(v);
-        }
-        if (p.layout.straight_alpha)
-          out[i * out_nc + 3] = std::uint8_t(std::lround(std::clamp(a, 0.0f, 1.0f) * 255.0f));
-      }
+      constexpr std::size_t kBlock = 1 << 16;
+      const std::size_t blocks = (pixels + kBlock - 1) / kBlock;
+      auto block = [&](std::size_t b) {
+        encode_srgb8(p, src, b * kBlock, std::min(pixels, (b + 1) * kBlock), out.data());
+      };
+      if (blocks > 1 && resolve_threads(threads) > 1) parallel_for(blocks, threads, block);
+      else for (std::size_t b = 0; b < blocks; ++b) block(b);
       return;
+    }
   }
 }
 
-void write_whole(const Image& image, const std::string& path, bool data) {
+void write_whole(const Image& image, const std::string& path, bool data, unsigned threads) {
   const FilePlan plan = plan_file(path, image.width(), image.height(), image.channels(), data);
   std::vector<unsigned char> bytes;
-  encode(plan, image.data(), std::size_t(image.width()) * image.height(), bytes);
+  encode(plan, image.data(), std::size_t(image.width()) * image.height(), bytes, threads);
   write_atomically(path, [&](const std::string& temp) {
     auto out = open_writer(path, temp, plan.layout);
     const bool ok = out->write_rows(0, image.height(), bytes.data());
@@ -129,16 +145,16 @@ void write_whole(const Image& image, const std::string& path, bool data) {
 
 }  // namespace
 
-void write_image(const Image& image, const std::string& path) {
+void write_image(const Image& image, const std::string& path, unsigned threads) {
   if (!is_writable_image_path(path))
     throw IoError("cannot write '" + path + "': unsupported image format (use .png .jpg .tif .exr)");
-  write_whole(image, path, false);
+  write_whole(image, path, false, threads);
 }
 
 void write_data_image(const Image& image, const std::string& path) {
   if (!is_writable_image_path(path))
     throw IoError("cannot write '" + path + "': unsupported image format (use .png .tif .exr)");
-  write_whole(image, path, true);
+  write_whole(image, path, true, 1);
 }
 
 struct ImageRowWriter::Impl {

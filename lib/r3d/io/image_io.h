@@ -11,8 +11,9 @@ namespace r3d {
 
 // Writes a linear, premultiplied image (1, 3 or 4 channels). A 1-channel image is written as
 // is (linear) when the format is float, else sRGB. The file appears only when complete.
+// threads (0 = all) share the colour encoding; the bytes are the same for any number.
 // Throws IoError.
-void write_image(const Image& image, const std::string& path);
+void write_image(const Image& image, const std::string& path, unsigned threads = 0);
 
 // Writes raw values without colour encoding: ids and other data images (PNG: 16-bit).
 void write_data_image(const Image& image, const std::string& path);
