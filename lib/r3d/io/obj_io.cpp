@@ -2,14 +2,19 @@
 
 #include "r3d/core/error.h"
 #include "r3d/core/thread_pool.h"
+#include "r3d/core/uninit_vector.h"
+#include "r3d/io/mapped_file.h"
+#include "r3d/io/number_text.h"
 
 #include <algorithm>
-#include <charconv>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <stdexcept>
 #include <string_view>
 #include <unordered_map>
 #include <utility>
@@ -29,8 +34,8 @@ std::string_view word(std::string_view line, std::size_t& at) {
 
 bool parse_number(std::string_view w, double& x) {
   if (!w.empty() && w[0] == '+') w.remove_prefix(1);
-  const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), x);
-  return ec == std::errc() && end == w.data() + w.size();
+  const char* end = w.data() + w.size();
+  return parse_double(w.data(), end, x) == end;
 }
 
 // A corner's number for a list of `count` items so far: 1-based, or negative counting back.
@@ -42,17 +47,20 @@ long resolve(std::string_view w, long count) {
   return i > 0 ? i - 1 : count + i;
 }
 
+// A face corner's vertex, texture coordinate and normal, 0-based; kNone where it names none.
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 struct Corner {
-  long v, vt, vn;  // vt, vn -1: none
+  std::uint32_t v, vt, vn;
 };
 
 struct CornerKey {
-  long v, vt, vn;
+  std::uint32_t v, vt, vn;
   bool operator==(const CornerKey&) const = default;
 };
 struct CornerKeyHash {
   std::size_t operator()(const CornerKey& k) const {
-    return std::hash<long>()(k.v) ^ (std::hash<long>()(k.vt) * 0x9e3779b97f4a7c15ull) ^ (std::hash<long>()(k.vn) << 21);
+    return std::hash<std::uint64_t>()(std::uint64_t(k.v) | std::uint64_t(k.vt) << 32) ^
+           (std::hash<std::uint32_t>()(k.vn) * 0x9e3779b97f4a7c15ull);
   }
 };
 
@@ -64,16 +72,22 @@ std::string_view statement(std::string_view& line, std::size_t& at) {
   return word(line, at);
 }
 
-// A piece of the file, whole lines, and how many lines and v/vn/vt statements come before it.
+// What a chunk holds (from the counting pass), or comes before it (after the prefix sums).
+struct Counts {
+  long lines = 0, positions = 0, normals = 0, texcoords = 0, faces = 0, corners = 0;
+};
+
+// A piece of the file, whole lines.
 struct Chunk {
   std::string_view text;
-  long first_line = 1;
-  long positions = 0, normals = 0, texcoords = 0;  // before the chunk (counts, then offsets)
-  // What the chunk reads.
-  std::vector<vec3> chunk_positions, chunk_normals;
-  std::vector<vec2> chunk_texcoords;
-  std::vector<Corner> corners;     // every face's corners, one after the other
-  std::vector<std::uint32_t> sizes;  // the number of corners of each face
+  Counts count, before;
+  // The material statements the texture is found by: the chunk's mtllib values before its
+  // first usemtl, and that usemtl's value.
+  std::vector<std::string_view> libraries;
+  std::string_view used;
+  bool uses_material = false;
+  bool all_vt = true, all_vn = true;  // every corner names a texture coordinate, a normal
+  std::vector<std::size_t> extras;    // corners that need a vertex of their own (see read_obj)
   std::exception_ptr error;
 };
 
@@ -88,19 +102,65 @@ void for_each_line(std::string_view text, F&& f) {
   }
 }
 
-// The counting pass: lines and v/vn/vt statements of a chunk.
-void count(Chunk& c) {
-  long lines = 0;
-  for_each_line(c.text, [&](std::string_view line) {
-    ++lines;
-    std::size_t at;
-    const std::string_view kw = statement(line, at);
-    c.positions += kw == "v";
-    c.normals += kw == "vn";
-    c.texcoords += kw == "vt";
-  });
-  c.first_line = lines;
+// The value of a statement: the rest of the line after its keyword, trimmed.
+std::string_view rest_of(std::string_view line, std::size_t at) {
+  while (at < line.size() && is_space(line[at])) ++at;
+  std::size_t end = line.size();
+  while (end > at && is_space(line[end - 1])) --end;
+  return line.substr(at, end - at);
 }
+
+// The counting pass: lines, v/vn/vt statements, faces and their corners (the words of an `f`
+// line, as the reading pass splits them: a well-formed file's faces then fill exactly the space
+// counted for them), and the material statements.
+void count(Chunk& c) {
+  Counts& n = c.count;
+  for_each_line(c.text, [&](std::string_view line) {
+    ++n.lines;
+    std::size_t at = 0;
+    while (at < line.size() && is_space(line[at])) ++at;
+    const std::size_t start = at;
+    while (at < line.size() && !is_space(line[at]) && line[at] != '#') ++at;
+    const std::string_view kw = line.substr(start, at - start);
+    if (kw.empty() || kw.size() > 6) return;
+    if (kw == "v") ++n.positions;
+    else if (kw == "vn") ++n.normals;
+    else if (kw == "vt") ++n.texcoords;
+    else if (kw == "f") {
+      ++n.faces;
+      while (at < line.size() && line[at] != '#') {
+        while (at < line.size() && is_space(line[at])) ++at;
+        if (at == line.size() || line[at] == '#') break;
+        ++n.corners;
+        while (at < line.size() && !is_space(line[at]) && line[at] != '#') ++at;
+      }
+    } else if ((kw == "mtllib" || kw == "usemtl") && !c.uses_material) {
+      std::size_t after;
+      statement(line, after);
+      if (kw == "usemtl") c.used = rest_of(line, after), c.uses_material = true;
+      else c.libraries.push_back(rest_of(line, after));
+    }
+  });
+}
+
+// Where the reading pass writes: the whole file's arrays, each chunk at its own place.
+struct Arrays {
+  vec3* positions;
+  vec3* normals;
+  vec2* texcoords;
+  Corner* corners;
+  std::uint32_t* sizes;  // the number of corners of each face
+};
+
+// How far the reading pass has come: the numbers of items written, which are also the numbers
+// defined so far (what corners may name), and the end of the chunk's places.
+struct Cursor {
+  Counts at, end;
+  // A chunk never writes past the room it counted; the passes would have to disagree.
+  static void room(long at, long end) {
+    if (at >= end) throw std::logic_error("the OBJ reader's counting and reading passes disagree");
+  }
+};
 
 // The common lines, well formed ("v x y z", "vn x y z", "vt u ...", "f a b c ...", each
 // corner a, a/t, a//n or a/t/n), read without splitting them into words first: the reader's
@@ -117,13 +177,13 @@ struct Fast {
   bool number(double& x) {
     skip_space();
     if (p < end && *p == '+') ++p;
-    const auto [q, ec] = std::from_chars(p, end, x);
-    if (ec != std::errc() || q == p) return false;
+    const char* q = parse_double(p, end, x);
+    if (q == nullptr || q == p) return false;
     p = q;
     return at_break();
   }
   // A corner's number, resolved as resolve() does; false where resolve would say -1.
-  bool index(long count, long& i) {
+  bool index(long count, std::uint32_t& i) {
     const bool negative = p < end && *p == '-';
     const char* q = p + negative;
     long v = 0;
@@ -131,14 +191,15 @@ struct Fast {
     while (q < end && *q >= '0' && *q <= '9' && q - digits < 12) v = v * 10 + (*q++ - '0');
     if (q == digits || (q < end && *q >= '0' && *q <= '9') || v == 0 || v > count) return false;
     p = q;
-    i = negative ? count - v : v - 1;
+    i = std::uint32_t(negative ? count - v : v - 1);
     return true;
   }
 };
 
-bool read_fast(std::string_view line, Chunk& c, long& positions, long& normals, long& texcoords) {
+bool read_fast(std::string_view line, Chunk& c, const Arrays& out, Cursor& cur) {
   if (line.size() < 2 || !is_space(line[1] == 'n' || line[1] == 't' ? (line.size() > 2 ? line[2] : '#') : line[1]))
     return false;
+  Counts& at = cur.at;
   Fast f{line.data() + 1, line.data() + line.size()};
   if (line[0] == 'v') {
     double x[3];
@@ -152,172 +213,148 @@ bool read_fast(std::string_view line, Chunk& c, long& positions, long& normals, 
       if (f.p < f.end && !f.number(x[2])) return false;
       f.skip_space();
       if (f.p < f.end) return false;
-      c.chunk_texcoords.emplace_back(x[0], x[1]);
-      ++texcoords;
+      Cursor::room(at.texcoords, cur.end.texcoords);
+      out.texcoords[at.texcoords++] = vec2(x[0], x[1]);
       return true;
     }
     const bool normal = line[1] == 'n';
     f.p += normal;
     if (!f.number(x[0]) || !f.number(x[1]) || !f.number(x[2])) return false;
-    (normal ? c.chunk_normals : c.chunk_positions).emplace_back(x[0], x[1], x[2]);
-    ++(normal ? normals : positions);
+    long& n = normal ? at.normals : at.positions;
+    Cursor::room(n, normal ? cur.end.normals : cur.end.positions);
+    (normal ? out.normals : out.positions)[n++] = vec3(x[0], x[1], x[2]);
     return true;
   }
   if (line[0] != 'f' || line[1] == 'n' || line[1] == 't') return false;
-  const std::size_t first = c.corners.size();
-  std::uint32_t k = 0;
+  long k = 0;
+  bool all_vt = true, all_vn = true;
   for (f.skip_space(); f.p < f.end; f.skip_space(), ++k) {
-    Corner corner{-1, -1, -1};
-    bool ok = f.index(positions, corner.v);
+    Corner corner{kNone, kNone, kNone};
+    bool ok = f.index(at.positions, corner.v);
     if (ok && f.p < f.end && *f.p == '/') {
       ++f.p;
-      if (f.p < f.end && *f.p != '/') ok = f.index(texcoords, corner.vt);
+      if (f.p < f.end && *f.p != '/') ok = f.index(at.texcoords, corner.vt);
       else if (f.p == f.end || is_space(*f.p)) ok = false;  // "1/" is the general path's error
       if (ok && f.p < f.end && *f.p == '/') {
         ++f.p;
-        ok = f.index(normals, corner.vn);
+        ok = f.index(at.normals, corner.vn);
       }
     }
-    if (!ok || !f.at_break()) {
-      c.corners.resize(first);
-      return false;
-    }
-    c.corners.push_back(corner);
+    if (!ok || !f.at_break()) return false;  // what was written is written over again
+    Cursor::room(at.corners + k, cur.end.corners);
+    out.corners[at.corners + k] = corner;
+    all_vt &= corner.vt != kNone;
+    all_vn &= corner.vn != kNone;
   }
-  if (k < 3) {
-    c.corners.resize(first);
-    return false;
-  }
-  c.sizes.push_back(k);
+  if (k < 3) return false;
+  Cursor::room(at.faces, cur.end.faces);
+  out.sizes[at.faces++] = std::uint32_t(k);
+  at.corners += k;
+  c.all_vt &= all_vt;
+  c.all_vn &= all_vn;
   return true;
 }
 
 // The reading pass, with the counts before the chunk known, so that negative corner numbers
 // and the check that a corner names something already defined work as in one sequential read.
-void read_chunk(Chunk& c, const std::string& path) {
-  long n = c.first_line, positions = c.positions, normals = c.normals, texcoords = c.texcoords;
+void read_chunk(Chunk& c, const std::string& path, const Arrays& out) {
+  Cursor cur{c.before, c.before};
+  Counts& at = cur.at;
+  cur.end.positions += c.count.positions, cur.end.normals += c.count.normals;
+  cur.end.texcoords += c.count.texcoords, cur.end.faces += c.count.faces, cur.end.corners += c.count.corners;
+  long n = c.before.lines;
   for_each_line(c.text, [&](std::string_view line) {
-    if (read_fast(line, c, positions, normals, texcoords)) {
-      ++n;
-      return;
-    }
+    ++n;
+    if (read_fast(line, c, out, cur)) return;
     const std::string_view whole = line;
     // At the word w of the line (an empty w at the line's end).
     auto bad = [&](std::string_view w, const std::string& what) {
       const int column = w.empty() ? int(line.size()) + 1 : int(w.data() - whole.data()) + 1;
       return IoError(what, SourceLoc{path, int(n), column});
     };
-    std::size_t at;
-    const std::string_view kw = statement(line, at);
+    std::size_t word_at;
+    const std::string_view kw = statement(line, word_at);
     if (kw == "v" || kw == "vn" || kw == "vt") {
       const int needed = kw == "vt" ? 1 : 3;
       double x[3] = {0, 0, 0};
       for (int k = 0; k < needed; ++k) {
-        const std::string_view w = word(line, at);
+        const std::string_view w = word(line, word_at);
         if (!parse_number(w, x[k]))
           throw bad(w, "'" + std::string(kw) + "' needs " + std::to_string(needed) + " numbers" +
                     (w.empty() ? "" : ", not '" + std::string(w) + "'"));
       }
       // vt's v (and w, unused) are optional, but numbers when given.
       for (int k = 1; kw == "vt" && k < 3; ++k) {
-        const std::string_view w = word(line, at);
+        const std::string_view w = word(line, word_at);
         if (w.empty()) break;
         if (!parse_number(w, x[k])) throw bad(w, "'vt' takes numbers, not '" + std::string(w) + "'");
       }
       if (kw == "v") {
-        c.chunk_positions.emplace_back(x[0], x[1], x[2]);
-        ++positions;
+        Cursor::room(at.positions, cur.end.positions);
+        out.positions[at.positions++] = vec3(x[0], x[1], x[2]);
       } else if (kw == "vn") {
-        c.chunk_normals.emplace_back(x[0], x[1], x[2]);
-        ++normals;
+        Cursor::room(at.normals, cur.end.normals);
+        out.normals[at.normals++] = vec3(x[0], x[1], x[2]);
       } else {
-        c.chunk_texcoords.emplace_back(x[0], x[1]);
-        ++texcoords;
+        Cursor::room(at.texcoords, cur.end.texcoords);
+        out.texcoords[at.texcoords++] = vec2(x[0], x[1]);
       }
     } else if (kw == "f") {
-      std::uint32_t k = 0;
-      for (std::string_view w = word(line, at); !w.empty(); w = word(line, at), ++k) {
+      long k = 0;
+      for (std::string_view w = word(line, word_at); !w.empty(); w = word(line, word_at), ++k) {
         // v, v/vt, v//vn or v/vt/vn
         const std::size_t s1 = w.find('/');
         const std::size_t s2 = s1 == std::string_view::npos ? s1 : w.find('/', s1 + 1);
-        Corner corner{resolve(w.substr(0, s1), positions), -1, -1};
-        if (corner.v < 0) throw bad(w, "face corner '" + std::string(w) + "' names no existing vertex");
+        const long v = resolve(w.substr(0, s1), at.positions);
+        if (v < 0) throw bad(w, "face corner '" + std::string(w) + "' names no existing vertex");
+        Corner corner{std::uint32_t(v), kNone, kNone};
         if (s1 != std::string_view::npos) {
           const std::string_view t = w.substr(s1 + 1, s2 == std::string_view::npos ? s2 : s2 - s1 - 1);
-          if (!t.empty() && (corner.vt = resolve(t, texcoords)) < 0)
-            throw bad(w, "face corner '" + std::string(w) + "' names no existing texture coordinate");
+          const long vt = t.empty() ? 0 : resolve(t, at.texcoords);
+          if (vt < 0) throw bad(w, "face corner '" + std::string(w) + "' names no existing texture coordinate");
+          if (!t.empty()) corner.vt = std::uint32_t(vt);
           if (t.empty() && s2 == std::string_view::npos) throw bad(w, "face corner '" + std::string(w) + "' is incomplete");
         }
         if (s2 != std::string_view::npos) {
-          corner.vn = resolve(w.substr(s2 + 1), normals);
-          if (corner.vn < 0) throw bad(w, "face corner '" + std::string(w) + "' names no existing normal");
+          const long vn = resolve(w.substr(s2 + 1), at.normals);
+          if (vn < 0) throw bad(w, "face corner '" + std::string(w) + "' names no existing normal");
+          corner.vn = std::uint32_t(vn);
         }
-        c.corners.push_back(corner);
+        Cursor::room(at.corners + k, cur.end.corners);
+        out.corners[at.corners + k] = corner;
+        c.all_vt &= corner.vt != kNone;
+        c.all_vn &= corner.vn != kNone;
       }
       if (k < 3) throw bad(kw, "a face needs at least three corners");
-      c.sizes.push_back(k);
+      Cursor::room(at.faces, cur.end.faces);
+      out.sizes[at.faces++] = std::uint32_t(k);
+      at.corners += k;
     }
-    ++n;
   });
-}
-
-// Moves the chunks' pieces, in order, into one vector.
-template <class T>
-std::vector<T> joined(std::vector<Chunk>& chunks, std::vector<T> Chunk::*part) {
-  std::size_t total = 0;
-  for (const Chunk& c : chunks) total += (c.*part).size();
-  std::vector<T> out;
-  out.reserve(total);
-  for (Chunk& c : chunks) {
-    out.insert(out.end(), (c.*part).begin(), (c.*part).end());
-    std::vector<T>().swap(c.*part);
-  }
-  return out;
-}
-
-// The whole file in memory (one read: the chunks are views into it).
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("cannot open the OBJ file '" + path + "'", SourceLoc{path});
-  std::string text;
-  in.seekg(0, std::ios::end);
-  const auto size = in.tellg();
-  if (size > 0) {
-    text.resize(std::size_t(size));
-    in.seekg(0);
-    in.read(text.data(), std::streamsize(text.size()));
-  }
-  if (in.bad() || (size > 0 && std::size_t(in.gcount()) != text.size()))
-    throw IoError("cannot read the OBJ file '" + path + "'", SourceLoc{path});
-  return text;
+  if (at.positions != cur.end.positions || at.normals != cur.end.normals || at.texcoords != cur.end.texcoords ||
+      at.faces != cur.end.faces || at.corners != cur.end.corners)
+    throw std::logic_error("the OBJ reader's counting and reading passes disagree");
 }
 
 // Chunks of about this many bytes, cut at line ends: the split never depends on the thread
 // count, so neither does anything read.
 constexpr std::size_t kChunkBytes = std::size_t(1) << 20;
 
-// The value of a statement: the rest of the line after its keyword, trimmed.
-std::string_view rest_of(std::string_view line, std::size_t at) {
-  while (at < line.size() && is_space(line[at])) ++at;
-  std::size_t end = line.size();
-  while (end > at && is_space(line[end - 1])) --end;
-  return line.substr(at, end - at);
-}
-
-// map_Kd of the first used material, found through the mtllib files (relative to the OBJ).
-std::string texture_of(const std::string& path, std::string_view text) {
+// map_Kd of the first used material, found through the mtllib files (relative to the OBJ)
+// named before the first usemtl.
+std::string texture_of(const std::string& path, const std::vector<Chunk>& chunks) {
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  std::vector<std::string> libraries;
-  std::string used;
-  for_each_line(text, [&](std::string_view line) {
-    if (!used.empty()) return;
-    std::size_t at;
-    const std::string_view kw = statement(line, at);
-    if (kw == "mtllib") libraries.emplace_back(rest_of(line, at));
-    else if (kw == "usemtl") used = rest_of(line, at);
-  });
-  for (const std::string& lib : libraries) {
-    const std::filesystem::path mtl = folder / lib;
+  std::vector<std::string_view> libraries;
+  std::string_view used;
+  for (const Chunk& c : chunks) {
+    libraries.insert(libraries.end(), c.libraries.begin(), c.libraries.end());
+    if (c.uses_material) {
+      used = c.used;
+      break;
+    }
+  }
+  for (const std::string_view lib : libraries) {
+    const std::filesystem::path mtl = folder / std::string(lib);
     std::ifstream in(mtl, std::ios::binary);
     std::string line_text;
     bool inside = false;
@@ -338,11 +375,24 @@ std::string texture_of(const std::string& path, std::string_view text) {
   return {};
 }
 
+// Calls fn(begin, end) over [0, count) in pieces of a size that never depends on the threads.
+template <class F>
+void parallel_ranges(std::size_t count, F&& fn) {
+  constexpr std::size_t kPiece = 1 << 16;
+  parallel_for((count + kPiece - 1) / kPiece, 0,
+               [&](std::size_t i) { fn(i * kPiece, std::min(count, (i + 1) * kPiece)); });
+}
+
+bool usable_normal(const vec3& n) {
+  const double len = glm::length(n);
+  return len > 0 && std::isfinite(len);
+}
+
 }  // namespace
 
 Mesh read_obj(const std::string& path, std::string* texture_file) {
-  const std::string text = file_text(path);
-  if (texture_file) *texture_file = texture_of(path, text);
+  const MappedFile file(path, "OBJ");
+  const std::string_view text = file.text();
   std::vector<Chunk> chunks;
   for (std::string_view rest(text); !rest.empty();) {
     const std::size_t newline = rest.size() <= kChunkBytes ? std::string_view::npos : rest.find('\n', kChunkBytes);
@@ -350,78 +400,122 @@ Mesh read_obj(const std::string& path, std::string* texture_file) {
     chunks.emplace_back().text = rest.substr(0, end);
     rest.remove_prefix(end);
   }
-  // Lines and statements before each chunk, then every chunk read; the first error in the
-  // file's order is the one reported, as a sequential read would stop at it.
+  // What every chunk holds, then what comes before each; the arrays sized once and every chunk
+  // read straight into its place in them. The first error in the file's order is the one
+  // reported, as a sequential read would stop at it.
   parallel_for(chunks.size(), 0, [&](std::size_t i) { count(chunks[i]); });
-  long lines = 1, positions_before = 0, normals_before = 0, texcoords_before = 0;
+  if (texture_file) *texture_file = texture_of(path, chunks);
+  Counts total;
   for (Chunk& c : chunks) {
-    const long l = c.first_line, p = c.positions, nn = c.normals, t = c.texcoords;
-    c.first_line = lines, c.positions = positions_before, c.normals = normals_before, c.texcoords = texcoords_before;
-    lines += l, positions_before += p, normals_before += nn, texcoords_before += t;
+    c.before = total;
+    total.lines += c.count.lines, total.positions += c.count.positions, total.normals += c.count.normals;
+    total.texcoords += c.count.texcoords, total.faces += c.count.faces, total.corners += c.count.corners;
   }
+  // Indices are 32-bit, and kNone is none.
+  for (long n : {total.positions, total.normals, total.texcoords, total.corners})
+    if (n >= long(kNone)) throw IoError("the OBJ file is too large (over 4294967294 vertices or face corners)", SourceLoc{path});
+  Mesh m;
+  m.positions.resize(std::size_t(total.positions));
+  UninitVector<vec3> normals(std::size_t(total.normals));
+  UninitVector<vec2> texcoords(std::size_t(total.texcoords));
+  UninitVector<Corner> corners(std::size_t(total.corners));
+  UninitVector<std::uint32_t> sizes(std::size_t(total.faces));
+  const Arrays out{m.positions.data(), normals.data(), texcoords.data(), corners.data(), sizes.data()};
   parallel_for(chunks.size(), 0, [&](std::size_t i) {
     try {
-      read_chunk(chunks[i], path);
+      read_chunk(chunks[i], path, out);
     } catch (...) {
       chunks[i].error = std::current_exception();
     }
   });
   for (const Chunk& c : chunks)
     if (c.error) std::rethrow_exception(c.error);
-  std::vector<vec3> positions = joined(chunks, &Chunk::chunk_positions);
-  std::vector<vec3> normals = joined(chunks, &Chunk::chunk_normals);
-  const std::vector<vec2> texcoords = joined(chunks, &Chunk::chunk_texcoords);
-  const std::vector<Corner> corners = joined(chunks, &Chunk::corners);
-  const std::vector<std::uint32_t> sizes = joined(chunks, &Chunk::sizes);
 
-  // Normals are kept when every corner names a usable one.
-  const bool keep_normals = !corners.empty() && std::all_of(corners.begin(), corners.end(), [&](const Corner& c) {
-    if (c.vn < 0) return false;
-    const double len = glm::length(normals[std::size_t(c.vn)]);
-    return len > 0 && std::isfinite(len);
-  });
-  const bool keep_uvs = !corners.empty() && std::all_of(corners.begin(), corners.end(), [](const Corner& c) { return c.vt >= 0; });
-  Mesh m;
-  m.positions = std::move(positions);
-  std::vector<std::uint32_t> index(corners.size());
+  // Normals are kept when every corner names a usable one; texture coordinates when every
+  // corner names one.
+  const bool any = !corners.empty();
+  bool keep_normals = any && std::all_of(chunks.begin(), chunks.end(), [](const Chunk& c) { return c.all_vn; });
+  const bool keep_uvs = any && std::all_of(chunks.begin(), chunks.end(), [](const Chunk& c) { return c.all_vt; });
+  if (keep_normals) {
+    std::atomic<bool> all_usable{true};
+    parallel_ranges(normals.size(), [&](std::size_t b, std::size_t e) {
+      if (!std::all_of(normals.begin() + long(b), normals.begin() + long(e), usable_normal)) all_usable = false;
+    });
+    // Some normal is not: those that no corner names do not matter.
+    if (!all_usable)
+      keep_normals = std::all_of(corners.begin(), corners.end(), [&](const Corner& c) { return usable_normal(normals[c.vn]); });
+  }
+
+  // A corner's index is its vertex's, but when normals or texture coordinates are kept, each
+  // vertex keeps its place with the normal and texture coordinates of its first corner; every
+  // other pair it is used with (a hard edge, a texture seam) makes a new vertex at the end, in
+  // the order of the corners. A vertex no face uses gets +z and (0, 0) (never drawn).
+  UninitVector<std::uint32_t> index;
   if (keep_normals || keep_uvs) {
-    // Each vertex keeps its place with the normal and texture coordinates of its first corner;
-    // every other pair it is used with (a hard edge, a texture seam) makes a new vertex at the
-    // end. A vertex no face uses gets +z and (0, 0) (never drawn).
-    if (keep_normals) m.normals.assign(m.positions.size(), vec3(0, 0, 1));
-    if (keep_uvs) m.uvs.assign(m.positions.size(), vec2(0));
-    std::vector<std::pair<long, long>> first(m.positions.size(), {-1, -1});  // (vt, vn) of the first corner
+    const std::size_t vertices = m.positions.size();
+    // The first corner of each vertex: the least index over all corners naming it, so it is
+    // the same whatever order the threads take the chunks in.
+    UninitVector<std::uint32_t> first(vertices);
+    parallel_ranges(vertices, [&](std::size_t b, std::size_t e) { std::fill(first.begin() + long(b), first.begin() + long(e), kNone); });
+    parallel_for(chunks.size(), 0, [&](std::size_t k) {
+      const Chunk& c = chunks[k];
+      for (long i = c.before.corners; i < c.before.corners + c.count.corners; ++i) {
+        std::atomic_ref<std::uint32_t> f(first[corners[std::size_t(i)].v]);
+        std::uint32_t seen = f.load(std::memory_order_relaxed);
+        while (std::uint32_t(i) < seen && !f.compare_exchange_weak(seen, std::uint32_t(i), std::memory_order_relaxed)) {
+        }
+      }
+    });
+    auto key = [&](std::size_t i) {
+      const Corner& c = corners[i];
+      return CornerKey{c.v, keep_uvs ? c.vt : kNone, keep_normals ? c.vn : kNone};
+    };
+    index.resize(corners.size());
+    parallel_for(chunks.size(), 0, [&](std::size_t k) {
+      Chunk& c = chunks[k];
+      for (std::size_t i = std::size_t(c.before.corners); i < std::size_t(c.before.corners + c.count.corners); ++i) {
+        const std::uint32_t v = corners[i].v;
+        const std::size_t f = first[v];
+        index[i] = v;
+        if (f != i && !(key(f) == key(i))) c.extras.push_back(i);
+      }
+    });
+    if (keep_normals) m.normals.resize(vertices);
+    if (keep_uvs) m.uvs.resize(vertices);
+    parallel_ranges(vertices, [&](std::size_t b, std::size_t e) {
+      for (std::size_t v = b; v < e; ++v) {
+        const std::uint32_t f = first[v];
+        if (keep_normals) m.normals[v] = f == kNone ? vec3(0, 0, 1) : glm::normalize(normals[corners[f].vn]);
+        if (keep_uvs) m.uvs[v] = f == kNone ? vec2(0) : texcoords[corners[f].vt];
+      }
+    });
     std::unordered_map<CornerKey, std::uint32_t, CornerKeyHash> extra;  // (v, vt, vn) -> the new vertex
-    for (std::size_t i = 0; i < corners.size(); ++i) {
-      const long v = corners[i].v, vt = keep_uvs ? corners[i].vt : -1, vn = keep_normals ? corners[i].vn : -1;
-      auto& claimed = first[std::size_t(v)];
-      if (claimed.first < 0 && claimed.second < 0) {
-        claimed = {vt, vn};
-        if (keep_normals) m.normals[std::size_t(v)] = glm::normalize(normals[std::size_t(vn)]);
-        if (keep_uvs) m.uvs[std::size_t(v)] = texcoords[std::size_t(vt)];
+    for (const Chunk& c : chunks)
+      for (const std::size_t i : c.extras) {
+        const CornerKey k = key(i);
+        auto [it, added] = extra.try_emplace(k, std::uint32_t(m.positions.size()));
+        if (added) {
+          m.positions.push_back(m.positions[k.v]);
+          if (keep_normals) m.normals.push_back(glm::normalize(normals[k.vn]));
+          if (keep_uvs) m.uvs.push_back(texcoords[k.vt]);
+        }
+        index[i] = it->second;
       }
-      if (claimed == std::pair<long, long>{vt, vn}) {
-        index[i] = std::uint32_t(v);
-        continue;
-      }
-      auto [it, added] = extra.try_emplace(CornerKey{v, vt, vn}, std::uint32_t(m.positions.size()));
-      if (added) {
-        m.positions.push_back(m.positions[std::size_t(v)]);
-        if (keep_normals) m.normals.push_back(glm::normalize(normals[std::size_t(vn)]));
-        if (keep_uvs) m.uvs.push_back(texcoords[std::size_t(vt)]);
-      }
-      index[i] = it->second;
+  }
+  // Each face as a fan, every chunk's faces at their place.
+  m.triangles.resize(std::size_t(total.corners - 2 * total.faces));
+  parallel_for(chunks.size(), 0, [&](std::size_t k) {
+    const Chunk& c = chunks[k];
+    std::size_t start = std::size_t(c.before.corners);
+    uvec3* t = m.triangles.data() + (c.before.corners - 2 * c.before.faces);
+    auto corner_index = [&](std::size_t i) { return index.empty() ? corners[i].v : index[i]; };
+    for (long f = c.before.faces; f < c.before.faces + c.count.faces; ++f) {
+      const std::size_t n = sizes[std::size_t(f)];
+      for (std::size_t j = 1; j + 1 < n; ++j)
+        *t++ = uvec3(corner_index(start), corner_index(start + j), corner_index(start + j + 1));
+      start += n;
     }
-  } else {
-    for (std::size_t i = 0; i < corners.size(); ++i) index[i] = std::uint32_t(corners[i].v);
-  }
-  std::size_t start = 0;
-  m.triangles.reserve(corners.size() - 2 * sizes.size());
-  for (std::size_t k : sizes) {
-    for (std::size_t j = 1; j + 1 < k; ++j)
-      m.triangles.push_back({index[start], index[start + j], index[start + j + 1]});
-    start += k;
-  }
+  });
   return m;
 }
 
