@@ -30,6 +30,7 @@ add_executable(r3d_unit_tests
   unit/io/mesh_io_test.cpp
   unit/io/ply_io_test.cpp
   unit/io/obj_io_test.cpp
+  unit/io/obj_chunks_test.cpp
   unit/io/molecule_io_test.cpp
   unit/io/dem_io_test.cpp
   unit/lang/eval_test.cpp

@@ -137,7 +137,7 @@ void count(Chunk& c) {
     } else if ((kw == "mtllib" || kw == "usemtl") && !c.uses_material) {
       std::size_t after;
       statement(line, after);
-      if (kw == "usemtl") c.used = rest_of(line, after), c.uses_material = true;
+      if (kw == "usemtl") c.used = rest_of(line, after), c.uses_material = !c.used.empty();
       else c.libraries.push_back(rest_of(line, after));
     }
   });
