@@ -86,6 +86,10 @@ struct Chunk {
   std::vector<std::string_view> libraries;
   std::string_view used;
   bool uses_material = false;
+  // What the reading pass reads besides the vertices (which go straight into the mesh): every
+  // face's corners one after the other, and the number of corners of each face.
+  std::vector<Corner> corners;
+  std::vector<std::uint32_t> sizes;
   bool all_vt = true, all_vn = true;  // every corner names a texture coordinate, a normal
   std::vector<std::size_t> extras;    // corners that need a vertex of their own (see read_obj)
   std::exception_ptr error;
@@ -110,9 +114,7 @@ std::string_view rest_of(std::string_view line, std::size_t at) {
   return line.substr(at, end - at);
 }
 
-// The counting pass: lines, v/vn/vt statements, faces and their corners (the words of an `f`
-// line, as the reading pass splits them: a well-formed file's faces then fill exactly the space
-// counted for them), and the material statements.
+// The counting pass: lines, v/vn/vt statements and the material statements.
 void count(Chunk& c) {
   Counts& n = c.count;
   for_each_line(c.text, [&](std::string_view line) {
@@ -126,15 +128,7 @@ void count(Chunk& c) {
     if (kw == "v") ++n.positions;
     else if (kw == "vn") ++n.normals;
     else if (kw == "vt") ++n.texcoords;
-    else if (kw == "f") {
-      ++n.faces;
-      while (at < line.size() && line[at] != '#') {
-        while (at < line.size() && is_space(line[at])) ++at;
-        if (at == line.size() || line[at] == '#') break;
-        ++n.corners;
-        while (at < line.size() && !is_space(line[at]) && line[at] != '#') ++at;
-      }
-    } else if ((kw == "mtllib" || kw == "usemtl") && !c.uses_material) {
+    else if ((kw == "mtllib" || kw == "usemtl") && !c.uses_material) {
       std::size_t after;
       statement(line, after);
       if (kw == "usemtl") c.used = rest_of(line, after), c.uses_material = !c.used.empty();
@@ -143,13 +137,11 @@ void count(Chunk& c) {
   });
 }
 
-// Where the reading pass writes: the whole file's arrays, each chunk at its own place.
+// Where the reading pass writes the vertices: the whole file's arrays, each chunk at its place.
 struct Arrays {
   vec3* positions;
   vec3* normals;
   vec2* texcoords;
-  Corner* corners;
-  std::uint32_t* sizes;  // the number of corners of each face
 };
 
 // How far the reading pass has come: the numbers of items written, which are also the numbers
@@ -226,6 +218,7 @@ bool read_fast(std::string_view line, Chunk& c, const Arrays& out, Cursor& cur) 
     return true;
   }
   if (line[0] != 'f' || line[1] == 'n' || line[1] == 't') return false;
+  const std::size_t first = c.corners.size();
   long k = 0;
   bool all_vt = true, all_vn = true;
   for (f.skip_space(); f.p < f.end; f.skip_space(), ++k) {
@@ -240,16 +233,19 @@ bool read_fast(std::string_view line, Chunk& c, const Arrays& out, Cursor& cur) 
         ok = f.index(at.normals, corner.vn);
       }
     }
-    if (!ok || !f.at_break()) return false;  // what was written is written over again
-    Cursor::room(at.corners + k, cur.end.corners);
-    out.corners[at.corners + k] = corner;
+    if (!ok || !f.at_break()) {
+      c.corners.resize(first);
+      return false;
+    }
+    c.corners.push_back(corner);
     all_vt &= corner.vt != kNone;
     all_vn &= corner.vn != kNone;
   }
-  if (k < 3) return false;
-  Cursor::room(at.faces, cur.end.faces);
-  out.sizes[at.faces++] = std::uint32_t(k);
-  at.corners += k;
+  if (k < 3) {
+    c.corners.resize(first);
+    return false;
+  }
+  c.sizes.push_back(std::uint32_t(k));
   c.all_vt &= all_vt;
   c.all_vn &= all_vn;
   return true;
@@ -261,7 +257,10 @@ void read_chunk(Chunk& c, const std::string& path, const Arrays& out) {
   Cursor cur{c.before, c.before};
   Counts& at = cur.at;
   cur.end.positions += c.count.positions, cur.end.normals += c.count.normals;
-  cur.end.texcoords += c.count.texcoords, cur.end.faces += c.count.faces, cur.end.corners += c.count.corners;
+  cur.end.texcoords += c.count.texcoords;
+  // A corner takes at least two bytes ("1 "), a face eight ("f 1 2 3\n"): room enough.
+  c.corners.reserve(c.text.size() / 2 + 1);
+  c.sizes.reserve(c.text.size() / 8 + 1);
   long n = c.before.lines;
   for_each_line(c.text, [&](std::string_view line) {
     ++n;
@@ -320,19 +319,15 @@ void read_chunk(Chunk& c, const std::string& path, const Arrays& out) {
           if (vn < 0) throw bad(w, "face corner '" + std::string(w) + "' names no existing normal");
           corner.vn = std::uint32_t(vn);
         }
-        Cursor::room(at.corners + k, cur.end.corners);
-        out.corners[at.corners + k] = corner;
+        c.corners.push_back(corner);
         c.all_vt &= corner.vt != kNone;
         c.all_vn &= corner.vn != kNone;
       }
       if (k < 3) throw bad(kw, "a face needs at least three corners");
-      Cursor::room(at.faces, cur.end.faces);
-      out.sizes[at.faces++] = std::uint32_t(k);
-      at.corners += k;
+      c.sizes.push_back(std::uint32_t(k));
     }
   });
-  if (at.positions != cur.end.positions || at.normals != cur.end.normals || at.texcoords != cur.end.texcoords ||
-      at.faces != cur.end.faces || at.corners != cur.end.corners)
+  if (at.positions != cur.end.positions || at.normals != cur.end.normals || at.texcoords != cur.end.texcoords)
     throw std::logic_error("the OBJ reader's counting and reading passes disagree");
 }
 
@@ -400,27 +395,26 @@ Mesh read_obj(const std::string& path, std::string* texture_file) {
     chunks.emplace_back().text = rest.substr(0, end);
     rest.remove_prefix(end);
   }
-  // What every chunk holds, then what comes before each; the arrays sized once and every chunk
-  // read straight into its place in them. The first error in the file's order is the one
-  // reported, as a sequential read would stop at it.
+  // What every chunk holds, then what comes before each; the vertex arrays sized once and
+  // every chunk read, its vertices straight into their place. The first error in the file's
+  // order is the one reported, as a sequential read would stop at it.
   parallel_for(chunks.size(), 0, [&](std::size_t i) { count(chunks[i]); });
   if (texture_file) *texture_file = texture_of(path, chunks);
   Counts total;
   for (Chunk& c : chunks) {
     c.before = total;
     total.lines += c.count.lines, total.positions += c.count.positions, total.normals += c.count.normals;
-    total.texcoords += c.count.texcoords, total.faces += c.count.faces, total.corners += c.count.corners;
+    total.texcoords += c.count.texcoords;
   }
   // Indices are 32-bit, and kNone is none.
-  for (long n : {total.positions, total.normals, total.texcoords, total.corners})
-    if (n >= long(kNone)) throw IoError("the OBJ file is too large (over 4294967294 vertices or face corners)", SourceLoc{path});
+  const char* too_large = "the OBJ file is too large (over 4294967294 vertices or face corners)";
+  for (long n : {total.positions, total.normals, total.texcoords})
+    if (n >= long(kNone)) throw IoError(too_large, SourceLoc{path});
   Mesh m;
   m.positions.resize(std::size_t(total.positions));
   UninitVector<vec3> normals(std::size_t(total.normals));
   UninitVector<vec2> texcoords(std::size_t(total.texcoords));
-  UninitVector<Corner> corners(std::size_t(total.corners));
-  UninitVector<std::uint32_t> sizes(std::size_t(total.faces));
-  const Arrays out{m.positions.data(), normals.data(), texcoords.data(), corners.data(), sizes.data()};
+  const Arrays out{m.positions.data(), normals.data(), texcoords.data()};
   parallel_for(chunks.size(), 0, [&](std::size_t i) {
     try {
       read_chunk(chunks[i], path, out);
@@ -430,10 +424,16 @@ Mesh read_obj(const std::string& path, std::string* texture_file) {
   });
   for (const Chunk& c : chunks)
     if (c.error) std::rethrow_exception(c.error);
+  for (Chunk& c : chunks) {
+    c.before.faces = total.faces, c.before.corners = total.corners;
+    total.faces += c.count.faces = long(c.sizes.size());
+    total.corners += c.count.corners = long(c.corners.size());
+  }
+  if (total.corners >= long(kNone)) throw IoError(too_large, SourceLoc{path});
 
   // Normals are kept when every corner names a usable one; texture coordinates when every
   // corner names one.
-  const bool any = !corners.empty();
+  const bool any = total.corners > 0;
   bool keep_normals = any && std::all_of(chunks.begin(), chunks.end(), [](const Chunk& c) { return c.all_vn; });
   const bool keep_uvs = any && std::all_of(chunks.begin(), chunks.end(), [](const Chunk& c) { return c.all_vt; });
   if (keep_normals) {
@@ -443,76 +443,74 @@ Mesh read_obj(const std::string& path, std::string* texture_file) {
     });
     // Some normal is not: those that no corner names do not matter.
     if (!all_usable)
-      keep_normals = std::all_of(corners.begin(), corners.end(), [&](const Corner& c) { return usable_normal(normals[c.vn]); });
+      keep_normals = std::all_of(chunks.begin(), chunks.end(), [&](const Chunk& c) {
+        return std::all_of(c.corners.begin(), c.corners.end(), [&](const Corner& k) { return usable_normal(normals[k.vn]); });
+      });
   }
 
   // A corner's index is its vertex's, but when normals or texture coordinates are kept, each
   // vertex keeps its place with the normal and texture coordinates of its first corner; every
   // other pair it is used with (a hard edge, a texture seam) makes a new vertex at the end, in
   // the order of the corners. A vertex no face uses gets +z and (0, 0) (never drawn).
-  UninitVector<std::uint32_t> index;
   if (keep_normals || keep_uvs) {
     const std::size_t vertices = m.positions.size();
-    // The first corner of each vertex: the least index over all corners naming it, so it is
-    // the same whatever order the threads take the chunks in.
+    // The first corner of each vertex: the least number over all corners naming it, so it is
+    // the same whatever order the threads take the chunks in. A chunk's corners come in
+    // order, so each chunk tries to claim a vertex about once.
     UninitVector<std::uint32_t> first(vertices);
     parallel_ranges(vertices, [&](std::size_t b, std::size_t e) { std::fill(first.begin() + long(b), first.begin() + long(e), kNone); });
     parallel_for(chunks.size(), 0, [&](std::size_t k) {
       const Chunk& c = chunks[k];
-      for (long i = c.before.corners; i < c.before.corners + c.count.corners; ++i) {
-        std::atomic_ref<std::uint32_t> f(first[corners[std::size_t(i)].v]);
+      for (std::size_t i = 0; i < c.corners.size(); ++i) {
+        const auto number = std::uint32_t(std::size_t(c.before.corners) + i);
+        std::atomic_ref<std::uint32_t> f(first[c.corners[i].v]);
         std::uint32_t seen = f.load(std::memory_order_relaxed);
-        while (std::uint32_t(i) < seen && !f.compare_exchange_weak(seen, std::uint32_t(i), std::memory_order_relaxed)) {
+        while (number < seen && !f.compare_exchange_weak(seen, number, std::memory_order_relaxed)) {
         }
       }
     });
-    auto key = [&](std::size_t i) {
-      const Corner& c = corners[i];
-      return CornerKey{c.v, keep_uvs ? c.vt : kNone, keep_normals ? c.vn : kNone};
-    };
-    index.resize(corners.size());
+    auto key = [&](const Corner& c) { return CornerKey{c.v, keep_uvs ? c.vt : kNone, keep_normals ? c.vn : kNone}; };
+    // Each vertex's normal and texture coordinates, from its first corner.
+    UninitVector<CornerKey> claimed(vertices);
+    if (keep_normals) m.normals.assign(vertices, vec3(0, 0, 1));
+    if (keep_uvs) m.uvs.assign(vertices, vec2(0));
+    parallel_for(chunks.size(), 0, [&](std::size_t k) {
+      const Chunk& c = chunks[k];
+      for (std::size_t i = 0; i < c.corners.size(); ++i) {
+        const Corner& corner = c.corners[i];
+        if (first[corner.v] != std::size_t(c.before.corners) + i) continue;
+        claimed[corner.v] = key(corner);
+        if (keep_normals) m.normals[corner.v] = glm::normalize(normals[corner.vn]);
+        if (keep_uvs) m.uvs[corner.v] = texcoords[corner.vt];
+      }
+    });
     parallel_for(chunks.size(), 0, [&](std::size_t k) {
       Chunk& c = chunks[k];
-      for (std::size_t i = std::size_t(c.before.corners); i < std::size_t(c.before.corners + c.count.corners); ++i) {
-        const std::uint32_t v = corners[i].v;
-        const std::size_t f = first[v];
-        index[i] = v;
-        if (f != i && !(key(f) == key(i))) c.extras.push_back(i);
-      }
-    });
-    if (keep_normals) m.normals.resize(vertices);
-    if (keep_uvs) m.uvs.resize(vertices);
-    parallel_ranges(vertices, [&](std::size_t b, std::size_t e) {
-      for (std::size_t v = b; v < e; ++v) {
-        const std::uint32_t f = first[v];
-        if (keep_normals) m.normals[v] = f == kNone ? vec3(0, 0, 1) : glm::normalize(normals[corners[f].vn]);
-        if (keep_uvs) m.uvs[v] = f == kNone ? vec2(0) : texcoords[corners[f].vt];
-      }
+      for (std::size_t i = 0; i < c.corners.size(); ++i)
+        if (!(key(c.corners[i]) == claimed[c.corners[i].v])) c.extras.push_back(i);
     });
     std::unordered_map<CornerKey, std::uint32_t, CornerKeyHash> extra;  // (v, vt, vn) -> the new vertex
-    for (const Chunk& c : chunks)
+    for (Chunk& c : chunks)
       for (const std::size_t i : c.extras) {
-        const CornerKey k = key(i);
+        const CornerKey k = key(c.corners[i]);
         auto [it, added] = extra.try_emplace(k, std::uint32_t(m.positions.size()));
         if (added) {
           m.positions.push_back(m.positions[k.v]);
           if (keep_normals) m.normals.push_back(glm::normalize(normals[k.vn]));
           if (keep_uvs) m.uvs.push_back(texcoords[k.vt]);
         }
-        index[i] = it->second;
+        c.corners[i].v = it->second;
       }
   }
   // Each face as a fan, every chunk's faces at their place.
   m.triangles.resize(std::size_t(total.corners - 2 * total.faces));
   parallel_for(chunks.size(), 0, [&](std::size_t k) {
     const Chunk& c = chunks[k];
-    std::size_t start = std::size_t(c.before.corners);
     uvec3* t = m.triangles.data() + (c.before.corners - 2 * c.before.faces);
-    auto corner_index = [&](std::size_t i) { return index.empty() ? corners[i].v : index[i]; };
-    for (long f = c.before.faces; f < c.before.faces + c.count.faces; ++f) {
-      const std::size_t n = sizes[std::size_t(f)];
+    std::size_t start = 0;
+    for (const std::uint32_t n : c.sizes) {
       for (std::size_t j = 1; j + 1 < n; ++j)
-        *t++ = uvec3(corner_index(start), corner_index(start + j), corner_index(start + j + 1));
+        *t++ = uvec3(c.corners[start].v, c.corners[start + j].v, c.corners[start + j + 1].v);
       start += n;
     }
   });
