@@ -7,3 +7,6 @@ target_link_libraries(csg_bench PRIVATE render3d::render3d)
 # The ray tracer's BVH build for 1M triangles (run_raytrace_bench.py runs it).
 add_executable(bvh_bench bvh_bench.cpp)
 target_link_libraries(bvh_bench PRIVATE render3d::render3d)
+# The stages of rendering a mesh file, timed in one process (docs/performance.md, "Mesh files").
+add_executable(mesh_stage_bench mesh_stage_bench.cpp)
+target_link_libraries(mesh_stage_bench PRIVATE render3d::render3d)

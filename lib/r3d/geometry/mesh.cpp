@@ -1,9 +1,11 @@
 #include "r3d/geometry/mesh.h"
 
 #include "r3d/core/cancel.h"
+#include "r3d/core/thread_pool.h"
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <map>
 #include <utility>
 
@@ -108,29 +110,55 @@ struct DirectedEdges {
   }
 };
 
+// Built in pieces of the vertices, in parallel: each piece scans all triangles and keeps the
+// edges that start in it, so the table is the same however many pieces there are.
 DirectedEdges directed_edges(const Mesh& mesh, const std::vector<std::uint32_t>& ids) {
   auto id = [&](std::uint32_t v) { return ids.empty() ? v : ids[v]; };
+  auto proper = [&](const uvec3& t) { return id(t.x) != id(t.y) && id(t.y) != id(t.z) && id(t.x) != id(t.z); };
   std::size_t n = 0;
-  for (const uvec3& t : mesh.triangles) n = std::max<std::size_t>({n, id(t.x) + 1u, id(t.y) + 1u, id(t.z) + 1u});
+  if (ids.empty()) {
+    for (const uvec3& t : mesh.triangles) n = std::max<std::size_t>({n, t.x + 1u, t.y + 1u, t.z + 1u});
+  } else {
+    for (const uvec3& t : mesh.triangles) n = std::max<std::size_t>({n, id(t.x) + 1u, id(t.y) + 1u, id(t.z) + 1u});
+  }
   DirectedEdges e;
   e.start.assign(n + 1, 0);
-  auto proper = [&](const uvec3& t) { return id(t.x) != id(t.y) && id(t.y) != id(t.z) && id(t.x) != id(t.z); };
-  for (const uvec3& t : mesh.triangles) {
-    if (!proper(t)) {
-      ++e.degenerate;
-      continue;
+  const std::size_t pieces = mesh.triangles.size() < 100000 ? 1 : std::min<std::size_t>(resolve_threads(0), 16);
+  auto piece_begin = [&](std::size_t p) { return std::uint32_t(n * p / pieces); };
+  // Edges from each vertex, counted at start[a + 1]; each piece's total.
+  std::vector<std::size_t> piece_edges(pieces, 0);
+  parallel_for(pieces, 0, [&](std::size_t p) {
+    const std::uint32_t lo = piece_begin(p), hi = piece_begin(p + 1);
+    std::size_t edges = 0;
+    for (const uvec3& t : mesh.triangles) {
+      if (!proper(t)) continue;
+      for (int k = 0; k < 3; ++k)
+        if (const std::uint32_t a = id(t[k]); a >= lo && a < hi) ++e.start[a + 1], ++edges;
     }
-    for (int k = 0; k < 3; ++k) ++e.start[id(t[k]) + 1];
-  }
-  for (std::size_t a = 0; a < n; ++a) e.start[a + 1] += e.start[a];
-  e.to.resize(e.start[n]);
-  std::vector<std::uint32_t> fill(e.start.begin(), e.start.end() - 1);
+    piece_edges[p] = edges;
+  });
+  for (const uvec3& t : mesh.triangles) e.degenerate += !proper(t);
+  std::size_t total = 0;
+  for (std::size_t& c : piece_edges) total += std::exchange(c, total);  // each piece's first edge
+  e.to.resize(total);
   check_cancelled();  // millions of triangles take seconds
-  for (const uvec3& t : mesh.triangles)
-    if (proper(t))
-      for (int k = 0; k < 3; ++k) e.to[fill[id(t[k])]++] = id(t[(k + 1) % 3]);
+  parallel_for(pieces, 0, [&](std::size_t p) {
+    const std::uint32_t lo = piece_begin(p), hi = piece_begin(p + 1);
+    // start[lo] is the previous piece's to write: this piece's first edges start at its total.
+    std::vector<std::uint32_t> begin(hi - lo);
+    auto run = std::uint32_t(piece_edges[p]);
+    for (std::uint32_t a = lo; a < hi; ++a) {
+      begin[a - lo] = run;
+      e.start[a + 1] = run += e.start[a + 1];
+    }
+    std::vector<std::uint32_t> fill = begin;
+    for (const uvec3& t : mesh.triangles)
+      if (proper(t))
+        for (int k = 0; k < 3; ++k)
+          if (const std::uint32_t a = id(t[k]); a >= lo && a < hi) e.to[fill[a - lo]++] = id(t[(k + 1) % 3]);
+    for (std::uint32_t a = lo; a < hi; ++a) std::sort(e.to.begin() + begin[a - lo], e.to.begin() + e.start[a + 1]);
+  });
   check_cancelled();
-  for (std::size_t a = 0; a < n; ++a) std::sort(e.to.begin() + e.start[a], e.to.begin() + e.start[a + 1]);
   return e;
 }
 
@@ -147,14 +175,18 @@ bool closed_surface(const Mesh& mesh, const std::vector<std::uint32_t>& ids) {
 bool closed_oriented(const Mesh& mesh) {
   const DirectedEdges e = directed_edges(mesh, {});
   if (e.degenerate > 0 || e.to.empty()) return false;
-  for (std::uint32_t a = 0; a + 1 < e.start.size(); ++a) {
-    if ((a & 0xFFFF) == 0) check_cancelled();
-    for (std::uint32_t k = e.start[a]; k < e.start[a + 1]; ++k) {
-      const std::uint32_t b = e.to[k];
-      if ((k + 1 < e.start[a + 1] && e.to[k + 1] == b) || e.uses(b, a) != 1) return false;
-    }
-  }
-  return true;
+  // In pieces of the vertices, in parallel (the workers check the caller's cancel token).
+  const std::size_t vertices = e.start.size() - 1, piece = 1 << 16;
+  std::atomic<bool> closed{true};
+  parallel_for((vertices + piece - 1) / piece, 0, [&](std::size_t p) {
+    const auto end = std::uint32_t(std::min(vertices, (p + 1) * piece));
+    for (auto a = std::uint32_t(p * piece); a < end && closed.load(std::memory_order_relaxed); ++a)
+      for (std::uint32_t k = e.start[a]; k < e.start[a + 1]; ++k) {
+        const std::uint32_t b = e.to[k];
+        if ((k + 1 < e.start[a + 1] && e.to[k + 1] == b) || e.uses(b, a) != 1) closed = false;
+      }
+  });
+  return closed;
 }
 
 std::vector<Mesh> connected_pieces(const Mesh& mesh, const std::vector<std::uint32_t>& ids) {
