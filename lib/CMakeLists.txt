@@ -3,7 +3,7 @@
 # many files list their own sources (and private dependencies) in their sources.cmake.
 set(R3D_MODULES core math image geometry raster scene modeling io shading raytrace csg text render drawing export lang load)
 set(R3D_core_SOURCES r3d/core/error.cpp r3d/core/diagnostics.cpp r3d/core/progress.cpp r3d/core/thread_pool.cpp
-  r3d/core/plugin.cpp r3d/core/code_location.cpp r3d/core/cancel.cpp)
+  r3d/core/plugin.cpp r3d/core/code_location.cpp r3d/core/cancel.cpp r3d/core/huge_pages.cpp)
 set(R3D_math_SOURCES r3d/math/degree_trig.cpp)
 set(R3D_image_SOURCES r3d/image/image.cpp r3d/image/color.cpp r3d/image/compare.cpp)
 set(R3D_geometry_SOURCES r3d/geometry/mesh.cpp r3d/geometry/normals.cpp r3d/geometry/edges.cpp)

@@ -1,6 +1,7 @@
 #include "r3d/geometry/mesh.h"
 
 #include "r3d/core/cancel.h"
+#include "r3d/core/huge_pages.h"
 #include "r3d/core/thread_pool.h"
 
 #include <algorithm>
@@ -140,6 +141,7 @@ DirectedEdges directed_edges(const Mesh& mesh, const std::vector<std::uint32_t>&
   for (const uvec3& t : mesh.triangles) e.degenerate += !proper(t);
   std::size_t total = 0;
   for (std::size_t& c : piece_edges) total += std::exchange(c, total);  // each piece's first edge
+  reserve_huge(e.to, total);
   e.to.resize(total);
   check_cancelled();  // millions of triangles take seconds
   parallel_for(pieces, 0, [&](std::size_t p) {

@@ -1,6 +1,7 @@
 #include "r3d/io/obj_io.h"
 
 #include "r3d/core/error.h"
+#include "r3d/core/huge_pages.h"
 #include "r3d/core/thread_pool.h"
 #include "r3d/core/uninit_vector.h"
 #include "r3d/io/mapped_file.h"
@@ -410,10 +411,16 @@ Mesh read_obj(const std::string& path, std::string* texture_file) {
   const char* too_large = "the OBJ file is too large (over 4294967294 vertices or face corners)";
   for (long n : {total.positions, total.normals, total.texcoords})
     if (n >= long(kNone)) throw IoError(too_large, SourceLoc{path});
+  // The large arrays on 2 MB pages (core/huge_pages.h), then sized.
   Mesh m;
+  UninitVector<vec3> normals;
+  UninitVector<vec2> texcoords;
+  reserve_huge(m.positions, std::size_t(total.positions));
+  reserve_huge(normals, std::size_t(total.normals));
+  reserve_huge(texcoords, std::size_t(total.texcoords));
   m.positions.resize(std::size_t(total.positions));
-  UninitVector<vec3> normals(std::size_t(total.normals));
-  UninitVector<vec2> texcoords(std::size_t(total.texcoords));
+  normals.resize(std::size_t(total.normals));
+  texcoords.resize(std::size_t(total.texcoords));
   const Arrays out{m.positions.data(), normals.data(), texcoords.data()};
   parallel_for(chunks.size(), 0, [&](std::size_t i) {
     try {
@@ -457,7 +464,9 @@ Mesh read_obj(const std::string& path, std::string* texture_file) {
     // The first corner of each vertex: the least number over all corners naming it, so it is
     // the same whatever order the threads take the chunks in. A chunk's corners come in
     // order, so each chunk tries to claim a vertex about once.
-    UninitVector<std::uint32_t> first(vertices);
+    UninitVector<std::uint32_t> first;
+    reserve_huge(first, vertices);
+    first.resize(vertices);
     parallel_ranges(vertices, [&](std::size_t b, std::size_t e) { std::fill(first.begin() + long(b), first.begin() + long(e), kNone); });
     parallel_for(chunks.size(), 0, [&](std::size_t k) {
       const Chunk& c = chunks[k];
@@ -471,9 +480,11 @@ Mesh read_obj(const std::string& path, std::string* texture_file) {
     });
     auto key = [&](const Corner& c) { return CornerKey{c.v, keep_uvs ? c.vt : kNone, keep_normals ? c.vn : kNone}; };
     // Each vertex's normal and texture coordinates, from its first corner.
-    UninitVector<CornerKey> claimed(vertices);
-    if (keep_normals) m.normals.assign(vertices, vec3(0, 0, 1));
-    if (keep_uvs) m.uvs.assign(vertices, vec2(0));
+    UninitVector<CornerKey> claimed;
+    reserve_huge(claimed, vertices);
+    claimed.resize(vertices);
+    if (keep_normals) reserve_huge(m.normals, vertices), m.normals.assign(vertices, vec3(0, 0, 1));
+    if (keep_uvs) reserve_huge(m.uvs, vertices), m.uvs.assign(vertices, vec2(0));
     parallel_for(chunks.size(), 0, [&](std::size_t k) {
       const Chunk& c = chunks[k];
       for (std::size_t i = 0; i < c.corners.size(); ++i) {
@@ -503,6 +514,7 @@ Mesh read_obj(const std::string& path, std::string* texture_file) {
       }
   }
   // Each face as a fan, every chunk's faces at their place.
+  reserve_huge(m.triangles, std::size_t(total.corners - 2 * total.faces));
   m.triangles.resize(std::size_t(total.corners - 2 * total.faces));
   parallel_for(chunks.size(), 0, [&](std::size_t k) {
     const Chunk& c = chunks[k];
