@@ -100,9 +100,15 @@ namespace {
 // to[start[a]] .. to[start[a + 1] - 1]. Triangles degenerate under the ids are left out and
 // counted. Built in two passes over the triangles, without a map (a million triangles in a
 // few tens of milliseconds: Scene::add runs it on every mesh).
-struct DirectedEdges {
-  std::vector<std::uint32_t> start, to;
+// EdgeTable<T> keeps a T per edge (sorted by it): the edge's end, or more.
+template <class T>
+struct EdgeTable {
+  std::vector<std::uint32_t> start;
+  std::vector<T> to;
   std::size_t degenerate = 0;
+};
+
+struct DirectedEdges : EdgeTable<std::uint32_t> {
 
   std::size_t uses(std::uint32_t a, std::uint32_t b) const {
     const auto first = to.begin() + start[a], last = to.begin() + start[a + 1];
@@ -113,7 +119,9 @@ struct DirectedEdges {
 
 // Built in pieces of the vertices, in parallel: each piece scans all triangles and keeps the
 // edges that start in it, so the table is the same however many pieces there are.
-DirectedEdges directed_edges(const Mesh& mesh, const std::vector<std::uint32_t>& ids) {
+// value(t, k, id): what the table keeps for the edge from corner k of triangle t.
+template <class T, class Value>
+void build_edges(EdgeTable<T>& e, const Mesh& mesh, const std::vector<std::uint32_t>& ids, Value value) {
   auto id = [&](std::uint32_t v) { return ids.empty() ? v : ids[v]; };
   auto proper = [&](const uvec3& t) { return id(t.x) != id(t.y) && id(t.y) != id(t.z) && id(t.x) != id(t.z); };
   std::size_t n = 0;
@@ -122,7 +130,6 @@ DirectedEdges directed_edges(const Mesh& mesh, const std::vector<std::uint32_t>&
   } else {
     for (const uvec3& t : mesh.triangles) n = std::max<std::size_t>({n, id(t.x) + 1u, id(t.y) + 1u, id(t.z) + 1u});
   }
-  DirectedEdges e;
   e.start.assign(n + 1, 0);
   const std::size_t pieces = mesh.triangles.size() < 100000 ? 1 : std::min<std::size_t>(resolve_threads(0), 16);
   auto piece_begin = [&](std::size_t p) { return std::uint32_t(n * p / pieces); };
@@ -157,10 +164,15 @@ DirectedEdges directed_edges(const Mesh& mesh, const std::vector<std::uint32_t>&
     for (const uvec3& t : mesh.triangles)
       if (proper(t))
         for (int k = 0; k < 3; ++k)
-          if (const std::uint32_t a = id(t[k]); a >= lo && a < hi) e.to[fill[a - lo]++] = id(t[(k + 1) % 3]);
+          if (const std::uint32_t a = id(t[k]); a >= lo && a < hi) e.to[fill[a - lo]++] = value(t, k, id);
     for (std::uint32_t a = lo; a < hi; ++a) std::sort(e.to.begin() + begin[a - lo], e.to.begin() + e.start[a + 1]);
   });
   check_cancelled();
+}
+
+DirectedEdges directed_edges(const Mesh& mesh, const std::vector<std::uint32_t>& ids) {
+  DirectedEdges e;
+  build_edges(e, mesh, ids, [](const uvec3& t, int k, auto id) { return id(t[(k + 1) % 3]); });
   return e;
 }
 
@@ -189,6 +201,51 @@ bool closed_oriented(const Mesh& mesh) {
       }
   });
   return closed;
+}
+
+bool manifold_oriented(const Mesh& mesh) {
+  // Each edge a -> b kept as (b, c), c the triangle's third vertex: around a, the triangle
+  // (a, b, c) leads from b to c, and the triangles at a are one fan when those steps make one
+  // path or one cycle through all of them.
+  EdgeTable<std::uint64_t> e;
+  build_edges(e, mesh, {}, [](const uvec3& t, int k, auto) {
+    return std::uint64_t(t[(k + 1) % 3]) << 32 | t[(k + 2) % 3];
+  });
+  if (e.degenerate > 0 || e.to.empty()) return false;
+  const std::size_t vertices = e.start.size() - 1, piece = 1 << 14;
+  std::atomic<bool> manifold{true};
+  parallel_for((vertices + piece - 1) / piece, 0, [&](std::size_t p) {
+    std::vector<std::uint32_t> thirds;
+    const auto end = std::uint32_t(std::min(vertices, (p + 1) * piece));
+    for (auto a = std::uint32_t(p * piece); a < end && manifold.load(std::memory_order_relaxed); ++a) {
+      const auto first = e.to.begin() + e.start[a], last = e.to.begin() + e.start[a + 1];
+      if (first == last) continue;
+      auto next_of = [&](std::uint32_t b) -> std::int64_t {  // -1: no edge a -> b
+        const auto it = std::lower_bound(first, last, std::uint64_t(b) << 32);
+        return it != last && std::uint32_t(*it >> 32) == b ? std::int64_t(std::uint32_t(*it)) : -1;
+      };
+      // An edge a -> b twice: more than two faces at an edge, or two facing the same way.
+      for (auto it = first; it + 1 < last; ++it)
+        if ((*it >> 32) == (it[1] >> 32)) manifold = false;
+      // The path's start: a b that is no triangle's c (none: a cycle, start anywhere).
+      thirds.clear();
+      for (auto it = first; it != last; ++it) thirds.push_back(std::uint32_t(*it));
+      std::sort(thirds.begin(), thirds.end());
+      std::uint32_t start = std::uint32_t(*first >> 32);
+      std::size_t starts = 0;
+      for (auto it = first; it != last; ++it)
+        if (!std::binary_search(thirds.begin(), thirds.end(), std::uint32_t(*it >> 32))) start = std::uint32_t(*it >> 32), ++starts;
+      std::size_t steps = 0;
+      for (std::int64_t b = start; steps <= std::size_t(last - first);) {
+        b = next_of(std::uint32_t(b));
+        if (b < 0) break;
+        ++steps;
+        if (b == start) break;
+      }
+      if (starts > 1 || steps != std::size_t(last - first)) manifold = false;
+    }
+  });
+  return manifold;
 }
 
 std::vector<Mesh> connected_pieces(const Mesh& mesh, const std::vector<std::uint32_t>& ids) {

@@ -64,6 +64,11 @@ bool closed_surface(const Mesh& mesh, const std::vector<std::uint32_t>& ids = {}
 // half-edge mesh is built: this is what Scene::add decides back-face culling by.
 bool closed_oriented(const Mesh& mesh);
 
+// Whether the mesh is an oriented manifold, closed or not: every edge used at most once in each
+// direction, no triangle degenerate, and the triangles around each vertex one fan (a disk, or
+// a half-disk at a boundary). OpenMesh adds every face of such a mesh, in any order.
+bool manifold_oriented(const Mesh& mesh);
+
 // The connected pieces of a mesh, joined through shared vertex ids (`ids`: welded_ids, or the
 // indices themselves when empty), in the order of their first triangles; each piece keeps its
 // vertices' normals.

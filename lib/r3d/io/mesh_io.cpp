@@ -5,6 +5,7 @@
 #include "r3d/io/obj_io.h"
 #include "r3d/io/off_io.h"
 #include "r3d/io/ply_io.h"
+#include "r3d/io/stl_io.h"
 
 #include "r3d/geometry/openmesh_traits.h"
 
@@ -17,6 +18,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 namespace r3d {
 namespace {
@@ -101,11 +103,15 @@ Mesh read_mesh(const std::string& path, MeshReadInfo* info) {
   // check every count and index as they read: OpenMesh's took 16.9 GB on a 372-byte OFF file
   // with bad indices, looped or crashed on malformed PLY headers, wrote past its arrays on OBJ
   // files (tests/fuzz/regressions/mesh/), and stopped at a comment line inside the Stanford
-  // bunny's bun_zipper_res4.ply. STL is still read by OpenMesh (which welds its triangle soup).
+  // bunny's bun_zipper_res4.ply. Binary STL files of oriented manifolds are read by our own
+  // reader (io/stl_io.cpp), in parallel, as OpenMesh reads them; other STL files by OpenMesh
+  // (which welds its triangle soup, giving faces it cannot join vertices of their own).
   if (ext == ".off") return checked(read_off(path), path, info, 0);
   if (ext == ".ply") return checked(read_ply(path), path, info, 0);
   if (ext == ".obj") return checked(read_obj(path, info ? &info->texture_file : nullptr), path, info, 0);
   check_stl_is_whole(path);
+  std::size_t degenerate = 0;
+  if (std::optional<Mesh> mesh = read_binary_stl(path, degenerate)) return checked(std::move(*mesh), path, info, degenerate);
   PolyMesh pm;
   pm.request_vertex_normals();
   OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexNormal;
