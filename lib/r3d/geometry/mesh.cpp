@@ -119,7 +119,7 @@ struct DirectedEdges : EdgeTable<std::uint32_t> {
 
 // Built in pieces of the vertices, in parallel: each piece scans all triangles and keeps the
 // edges that start in it, so the table is the same however many pieces there are.
-// value(t, k, id): what the table keeps for the edge from corner k of triangle t.
+// value(t, k, id, i): what the table keeps for the edge from corner k of triangle t (the i-th).
 template <class T, class Value>
 void build_edges(EdgeTable<T>& e, const Mesh& mesh, const std::vector<std::uint32_t>& ids, Value value) {
   auto id = [&](std::uint32_t v) { return ids.empty() ? v : ids[v]; };
@@ -161,10 +161,10 @@ void build_edges(EdgeTable<T>& e, const Mesh& mesh, const std::vector<std::uint3
       e.start[a + 1] = run += e.start[a + 1];
     }
     std::vector<std::uint32_t> fill = begin;
-    for (const uvec3& t : mesh.triangles)
-      if (proper(t))
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
+      if (const uvec3& t = mesh.triangles[i]; proper(t))
         for (int k = 0; k < 3; ++k)
-          if (const std::uint32_t a = id(t[k]); a >= lo && a < hi) e.to[fill[a - lo]++] = value(t, k, id);
+          if (const std::uint32_t a = id(t[k]); a >= lo && a < hi) e.to[fill[a - lo]++] = value(t, k, id, i);
     for (std::uint32_t a = lo; a < hi; ++a) std::sort(e.to.begin() + begin[a - lo], e.to.begin() + e.start[a + 1]);
   });
   check_cancelled();
@@ -172,7 +172,7 @@ void build_edges(EdgeTable<T>& e, const Mesh& mesh, const std::vector<std::uint3
 
 DirectedEdges directed_edges(const Mesh& mesh, const std::vector<std::uint32_t>& ids) {
   DirectedEdges e;
-  build_edges(e, mesh, ids, [](const uvec3& t, int k, auto id) { return id(t[(k + 1) % 3]); });
+  build_edges(e, mesh, ids, [](const uvec3& t, int k, auto id, std::size_t) { return id(t[(k + 1) % 3]); });
   return e;
 }
 
@@ -203,15 +203,34 @@ bool closed_oriented(const Mesh& mesh) {
   return closed;
 }
 
-bool manifold_oriented(const Mesh& mesh) {
-  // Each edge a -> b kept as (b, c), c the triangle's third vertex: around a, the triangle
-  // (a, b, c) leads from b to c, and the triangles at a are one fan when those steps make one
-  // path or one cycle through all of them.
+namespace {
+
+// Every edge a -> b as (b, its corner): the corner 3 i + k of triangle i that the edge leads
+// into (b = triangles[i][k]), sorted by b.
+EdgeTable<std::uint64_t> corner_edges(const Mesh& mesh) {
   EdgeTable<std::uint64_t> e;
-  build_edges(e, mesh, {}, [](const uvec3& t, int k, auto) {
-    return std::uint64_t(t[(k + 1) % 3]) << 32 | t[(k + 2) % 3];
+  build_edges(e, mesh, {}, [](const uvec3& t, int k, auto, std::size_t i) {
+    return std::uint64_t(t[(k + 1) % 3]) << 32 | std::uint64_t(3 * i + (k + 1) % 3);
   });
+  return e;
+}
+
+// The corner of the edge a -> b, or -1 when there is none.
+std::int64_t corner_of(const EdgeTable<std::uint64_t>& e, std::uint32_t a, std::uint32_t b) {
+  const auto first = e.to.begin() + e.start[a], last = e.to.begin() + e.start[a + 1];
+  const auto it = std::lower_bound(first, last, std::uint64_t(b) << 32);
+  return it != last && std::uint32_t(*it >> 32) == b ? std::int64_t(std::uint32_t(*it)) : -1;
+}
+
+// Whether the table's mesh is an oriented manifold (manifold_oriented).
+bool manifold_table(const Mesh& mesh, const EdgeTable<std::uint64_t>& e) {
   if (e.degenerate > 0 || e.to.empty()) return false;
+  // Around a, the triangle (a, b, c) leads from b to c: the triangles at a are one fan when
+  // those steps make one path or one cycle through all of them.
+  auto third = [&](std::uint64_t edge) {
+    const std::uint32_t corner = std::uint32_t(edge);
+    return mesh.triangles[corner / 3][(corner % 3 + 1) % 3];
+  };
   const std::size_t vertices = e.start.size() - 1, piece = 1 << 14;
   std::atomic<bool> manifold{true};
   parallel_for((vertices + piece - 1) / piece, 0, [&](std::size_t p) {
@@ -220,25 +239,22 @@ bool manifold_oriented(const Mesh& mesh) {
     for (auto a = std::uint32_t(p * piece); a < end && manifold.load(std::memory_order_relaxed); ++a) {
       const auto first = e.to.begin() + e.start[a], last = e.to.begin() + e.start[a + 1];
       if (first == last) continue;
-      auto next_of = [&](std::uint32_t b) -> std::int64_t {  // -1: no edge a -> b
-        const auto it = std::lower_bound(first, last, std::uint64_t(b) << 32);
-        return it != last && std::uint32_t(*it >> 32) == b ? std::int64_t(std::uint32_t(*it)) : -1;
-      };
       // An edge a -> b twice: more than two faces at an edge, or two facing the same way.
       for (auto it = first; it + 1 < last; ++it)
         if ((*it >> 32) == (it[1] >> 32)) manifold = false;
       // The path's start: a b that is no triangle's c (none: a cycle, start anywhere).
       thirds.clear();
-      for (auto it = first; it != last; ++it) thirds.push_back(std::uint32_t(*it));
+      for (auto it = first; it != last; ++it) thirds.push_back(third(*it));
       std::sort(thirds.begin(), thirds.end());
       std::uint32_t start = std::uint32_t(*first >> 32);
       std::size_t starts = 0;
       for (auto it = first; it != last; ++it)
         if (!std::binary_search(thirds.begin(), thirds.end(), std::uint32_t(*it >> 32))) start = std::uint32_t(*it >> 32), ++starts;
       std::size_t steps = 0;
-      for (std::int64_t b = start; steps <= std::size_t(last - first);) {
-        b = next_of(std::uint32_t(b));
-        if (b < 0) break;
+      for (std::uint32_t b = start; steps <= std::size_t(last - first);) {
+        const std::int64_t corner = corner_of(e, a, b);
+        if (corner < 0) break;
+        b = third(std::uint64_t(corner));
         ++steps;
         if (b == start) break;
       }
@@ -246,6 +262,29 @@ bool manifold_oriented(const Mesh& mesh) {
     }
   });
   return manifold;
+}
+
+}  // namespace
+
+bool manifold_oriented(const Mesh& mesh) { return manifold_table(mesh, corner_edges(mesh)); }
+
+std::vector<std::uint32_t> opposite_corners(const Mesh& mesh) {
+  const EdgeTable<std::uint64_t> e = corner_edges(mesh);
+  if (!manifold_table(mesh, e)) return {};
+  std::vector<std::uint32_t> opposite;
+  reserve_huge(opposite, 3 * mesh.triangles.size());
+  opposite.resize(3 * mesh.triangles.size());
+  const std::size_t piece = 1 << 16;
+  parallel_for((mesh.triangles.size() + piece - 1) / piece, 0, [&](std::size_t p) {
+    for (std::size_t i = p * piece; i < std::min(mesh.triangles.size(), (p + 1) * piece); ++i)
+      for (int c = 0; c < 3; ++c) {
+        // Corner c's edge runs from the corner before it; the other way, it leads into that one.
+        const std::uint32_t a = mesh.triangles[i][(c + 2) % 3], b = mesh.triangles[i][c];
+        const std::int64_t other = corner_of(e, b, a);
+        opposite[3 * i + c] = other < 0 ? kNoCorner : std::uint32_t(other);
+      }
+  });
+  return opposite;
 }
 
 std::vector<Mesh> connected_pieces(const Mesh& mesh, const std::vector<std::uint32_t>& ids) {

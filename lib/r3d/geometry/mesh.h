@@ -69,6 +69,13 @@ bool closed_oriented(const Mesh& mesh);
 // a half-disk at a boundary). OpenMesh adds every face of such a mesh, in any order.
 bool manifold_oriented(const Mesh& mesh);
 
+// For a mesh that is manifold_oriented, the half-edge structure as flat corners: corner
+// 3 i + c stands for the edge of triangle i that leads into its corner c (from corner c - 1);
+// opposite[3 i + c] is the corner whose edge is the same edge the other way, or kNoCorner at a
+// boundary. Empty for any other mesh.
+constexpr std::uint32_t kNoCorner = 0xFFFFFFFFu;
+std::vector<std::uint32_t> opposite_corners(const Mesh& mesh);
+
 // The connected pieces of a mesh, joined through shared vertex ids (`ids`: welded_ids, or the
 // indices themselves when empty), in the order of their first triangles; each piece keeps its
 // vertices' normals.
@@ -79,5 +86,11 @@ std::vector<Mesh> connected_pieces(const Mesh& mesh, const std::vector<std::uint
 // crease_degrees get separate normals (the vertex is split). crease_degrees >= 180 never splits;
 // 0 gives one normal per face (flat).
 Mesh with_vertex_normals(const Mesh& mesh, double crease_degrees = 30.0);
+
+namespace detail {
+// with_vertex_normals of a mesh without texture coordinates, always through OpenMesh's
+// half-edge mesh: what the flat half-edges of an oriented manifold must give (tests compare).
+Mesh vertex_normals_through_openmesh(const Mesh& mesh, double crease_degrees);
+}  // namespace detail
 
 }  // namespace r3d

@@ -112,6 +112,11 @@ Mesh read_mesh(const std::string& path, MeshReadInfo* info) {
   check_stl_is_whole(path);
   std::size_t degenerate = 0;
   if (std::optional<Mesh> mesh = read_binary_stl(path, degenerate)) return checked(std::move(*mesh), path, info, degenerate);
+  return detail::read_stl_through_openmesh(path, info);
+}
+
+Mesh detail::read_stl_through_openmesh(const std::string& path, MeshReadInfo* info) {
+  const std::string ext = lower_extension(path);
   PolyMesh pm;
   pm.request_vertex_normals();
   OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexNormal;

@@ -23,4 +23,10 @@ void write_mesh(const Mesh& mesh, const std::string& path);
 
 bool is_mesh_path(const std::string& path);
 
+namespace detail {
+// An STL file read by OpenMesh, whatever it holds: what io/stl_io.cpp's reader must give for
+// the files it takes (tests compare).
+Mesh read_stl_through_openmesh(const std::string& path, MeshReadInfo* info = nullptr);
+}  // namespace detail
+
 }  // namespace r3d
