@@ -33,6 +33,7 @@ add_executable(r3d_unit_tests
   unit/io/obj_chunks_test.cpp
   unit/io/number_text_test.cpp
   unit/io/stl_io_test.cpp
+  unit/io/off_io_test.cpp
   unit/geometry/fan_normals_test.cpp
   unit/io/molecule_io_test.cpp
   unit/io/dem_io_test.cpp
