@@ -1,6 +1,8 @@
 #include "r3d/io/ply_io.h"
 
 #include "r3d/core/error.h"
+#include "r3d/io/mapped_file.h"
+#include "r3d/io/number_text.h"
 
 #include <algorithm>
 #include <bit>
@@ -62,7 +64,7 @@ struct Element {
 // Reads the values of the body one at a time, in the file's format.
 class Body {
  public:
-  Body(const std::string& path, const std::string& data, std::size_t start, Format format)
+  Body(const std::string& path, std::string_view data, std::size_t start, Format format)
       : path_(path), data_(data), at_(start), format_(format) {}
 
   double value(const Type& t) { return format_ == Format::ascii ? ascii(t) : binary(t); }
@@ -92,8 +94,8 @@ class Body {
     const char* begin = data_.data() + at_;
     const char* end = data_.data() + data_.size();
     double v = 0;
-    const auto [ptr, ec] = std::from_chars(begin, end, v);
-    if (ec != std::errc() || (ptr < end && !std::isspace(static_cast<unsigned char>(*ptr))))
+    const char* ptr = parse_double(begin, end, v);
+    if (ptr == nullptr || (ptr < end && !std::isspace(static_cast<unsigned char>(*ptr))))
       fail(begin == end ? "the file ends before its last element" : "expected a number");
     if (!t.is_float && (v != std::floor(v) || (!t.is_signed && v < 0))) fail("expected an integer");
     at_ = std::size_t(ptr - data_.data());
@@ -121,7 +123,7 @@ class Body {
   }
 
   const std::string& path_;
-  const std::string& data_;
+  std::string_view data_;
   std::size_t at_;
   Format format_;
 };
@@ -132,7 +134,7 @@ struct Header {
   std::size_t body_start = 0;
 };
 
-Header read_header(const std::string& path, const std::string& data) {
+Header read_header(const std::string& path, std::string_view data) {
   Header h;
   std::size_t at = 0;
   int n = 0;
@@ -141,7 +143,7 @@ Header read_header(const std::string& path, const std::string& data) {
   while (true) {
     const std::size_t eol = data.find('\n', at);
     if (eol == std::string::npos) throw bad("the header has no end_header");
-    std::string line = data.substr(at, eol - at);
+    std::string line(data.substr(at, eol - at));
     at = eol + 1;
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -196,15 +198,16 @@ Header read_header(const std::string& path, const std::string& data) {
 }  // namespace
 
 Mesh read_ply(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("cannot open the PLY file '" + path + "'", SourceLoc{path});
-  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const MappedFile file(path, "PLY");
+  const std::string_view data = file.text();
   const Header h = read_header(path, data);
   Body body(path, data, h.body_start, h.format);
   Mesh m;
   bool normals = true, uvs = false;
   std::size_t vertex_count = 0;
-  std::vector<std::vector<std::uint32_t>> faces;
+  // Every face's corners one after the other, and the number of corners of each.
+  std::vector<std::uint32_t> corners;
+  std::vector<std::uint32_t> sizes;
   std::vector<double> values;
   for (const Element& e : h.elements) {
     const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
@@ -239,17 +242,15 @@ Mesh read_ply(const std::string& path) {
         const double len = body.value(prop.count_type);
         // Each item takes at least a byte: a longer list is wrong.
         if (len < 0 || len > double(body.remaining())) body.fail("a list longer than the rest of the file");
-        std::vector<std::uint32_t> items;
         const bool keep = is_face && int(p) == ring;
-        if (keep) items.reserve(std::size_t(len));
         for (std::size_t j = 0; j < std::size_t(len); ++j) {
           const double v = body.value(prop.type);
           if (keep) {
             if (!(v >= 0 && v < 4294967295.0)) body.fail("a face names a vertex that is not there");
-            items.push_back(std::uint32_t(v));
+            corners.push_back(std::uint32_t(v));
           }
         }
-        if (keep) faces.push_back(std::move(items));
+        if (keep) sizes.push_back(std::uint32_t(len));
       }
       if (is_vertex) {
         m.positions.emplace_back(values[std::size_t(xyz[0])], values[std::size_t(xyz[1])], values[std::size_t(xyz[2])]);
@@ -259,11 +260,14 @@ Mesh read_ply(const std::string& path) {
       }
     }
   }
-  for (const auto& f : faces) {
-    for (std::uint32_t v : f)
-      if (v >= vertex_count)
-        throw IoError("a face names vertex " + std::to_string(v) + " of " + std::to_string(vertex_count), SourceLoc{path});
-    for (std::size_t j = 1; j + 1 < f.size(); ++j) m.triangles.emplace_back(f[0], f[j], f[j + 1]);
+  std::size_t start = 0;
+  for (const std::uint32_t n : sizes) {
+    const std::uint32_t* f = corners.data() + start;
+    for (std::size_t j = 0; j < n; ++j)
+      if (f[j] >= vertex_count)
+        throw IoError("a face names vertex " + std::to_string(f[j]) + " of " + std::to_string(vertex_count), SourceLoc{path});
+    for (std::size_t j = 1; j + 1 < n; ++j) m.triangles.emplace_back(f[0], f[j], f[j + 1]);
+    start += n;
   }
   for (const vec2& t : m.uvs)
     if (!std::isfinite(t.x) || !std::isfinite(t.y)) {
