@@ -1,5 +1,5 @@
-// Mesh files: OBJ, OFF and PLY by our own readers, STL through OpenMesh; written directly
-// (STL, OFF) or through OpenMesh (OBJ, PLY).
+// Mesh files: OBJ, OFF, PLY and binary STL of oriented manifolds by our own readers, other
+// STL through OpenMesh; written directly (STL, OFF) or through OpenMesh (OBJ, PLY).
 #pragma once
 
 #include "r3d/geometry/mesh.h"
