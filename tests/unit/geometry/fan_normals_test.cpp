@@ -46,7 +46,10 @@ Mesh grid(int n) {
 }  // namespace
 
 TEST_CASE("vertex normals of oriented manifolds without OpenMesh are OpenMesh's", "[geometry][normals]") {
-  std::vector<Mesh> meshes = {make_cube(), make_uv_sphere(1.0, 24, 12), make_tetrahedron(), grid(9)};
+  // The sphere of 60 x 200 has over 16384 triangles (pieces of the parallel walk); the one of
+  // 100 x 12 has fans of 100 triangles at its poles (the sequential walk).
+  std::vector<Mesh> meshes = {make_cube(),      make_uv_sphere(1.0, 24, 12), make_tetrahedron(), grid(9),
+                              make_uv_sphere(1.0, 60, 200), make_uv_sphere(1.0, 100, 12)};
   for (std::size_t k = 0, n = meshes.size(); k < n; ++k) meshes.push_back(shuffled(meshes[k], unsigned(k + 1)));
   for (const Mesh& m : meshes) {
     REQUIRE(manifold_oriented(m));
