@@ -1,5 +1,5 @@
-// Mesh files: OBJ, OFF and PLY by our own readers, STL through OpenMesh; written directly
-// (STL, OFF) or through OpenMesh (OBJ, PLY).
+// Mesh files: OBJ, OFF, PLY and binary STL of oriented manifolds by our own readers, other
+// STL through OpenMesh; written directly (STL, OFF) or through OpenMesh (OBJ, PLY).
 #pragma once
 
 #include "r3d/geometry/mesh.h"
@@ -22,5 +22,11 @@ Mesh read_mesh(const std::string& path, MeshReadInfo* info = nullptr);
 void write_mesh(const Mesh& mesh, const std::string& path);
 
 bool is_mesh_path(const std::string& path);
+
+namespace detail {
+// An STL file read by OpenMesh, whatever it holds: what io/stl_io.cpp's reader must give for
+// the files it takes (tests compare).
+Mesh read_stl_through_openmesh(const std::string& path, MeshReadInfo* info = nullptr);
+}  // namespace detail
 
 }  // namespace r3d
