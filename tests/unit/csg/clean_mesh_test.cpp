@@ -328,3 +328,96 @@ TEST_CASE("exact and double sections: the same loops, where two squares touch at
     CHECK(corners[{2.0, 2.0}] == 2);
   }
 }
+
+namespace {
+
+// The exact volume of the union of the scenes (each evaluated to its one leaf mesh), by Nef.
+double exact_union_volume(const std::vector<std::string>& scenes) {
+  cgal::ExactMesh all;
+  for (const auto& src : scenes) {
+    const Evaluated e = evaluate_scad(src);
+    REQUIRE(e.parts.size() == 1);
+    all = cgal::boolean(all, cgal::from_mesh(e.all, 0, {}).solid, cgal::BoolOp::union_op, true, {});
+  }
+  return cgal::volume(all);
+}
+
+// BOSL2's examples/fractal_tree.scad at depth 1, flattened: a trunk, two branches at 30
+// degrees, and two thin teardrop leaves (d = 3150, 0.67 thick) that cross each other, the
+// branches and the trunk at shallow angles and meet at two edges.
+const char* kTree = R"(
+module leaf(r = 1575, n = 24) {
+  ring = concat([[0, r * sqrt(2)]], [for (i = [0:n]) let(a = 45 - i * 270 / n) [r * cos(a), r * sin(a)]]);
+  m = len(ring);
+  polyhedron(points = concat([for (p = ring) [p[0], -0.5, p[1] + r]], [for (p = ring) [p[0], 0.5, p[1] + r]]),
+             faces = concat([[for (i = [0:m - 1]) i]], [[for (i = [m - 1:-1:0]) i + m]],
+                            [for (i = [0:m - 1]) [i, i + m, (i + 1) % m + m, (i + 1) % m]]));
+}
+module branch()
+  rotate([0, 30, 0]) translate([0, 0, 525]) {
+    cylinder(h = 1050, r1 = 105, r2 = 73.5, center = true, $fa = 12, $fs = 2);
+    translate([0, 0, 525]) scale([1, 0.67, 1]) rotate([0, 0, 90]) leaf();
+  }
+translate([0, 0, 750]) cylinder(h = 1500, r1 = 150, r2 = 105, center = true, $fa = 12, $fs = 2);
+translate([0, 0, 1500]) rotate([0, 0, 90]) { branch(); rotate([0, 0, 180]) branch(); }
+)";
+
+}  // namespace
+
+TEST_CASE("clean meshes: three prisms meeting almost in one point round without a warning", "[csg][clean]") {
+  // A stub and two branches tilted +-30 degrees about a line through its top face (BOSL2's
+  // fractal tree): their edges cross almost in one point, which leaves exact sliver gaps 1e-17
+  // wide, pinched where they end. Corefinement refuses such a result and the Nef result is not
+  // a 2-manifold; rounded, it left 6 ($fn = 8) and 136 ($fn = 30) crossing or degenerate
+  // triangles, unrepaired ("warning: ... left 6 intersecting or degenerate triangles").
+  for (int fn : {8, 30}) {
+    const std::string prism = "cylinder(h = 1, r = 1, $fn = " + std::to_string(fn) + ");";
+    const std::string stub = "translate([0, 0, 9]) " + prism;
+    const std::string left = "translate([0, 0, 10]) rotate([0, 30, 0]) " + prism;
+    const std::string right = "translate([0, 0, 10]) rotate([0, 0, 180]) rotate([0, 30, 0]) " + prism;
+    INFO("$fn = " << fn);
+    Diagnostics d;
+    auto r = lang::evaluate_source(stub + left + right, "test.scad", {}, d);
+    Mesh all;
+    for (const auto& p : evaluate(r.root, d)) all.append(p.mesh);
+    CHECK(d.warnings() == 0);
+    check_clean(all);
+    REQUIRE_NOTHROW(cgal::from_mesh(all, 0, {}));
+    CHECK(signed_volume(all) == Approx(exact_union_volume({stub, left, right})).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("clean meshes: a result that needs repair and whose solids touch along an edge", "[csg][clean]") {
+  // Two boxes meeting at an edge (4 triangles on it) in the same solid as the three prisms:
+  // the repair splits the edge in two, one copy for each box, by the triangles' order around
+  // it. It used to take the edge's triangles in any order and leave the surface open.
+  const std::string prisms =
+      "$fn = 8; translate([0, 0, 9]) cylinder(h = 1, r = 1);"
+      "translate([0, 0, 10]) for (a = [0, 180]) rotate([0, 0, a]) rotate([0, 30, 0]) cylinder(h = 1, r = 1);";
+  const std::string boxes = "translate([0, -0.25, 8.5]) cube([2, 0.5, 1]); translate([2, 0.25, 8.5]) cube(1);";
+  Diagnostics d;
+  auto r = lang::evaluate_source(prisms + boxes, "test.scad", {}, d);
+  Mesh all;
+  for (const auto& p : evaluate(r.root, d)) all.append(p.mesh);
+  CHECK(d.warnings() == 0);
+  const Topology t = topology(all);
+  CHECK(t.degenerate == 0);
+  CHECK(t.bad_edges == 2);  // the edge where the boxes meet, twice each way (counted per direction)
+  CHECK(cgal::count_self_intersections(all) == 0);
+  REQUIRE_NOTHROW(cgal::from_mesh(all, 0, {}));  // touching solids: accepted as such
+  CHECK(signed_volume(all) == Approx(exact_union_volume({prisms, boxes})).epsilon(1e-12));
+}
+
+TEST_CASE("clean meshes: BOSL2's fractal tree at depth 1 rounds without a warning", "[csg][clean]") {
+  // It left 14 crossing or degenerate triangles (62 from OpenSCAD's .csg dump of it).
+  Diagnostics d;
+  auto r = lang::evaluate_source(kTree, "test.scad", {}, d);
+  Mesh all;
+  for (const auto& p : evaluate(r.root, d)) all.append(p.mesh);
+  CHECK(d.warnings() == 0);
+  const Topology t = topology(all);
+  CHECK(t.degenerate == 0);
+  CHECK(t.bad_edges == 4);  // the two edges where the leaves meet, counted per direction
+  CHECK(cgal::count_self_intersections(all) == 0);
+  REQUIRE_NOTHROW(cgal::from_mesh(all, 0, {}));
+}

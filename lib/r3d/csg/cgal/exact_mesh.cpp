@@ -603,8 +603,9 @@ Rounded to_meshes(const ExactMesh& solid, bool check_self_intersections) {
     rounded[i] = vec3(CGAL::to_double(pts[i].x()), CGAL::to_double(pts[i].y()), CGAL::to_double(pts[i].z()));
   }
   // Features finer than doubles resolve (slivers, vertices an ulp apart) are snapped into clean
-  // triangles (the manifold form only: a non-manifold solid has no halfedge structure to
-  // repair on; its welded soup stays).
+  // triangles. The non-manifold form too: a Nef result whose solids touch at an edge or a
+  // vertex is repaired with one copy of that edge or vertex per solid (a union of three cones
+  // meeting almost in one point is such a result, its sliver gaps pinched where they end).
   auto crossings = [&] {
     if (!check_self_intersections) return std::size_t(0);
     Mesh all;
@@ -614,7 +615,7 @@ Rounded to_meshes(const ExactMesh& solid, bool check_self_intersections) {
     return count_self_intersections(all);
   };
   out.self_intersections = crossings();
-  if (solid.impl()->manifold && repair_rounded(rounded, tris, out.self_intersections > 0))
+  if (repair_rounded(rounded, tris, out.self_intersections > 0))
     out.self_intersections = crossings();
   // One mesh per material, in order of first appearance (deterministic).
   std::map<int, std::size_t> part_of;

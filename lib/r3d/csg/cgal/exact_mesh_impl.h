@@ -58,11 +58,12 @@ MaterialMap material_map(SurfaceMesh& sm);
 // there was nothing to merge.
 bool merge_coplanar_faces(SurfaceMesh& sm);
 
-// A closed 2-manifold rounded to doubles (vertex i at points[i]), snapped clean where rounding
-// left vertices at one point, triangles without a normal or (`crossing`, which the caller
-// counted) triangles through one another (rounded_repair.cpp). True when it changed the soup
-// into a clean one; false (input untouched) when there was nothing to do, the input is not a
-// 2-manifold or the repair could not finish cleanly.
+// A closed solid's surface rounded to doubles (vertex i at points[i]), snapped clean where
+// rounding left vertices at one point, triangles without a normal or (`crossing`, which the
+// caller counted) triangles through one another (rounded_repair.cpp). Where solids touch at an
+// edge or a vertex, each keeps its own copy of it. True when it changed the soup into a clean
+// one; false (input untouched) when there was nothing to do or the repair could not finish
+// cleanly.
 bool repair_rounded(std::vector<vec3>& points, std::vector<SoupTriangle>& triangles, bool crossing);
 
 // The triangles of either form as one soup (vertex indices into `points`).

@@ -9,8 +9,11 @@
 // sides cancel), a vertex where two fans of triangles now meet (the sliver's ends) is kept once
 // per fan, and a zero-area triangle whose corner lies on its long edge is flipped into its
 // neighbour, which splits the neighbour at that corner: the same surface, exactly. CGAL's own
-// degeneracy removal (collapses and flips) is the fallback. What is degenerate is decided with
-// exact predicates on the doubles that will be written. A CGAL file (only the inexact kernel).
+// degeneracy removal (collapses and flips) is the fallback. Non-manifold results (the Nef
+// path's: solids touching along an edge, sliver gaps pinched at their ends) are repaired the
+// same way, an edge of four triangles split in two by their order around it. What is
+// degenerate is decided with exact predicates on the doubles that will be written. A CGAL
+// file (only the inexact kernel).
 #include "r3d/csg/cgal/exact_mesh_impl.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -159,9 +162,71 @@ void cancel_opposite_pairs(std::vector<SoupTriangle>& triangles) {
   triangles = std::move(kept);
 }
 
+// For each side k of each triangle (from corner k to corner k + 1), the triangle across it, or
+// -1. Where an edge has more than two triangles (solids that touch along it, as where two
+// plates meet at an edge), they are taken in their order around the edge and each one that
+// runs the edge backward is paired with the next, across the solid between them: every
+// touching solid keeps its own copy of the edge, as split_pinches keeps a vertex per fan.
+using Across = std::vector<std::array<std::int64_t, 3>>;
+
+Across sides_across(const std::vector<vec3>& points, const std::vector<SoupTriangle>& triangles) {
+  struct Side {
+    std::size_t triangle;
+    int k;
+    bool forward;  // runs from the edge's lower vertex index to the higher
+  };
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<Side>> edges;
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = triangles[i].v[k], b = triangles[i].v[(k + 1) % 3];
+      edges[std::minmax(a, b)].push_back({i, k, a < b});
+    }
+  Across across(triangles.size(), {-1, -1, -1});
+  auto link = [&](const Side& x, const Side& y) {
+    across[x.triangle][x.k] = static_cast<std::int64_t>(y.triangle);
+    across[y.triangle][y.k] = static_cast<std::int64_t>(x.triangle);
+  };
+  for (auto& [edge, sides] : edges) {
+    const std::size_t forward = std::count_if(sides.begin(), sides.end(), [](const Side& s) { return s.forward; });
+    if (forward * 2 != sides.size()) continue;  // open or inconsistent: nothing to pair
+    if (sides.size() == 2) {
+      link(sides[0], sides[1]);
+      continue;
+    }
+    // Counter-clockwise around the edge's direction u -> v, from the first triangle's third
+    // corner, with exact predicates on the doubles.
+    const K::Point_3 u = point(points[edge.first]), v = point(points[edge.second]);
+    auto third = [&](const Side& s) { return point(points[triangles[s.triangle].v[(s.k + 2) % 3]]); };
+    const K::Point_3 w0 = third(sides[0]);
+    auto half = [&](const K::Point_3& w) {  // 0: at w0's angle, 1: up to pi, 2: at pi, 3: beyond
+      const auto o = CGAL::orientation(u, v, w0, w);
+      if (o == CGAL::POSITIVE) return 1;
+      if (o == CGAL::NEGATIVE) return 3;
+      return CGAL::coplanar_orientation(u, v, w0, w) == CGAL::NEGATIVE ? 2 : 0;
+    };
+    std::stable_sort(sides.begin(), sides.end(), [&](const Side& a, const Side& b) {
+      const K::Point_3 wa = third(a), wb = third(b);
+      const int ha = half(wa), hb = half(wb);
+      if (ha != hb) return ha < hb;
+      return (ha == 1 || ha == 3) && CGAL::orientation(u, v, wa, wb) == CGAL::POSITIVE;
+    });
+    // A side running v -> u has the solid after it (counter-clockwise), one running u -> v
+    // before it: they alternate, or the order is not a solid's.
+    const std::size_t n = sides.size();
+    std::size_t start = sides[0].forward ? 1 : 0;
+    bool alternate = true;
+    for (std::size_t j = 0; j < n && alternate; ++j) alternate = sides[(start + j) % n].forward == (j % 2 == 1);
+    if (!alternate) continue;
+    for (std::size_t j = 0; j < n; j += 2) link(sides[(start + j) % n], sides[(start + j + 1) % n]);
+  }
+  return across;
+}
+
 // A vertex around which the triangles make more than one fan (a pinch: the surface touches
-// itself in that point, where a sliver collapsed) is kept once per fan, all at that point.
+// itself in that point, where a sliver collapsed, or along an edge paired by sides_across) is
+// kept once per fan, all at that point.
 void split_pinches(std::vector<vec3>& points, std::vector<SoupTriangle>& triangles) {
+  const Across across = sides_across(points, triangles);
   struct Corner {
     std::size_t triangle;
     int k;
@@ -173,18 +238,18 @@ void split_pinches(std::vector<vec3>& points, std::vector<SoupTriangle>& triangl
   for (std::size_t v = 0; v < n; ++v) {
     const auto& corners = around[v];
     if (corners.size() < 2) continue;
-    // Triangle (v, a, b) is followed around v by the one that starts from b.
-    std::unordered_map<std::uint32_t, std::size_t> starting_at;
-    for (std::size_t j = 0; j < corners.size(); ++j)
-      starting_at[triangles[corners[j].triangle].v[(corners[j].k + 1) % 3]] = j;
+    // Triangle (v, a, b) is followed around v by the one across its side from b to v.
+    std::unordered_map<std::size_t, std::size_t> corner_of;  // triangle -> its corner at v
+    for (std::size_t j = 0; j < corners.size(); ++j) corner_of[corners[j].triangle] = j;
     std::vector<int> fan(corners.size(), -1);
     int fans = 0;
     for (std::size_t s = 0; s < corners.size(); ++s) {
       if (fan[s] >= 0) continue;
       for (std::size_t j = s; fan[j] < 0;) {
         fan[j] = fans;
-        const auto it = starting_at.find(triangles[corners[j].triangle].v[(corners[j].k + 2) % 3]);
-        if (it == starting_at.end()) break;
+        const std::int64_t next = across[corners[j].triangle][(corners[j].k + 2) % 3];
+        const auto it = next < 0 ? corner_of.end() : corner_of.find(static_cast<std::size_t>(next));
+        if (it == corner_of.end()) break;
         j = it->second;
       }
       ++fans;
