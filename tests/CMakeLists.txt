@@ -88,9 +88,17 @@ target_link_libraries(r3d_unit_tests PRIVATE render3d::render3d Catch2::Catch2)
 # Test names become ctest names: avoid ';' in them (CMake splits the name into two tests).
 # "-w NoTests" makes a name that matches nothing fail instead of passing silently.
 catch_discover_tests(r3d_unit_tests
+  TEST_SPEC "~[raytrace]"
   EXTRA_ARGS -w NoTests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES LABELS unit)
+# The ray tracer's tests keep ASan and UBSan but not the leak check: LeakSanitizer's exit-time
+# scan crashes on Embree's TBB worker threads (TBB is not instrumented), as in cli.raytrace.
+catch_discover_tests(r3d_unit_tests
+  TEST_SPEC "[raytrace]"
+  EXTRA_ARGS -w NoTests
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  PROPERTIES LABELS unit ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 

@@ -21,9 +21,9 @@ def run(*args, env=None):
     return subprocess.run([R3D, *args], capture_output=True, text=True, env={**os.environ, **(env or {})})
 
 
-def loaded_libraries(*args):
+def loaded_libraries(*args, env=None):
     """The exit status and the file names of every shared library the run loaded."""
-    p = run(*args, env={"LD_DEBUG": "files"})
+    p = run(*args, env={"LD_DEBUG": "files", **(env or {})})
     names = set()
     for line in p.stderr.splitlines():
         # "  1234:	file=libfoo.so.1 [0];  needed by ..." or "...;  dynamically loaded by ..."
@@ -74,7 +74,13 @@ class Startup(unittest.TestCase):
         self.assertEqual(run(self.cube, "-o", png, "--imgsize", "64,48").returncode, 0)
         for ext in ("exr", "jpg", "tif"):
             path = self.out("c." + ext)
-            status, libs = loaded_libraries(self.cube, "-o", path, "--imgsize", "64,48")
+            env = None
+            if ext == "jpg" and "ASAN_OPTIONS" in os.environ:
+                # LeakSanitizer's exit-time scan crashes ("Tracer caught signal 11") on a bogus
+                # dynamic-TLS range after OpenImageIO's JPEG writer ran (LLVM 14; the range is
+                # the loader's, no allocation of ours): ASan and UBSan stay, the leak check goes.
+                env = {"ASAN_OPTIONS": os.environ["ASAN_OPTIONS"] + ":detect_leaks=0"}
+            status, libs = loaded_libraries(self.cube, "-o", path, "--imgsize", "64,48", env=env)
             self.assertEqual(status, 0)
             self.assertIn("librender3d_oiio.so", libs)
             self.assertTrue(os.path.getsize(path) > 0)

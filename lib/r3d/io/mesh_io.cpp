@@ -118,8 +118,9 @@ Mesh read_mesh(const std::string& path, MeshReadInfo* info) {
 Mesh detail::read_stl_through_openmesh(const std::string& path, MeshReadInfo* info) {
   const std::string ext = lower_extension(path);
   PolyMesh pm;
-  pm.request_vertex_normals();
-  OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexNormal;
+  // No vertex normals asked for: STL has none, and OpenMesh's STL reader leaves the option set
+  // without writing them, so they were whatever the allocation held (caught under ASan).
+  OpenMesh::IO::Options opt;
   bool ok;
   {
     detail::silence_openmesh();
@@ -135,18 +136,6 @@ Mesh detail::read_stl_through_openmesh(const std::string& path, MeshReadInfo* in
   for (auto v : pm.vertices()) {
     const auto& p = pm.point(v);
     mesh.positions.emplace_back(p[0], p[1], p[2]);
-  }
-  bool normals = opt.check(OpenMesh::IO::Options::VertexNormal);
-  if (normals) {
-    mesh.normals.reserve(pm.n_vertices());
-    for (auto v : pm.vertices()) {
-      const auto& n = pm.normal(v);
-      vec3 d(n[0], n[1], n[2]);
-      const double len = glm::length(d);
-      if (!(len > 0) || !std::isfinite(len)) { normals = false; break; }
-      mesh.normals.push_back(d / len);
-    }
-    if (!normals) mesh.normals.clear();
   }
   for (auto f : pm.faces()) {
     std::vector<std::uint32_t> idx;
