@@ -3,6 +3,7 @@
 // independent, and each item is computed the same way whichever thread takes it.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <functional>
 
@@ -17,5 +18,12 @@ unsigned resolve_threads(unsigned requested);
 // The caller's CancelToken (core/cancel.h) holds in the workers too, and is checked before
 // each item.
 void parallel_for(std::size_t count, unsigned threads, const std::function<void(std::size_t)>& fn);
+
+// Calls fn(begin, end) over [0, count) in pieces of `piece` indices, a size that never depends
+// on the threads (so neither do the results), on up to `threads` threads (0 = all).
+template <class F>
+void parallel_ranges(std::size_t count, F&& fn, unsigned threads = 0, std::size_t piece = std::size_t(1) << 16) {
+  parallel_for((count + piece - 1) / piece, threads, [&](std::size_t i) { fn(i * piece, std::min(count, (i + 1) * piece)); });
+}
 
 }  // namespace r3d

@@ -190,11 +190,9 @@ bool closed_oriented(const Mesh& mesh) {
   const DirectedEdges e = directed_edges(mesh, {});
   if (e.degenerate > 0 || e.to.empty()) return false;
   // In pieces of the vertices, in parallel (the workers check the caller's cancel token).
-  const std::size_t vertices = e.start.size() - 1, piece = 1 << 16;
   std::atomic<bool> closed{true};
-  parallel_for((vertices + piece - 1) / piece, 0, [&](std::size_t p) {
-    const auto end = std::uint32_t(std::min(vertices, (p + 1) * piece));
-    for (auto a = std::uint32_t(p * piece); a < end && closed.load(std::memory_order_relaxed); ++a)
+  parallel_ranges(e.start.size() - 1, [&](std::size_t begin, std::size_t end) {
+    for (auto a = std::uint32_t(begin); a < end && closed.load(std::memory_order_relaxed); ++a)
       for (std::uint32_t k = e.start[a]; k < e.start[a + 1]; ++k) {
         const std::uint32_t b = e.to[k];
         if ((k + 1 < e.start[a + 1] && e.to[k + 1] == b) || e.uses(b, a) != 1) closed = false;
@@ -274,9 +272,8 @@ std::vector<std::uint32_t> opposite_corners(const Mesh& mesh) {
   std::vector<std::uint32_t> opposite;
   reserve_huge(opposite, 3 * mesh.triangles.size());
   opposite.resize(3 * mesh.triangles.size());
-  const std::size_t piece = 1 << 16;
-  parallel_for((mesh.triangles.size() + piece - 1) / piece, 0, [&](std::size_t p) {
-    for (std::size_t i = p * piece; i < std::min(mesh.triangles.size(), (p + 1) * piece); ++i)
+  parallel_ranges(mesh.triangles.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
       for (int c = 0; c < 3; ++c) {
         // Corner c's edge runs from the corner before it; the other way, it leads into that one.
         const std::uint32_t a = mesh.triangles[i][(c + 2) % 3], b = mesh.triangles[i][c];

@@ -150,9 +150,8 @@ Mesh normals_by_fans(const Mesh& mesh, const std::vector<std::uint32_t>& opposit
   UninitVector<vec3> weighted;
   reserve_huge(weighted, n);
   weighted.resize(n);
-  const std::size_t piece = 1 << 16;
-  parallel_for((n + piece - 1) / piece, 0, [&](std::size_t p) {
-    for (std::size_t i = p * piece; i < std::min(n, (p + 1) * piece); ++i) {
+  parallel_ranges(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
       const auto& t = mesh.triangles[i];
       weighted[i] = glm::cross(mesh.positions[t.y] - mesh.positions[t.x], mesh.positions[t.z] - mesh.positions[t.x]);
     }

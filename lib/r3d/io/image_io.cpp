@@ -119,13 +119,8 @@ void encode(const FilePlan& p, const float* src, std::size_t pixels, std::vector
     }
     case FilePlan::Encoding::srgb8: {
       out.resize(pixels * out_nc);
-      constexpr std::size_t kBlock = 1 << 16;
-      const std::size_t blocks = (pixels + kBlock - 1) / kBlock;
-      auto block = [&](std::size_t b) {
-        encode_srgb8(p, src, b * kBlock, std::min(pixels, (b + 1) * kBlock), out.data());
-      };
-      if (blocks > 1 && resolve_threads(threads) > 1) parallel_for(blocks, threads, block);
-      else for (std::size_t b = 0; b < blocks; ++b) block(b);
+      parallel_ranges(pixels, [&](std::size_t begin, std::size_t end) { encode_srgb8(p, src, begin, end, out.data()); },
+                      threads);
       return;
     }
   }

@@ -371,14 +371,6 @@ std::string texture_of(const std::string& path, const std::vector<Chunk>& chunks
   return {};
 }
 
-// Calls fn(begin, end) over [0, count) in pieces of a size that never depends on the threads.
-template <class F>
-void parallel_ranges(std::size_t count, F&& fn) {
-  constexpr std::size_t kPiece = 1 << 16;
-  parallel_for((count + kPiece - 1) / kPiece, 0,
-               [&](std::size_t i) { fn(i * kPiece, std::min(count, (i + 1) * kPiece)); });
-}
-
 bool usable_normal(const vec3& n) {
   const double len = glm::length(n);
   return len > 0 && std::isfinite(len);

@@ -36,13 +36,6 @@ std::uint64_t hash(const Key& k) {
   return h ^ (h >> 32);
 }
 
-// Calls fn(begin, end) over [0, count) in pieces of a size that never depends on the threads.
-template <class F>
-void parallel_ranges(std::size_t count, F&& fn) {
-  constexpr std::size_t kPiece = 1 << 16;
-  parallel_for((count + kPiece - 1) / kPiece, 0, [&](std::size_t i) { fn(i * kPiece, std::min(count, (i + 1) * kPiece)); });
-}
-
 }  // namespace
 
 std::optional<Mesh> read_binary_stl(const std::string& path, std::size_t& degenerate) {
@@ -129,14 +122,13 @@ std::optional<Mesh> read_binary_stl(const std::string& path, std::size_t& degene
       }
   });
   // Triangles whose corners weld together enclose nothing: left out (OpenMesh refuses them).
-  std::vector<std::uint32_t> block_kept(blocks + 1, 0);
   auto corner_vertex = [&](std::size_t c) { return vertex[first[c]]; };
   auto proper = [&](std::size_t t) {
     const std::uint32_t a = corner_vertex(3 * t), b = corner_vertex(3 * t + 1), c = corner_vertex(3 * t + 2);
     return a != b && b != c && a != c;
   };
   const std::size_t tri_blocks = (count + kBlock - 1) / kBlock;
-  block_kept.assign(tri_blocks + 1, 0);
+  std::vector<std::uint32_t> block_kept(tri_blocks + 1, 0);
   parallel_for(tri_blocks, 0, [&](std::size_t k) {
     std::uint32_t n = 0;
     for (std::size_t t = k * kBlock; t < std::min<std::size_t>(count, (k + 1) * kBlock); ++t) n += proper(t);
