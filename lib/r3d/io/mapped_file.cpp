@@ -7,9 +7,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <algorithm>
-#include <memory>
-#include <vector>
 
 namespace r3d {
 namespace {
@@ -39,21 +36,17 @@ MappedFile::MappedFile(const std::string& path, const char* what) {
     }
   }
   // Not a regular file, or it would not map: read it as it comes.
-  std::vector<char> bytes;
   char buffer[1 << 16];
   for (ssize_t n; (n = ::read(f.fd, buffer, sizeof buffer)) != 0;) {
     if (n < 0) throw IoError(std::string("cannot read the ") + what + " file '" + path + "'", SourceLoc{path});
-    bytes.insert(bytes.end(), buffer, buffer + n);
+    copy_.insert(copy_.end(), buffer, buffer + n);
   }
-  size_ = bytes.size();
-  char* copy = new char[size_ ? size_ : 1];
-  std::copy(bytes.begin(), bytes.end(), copy);
-  data_ = copy;
+  data_ = copy_.data();
+  size_ = copy_.size();
 }
 
 MappedFile::~MappedFile() {
   if (mapped_) ::munmap(const_cast<char*>(data_), size_);
-  else delete[] data_;
 }
 
 }  // namespace r3d

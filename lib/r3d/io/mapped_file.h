@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace r3d {
 
@@ -21,7 +22,8 @@ class MappedFile {
  private:
   const char* data_ = nullptr;
   std::size_t size_ = 0;
-  bool mapped_ = false;  // else data_ is a new[] copy (a file that cannot be mapped: a pipe)
+  bool mapped_ = false;     // else data_ is copy_'s (a file that cannot be mapped: a pipe)
+  std::vector<char> copy_;
 };
 
 }  // namespace r3d

@@ -256,28 +256,27 @@ TEST_CASE("clean meshes: unions of many parts and plates with many holes, the sa
   };
   for (const auto& [src, volume] : scenes) {
     INFO(src);
+    auto evaluated = [&, &src = src](const EvaluateOptions& o, Diagnostics& d) {
+      Mesh all;
+      for (const auto& p : evaluate(lang::evaluate_source(src, "test.scad", {}, d).root, d, o)) all.append(p.mesh);
+      return all;
+    };
     std::vector<Mesh> by_threads;
     for (unsigned threads : {1u, 2u, 3u}) {
       Diagnostics d;
-      auto r = lang::evaluate_source(src, "test.scad", {}, d);
       EvaluateOptions o;
       o.threads = threads;
-      Mesh all;
-      for (const auto& p : evaluate(r.root, d, o)) all.append(p.mesh);
+      by_threads.push_back(evaluated(o, d));
       CHECK(d.warnings() == 0);
-      by_threads.push_back(std::move(all));
     }
     const Mesh& m = by_threads[0];
     check_clean(m);
     if (volume > 0) CHECK(signed_volume(m) == Approx(volume).epsilon(1e-12));
     // The oracle: every boolean by Nef_polyhedron_3 instead of corefinement.
     Diagnostics d;
-    auto r = lang::evaluate_source(src, "test.scad", {}, d);
     EvaluateOptions nef;
     nef.force_nef = true;
-    Mesh by_nef;
-    for (const auto& p : evaluate(r.root, d, nef)) by_nef.append(p.mesh);
-    CHECK(signed_volume(m) == Approx(signed_volume(by_nef)).epsilon(1e-12));
+    CHECK(signed_volume(m) == Approx(signed_volume(evaluated(nef, d))).epsilon(1e-12));
     for (std::size_t t = 1; t < by_threads.size(); ++t) {
       CHECK(by_threads[t].positions == m.positions);
       CHECK(by_threads[t].triangles == m.triangles);
