@@ -46,19 +46,24 @@ NodePtr transformed(NodePtr node, const mat4& m) {
 
 NodePtr with_material(NodePtr node, const Material& material) {
   if (!node) return node;
-  auto n = std::make_shared<Node>(*node);
+  // A texture lies in the coordinates where the material is applied, the same for every node
+  // made inside that call: an inner color() inherits it, and the evaluator places a texture
+  // once, at the outermost node that carries it. So it goes on a node with no transform of
+  // its own, met before those inner nodes: one that has a transform or its own material is
+  // wrapped in a group that carries the texture.
+  if (material.texture && (node->material || node->transform != mat4(1.0))) {
+    auto g = std::make_shared<Node>();
+    g->loc = node->loc;
+    g->name = node->name;
+    g->children.push_back(std::move(node));
+    g->material = material;
+    return g;
+  }
   // The inner material wins (color("red") color("blue") cube() is blue): the new material is
   // applied from outside, so a node that already carries one keeps it.
-  if (n->material) return n;
+  if (node->material) return node;
+  auto n = std::make_shared<Node>(*node);
   n->material = material;
-  // A texture lies where the material is applied, outside the node's own transform; it is
-  // kept in the node's coordinates (inside it), which later transforms folded into the node
-  // leave alone.
-  if (material.texture && n->transform != mat4(1.0)) {
-    auto t = std::make_shared<Texture>(*material.texture);
-    t->frame = t->frame * n->transform;
-    n->material->texture = std::move(t);
-  }
   return n;
 }
 

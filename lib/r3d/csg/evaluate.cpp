@@ -212,8 +212,8 @@ class Evaluator {
   }
 
   // The material with its texture placed in the world: a node's texture lies in the node's
-  // coordinates (csg::with_material), which xf takes to the world. A texture met on several
-  // nodes (inherited by an inner color()) is placed by the outermost, met first.
+  // coordinates, which xf takes to the world. A texture met on several nodes (inherited by an
+  // inner color()) is placed by the outermost, met first: csg::with_material puts it there.
   Material framed(Material m, const mat4& xf) {
     if (!m.texture) return m;
     auto [it, added] = framed_.try_emplace(m.texture.get());

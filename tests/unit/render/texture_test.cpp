@@ -168,6 +168,36 @@ TEST_CASE("texture: in the language, a texture moves with the object it is on", 
         Approx(0.0f));
 }
 
+TEST_CASE("texture: an inner color() keeps the pattern where the texture was applied", "[render][texture][lang]") {
+  // The cube of the test above, its top corner cell colours[0] in the checker's own frame. An
+  // inner color() (or material()) inherits the checker; transforms between the two, or inside
+  // the inner one, move the cube, not the pattern. Each is cell (10, 0, 0) whatever the path.
+  const auto colour_at_corner = [](const std::string& src) {
+    Diagnostics d;
+    auto r = lang::evaluate_source(src, "test.scad", {}, d);
+    Scene scene;
+    for (auto& p : csg::evaluate(r.root, d)) scene.add(std::move(p.mesh), p.material);
+    REQUIRE(scene.objects.size() >= 1);
+    for (auto& o : scene.objects) {
+      REQUIRE(o.material.texture);
+      o.material.ambient = 0, o.material.diffuse = 1, o.material.specular = 0;
+    }
+    return render(scene, top_view(10.25, 0.25, 0.5, 2, scene)).color.at(0, 0, 0);
+  };
+  const std::string checker = "checker(colors = [[1, 1, 1], [0, 0, 0]]) ";
+  for (const char* inner : {"translate([9, -1, -1]) color(\"red\") cube([2, 2, 1]);",
+                            "translate([8, -1, -1]) color(\"red\") translate([1, 0, 0]) cube([2, 2, 1]);",
+                            "translate([4, 0, 0]) material(alpha = 1) translate([5, -1, -1]) cube([2, 2, 1]);",
+                            "translate([4, 0, 0]) { translate([5, -1, -1]) color(\"red\") cube([2, 2, 1]); "
+                            "translate([0, 9, 0]) cube(1); }"}) {
+    INFO(inner);
+    CHECK(colour_at_corner(checker + inner) == Approx(1.0f));
+    // Moved as a whole, pattern and cube together: the corner is cell (-1, 0, 0), colours[1].
+    CHECK(colour_at_corner("translate([11, 0, 0]) " + checker + "translate([-11, 0, 0]) " + inner) ==
+          Approx(0.0f));
+  }
+}
+
 TEST_CASE("texture files: linear light through OpenImageIO, the same bytes for any thread count", "[render][texture][io]") {
   const std::string file = data_path("meshes/spot/spot_texture.png");
   const TextureFile tf = open_texture_file(file);
