@@ -111,11 +111,15 @@ csg::NodePtr m_import(ModuleCall& c) {
     c.warn("import(): " + std::to_string(info.dropped_faces) + " face" + (info.dropped_faces == 1 ? "" : "s") + " of '" +
            path + "' could not be used (non-manifold or degenerate)");
   mesh.normals.clear();  // a solid's normals come from its faces
-  // Texture seams split vertices; the surface is closed or not as a whole.
-  const MeshTopology topo = analyze_topology(mesh.has_uvs() ? welded(mesh) : mesh);
-  if (!topo.closed)
+  // Closed means each edge met as often one way as the other, between vertices joined by
+  // position (texture seams split them, and so does OpenMesh's reader at an edge of more than
+  // two faces): solids touching at an edge (an export of two cubes that share one) are closed
+  // too, and booleans take them, split per solid.
+  if (!closed_surface(mesh, welded_ids(mesh))) {
+    const MeshTopology topo = analyze_topology(mesh.has_uvs() ? welded(mesh) : mesh);
     c.warn("import(): '" + path + "' is not a closed surface (" + std::to_string(topo.boundary_edges) +
            " boundary edges); it is drawn as it is, but booleans with it will fail");
+  }
   return csg::leaf(std::move(mesh), c.loc(), "import");
 }
 

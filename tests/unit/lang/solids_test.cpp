@@ -183,6 +183,19 @@ TEST_CASE("solids: import() of STL, OFF, OBJ and PLY meshes", "[lang][solids]") 
     CHECK(e.formatted().find("test.scad:1:16") != std::string::npos);
     CHECK(std::string(e.what()).find("not closed") != std::string::npos);
   }
+  // Two cubes sharing an edge, as render3d exports their union: closed though not a manifold,
+  // so no warning, and booleans take it.
+  Mesh pair = cube;
+  const Mesh moved = make_cube(vec3(2, 3, 4), false);
+  const auto base = std::uint32_t(pair.positions.size());
+  for (const vec3& p : moved.positions) pair.positions.push_back(p + vec3(2, 3, 0));
+  for (const uvec3& t : moved.triangles) pair.triangles.push_back(t + uvec3(base));
+  write_mesh(welded(pair), dir.file("pair.stl"));
+  Diagnostics d3;
+  REQUIRE(eval_scad("import(\"" + dir.file("pair.stl") + "\");", {}, &d3).root);
+  for (const Diagnostic& w : d3.all()) UNSCOPED_INFO(w.formatted());
+  CHECK(d3.count() == 0);
+  CHECK(volume_of("difference() { import(\"" + dir.file("pair.stl") + "\"); cube(1); }") == Approx(47));
 }
 
 TEST_CASE("solids: import() of DXF lines, polylines, circles and layers", "[lang][solids]") {
