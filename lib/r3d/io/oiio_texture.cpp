@@ -197,8 +197,12 @@ void* open_texture(const std::string& path, TextureInfo& info, std::string& erro
   }
   // An sRGB file is decoded to linear light first, as POV-Ray does, so that filtering averages
   // light, not encoded values (which would darken every edge between bright and dark texels).
+  // Into floats: left to itself, colorconvert keeps the file's 8 bits, which would round the
+  // linear values of dark texels to steps of 1/255 (sRGB 17 came out as 13, 5 as 0).
   OIIO::ImageBuf encoded(path);
-  OIIO::ImageBuf linear;
+  OIIO::ImageSpec spec = encoded.spec();
+  spec.set_format(OIIO::TypeDesc::FLOAT);
+  OIIO::ImageBuf linear(spec);
   if (!OIIO::ImageBufAlgo::colorconvert(linear, encoded, "sRGB", "linear")) {
     error = linear.geterror();
     return nullptr;

@@ -5,6 +5,7 @@
 #include "r3d/render/renderer.h"
 
 #include "r3d/core/error.h"
+#include "r3d/image/color.h"
 #include "r3d/csg/evaluate.h"
 #include "r3d/io/image_io.h"
 #include "r3d/io/texture_file.h"
@@ -226,6 +227,32 @@ TEST_CASE("texture files: linear light through OpenImageIO, the same bytes for a
     for (int y = 0; y < texels.height(); ++y)
       for (int x = 0; x < texels.width(); ++x) image += texels.at(x, y, c);
     CHECK(rendered / (64 * 64) == Approx(image / (double(texels.width()) * texels.height())).epsilon(0.02));
+  }
+}
+
+TEST_CASE("texture files: dark sRGB texels keep their value in linear light", "[render][texture][io]") {
+  // Decoded to linear light in 8 bits, sRGB 17 would come back as 13 and 5 as 0: the decoded
+  // texels must be floats.
+  TempDir dir;
+  const int values[] = {0, 5, 10, 17, 25, 60, 128, 255};
+  Image img(8, 1);
+  for (int x = 0; x < 8; ++x) {
+    for (int c = 0; c < 3; ++c) img.at(x, 0, c) = srgb_to_linear(float(values[x]) / 255.0f);
+    img.at(x, 0, 3) = 1.0f;
+  }
+  const std::string file = dir.file("steps.png");
+  write_image(img, file);
+  const TextureFile tf = open_texture_file(file);
+  REQUIRE(tf.srgb);
+  float s[8], t[8], zero[8] = {}, rgb[24];
+  for (int x = 0; x < 8; ++x) s[x] = (x + 0.5f) / 8, t[x] = 0.5f;
+  const TextureLookups q{8, s, t, zero, zero, zero, zero};
+  for (const TextureFilter f : {TextureFilter::closest, TextureFilter::bilinear}) {
+    tf.sampler->sample(q, TextureWrap::clamp, f, rgb);
+    for (int x = 0; x < 8; ++x) {
+      INFO("sRGB " << values[x]);
+      CHECK(rgb[3 * x] == Approx(srgb_to_linear(float(values[x]) / 255.0f)).epsilon(1e-4).margin(1e-7));
+    }
   }
 }
 
