@@ -37,6 +37,25 @@ foreach(i RANGE ${_last})
 endforeach()
 
 
+# docs/pipeline.md's three texture pictures: POV-Ray's textured_spot and render3d's with the
+# bilinear and the default anisotropic filter, taken from the two live comparisons.
+if(POVRAY_EXECUTABLE)
+  set(_pov_diff ${CMAKE_CURRENT_SOURCE_DIR}/run_pov_diff.py --render3d $<TARGET_FILE:render3d_cli>
+    --povray ${POVRAY_EXECUTABLE} --scenes ${CMAKE_CURRENT_SOURCE_DIR}/scenes/scenes.json --data ${R3D_SHARED_DATA}
+    --out ${CMAKE_CURRENT_BINARY_DIR}/pictures)
+  set(_pictures ${CMAKE_CURRENT_BINARY_DIR}/pictures)
+  add_custom_target(texture_pictures
+    COMMAND Python3::Interpreter ${_pov_diff} textured_spot
+    COMMAND Python3::Interpreter ${_pov_diff} textured_spot_anisotropic
+    COMMAND ${CMAKE_COMMAND} -E copy ${_pictures}/textured_spot/expected.png ${PROJECT_SOURCE_DIR}/docs/images/texture_pov.png
+    COMMAND ${CMAKE_COMMAND} -E copy ${_pictures}/textured_spot/actual.png ${PROJECT_SOURCE_DIR}/docs/images/texture_bilinear.png
+    COMMAND ${CMAKE_COMMAND} -E copy ${_pictures}/textured_spot_anisotropic/actual.png
+      ${PROJECT_SOURCE_DIR}/docs/images/texture_anisotropic.png
+    DEPENDS render3d_cli
+    COMMENT "Rendering docs/pipeline.md's texture pictures (POV-Ray and render3d) into docs/images"
+    VERBATIM)
+endif()
+
 # Geometry against OpenSCAD 2021.01 itself: volume, area and bounding box of exported STL.
 file(GLOB _scad_models ${CMAKE_CURRENT_SOURCE_DIR}/openscad/models/*.scad)
 r3d_add_tool_test(NAME openscad.geometry TOOL OPENSCAD_EXECUTABLE PROGRAM openscad
