@@ -9,7 +9,7 @@ set(R3D_image_SOURCES r3d/image/image.cpp r3d/image/color.cpp r3d/image/compare.
 set(R3D_geometry_SOURCES r3d/geometry/mesh.cpp r3d/geometry/normals.cpp r3d/geometry/edges.cpp)
 set(R3D_raster_SOURCES r3d/raster/clip.cpp r3d/raster/rasterizer.cpp r3d/raster/lines.cpp)
 set(R3D_scene_SOURCES r3d/scene/camera.cpp r3d/scene/material.cpp r3d/scene/scene.cpp)
-set(R3D_io_SOURCES r3d/io/atomic_file.cpp r3d/io/image_io.cpp r3d/io/png_io.cpp r3d/io/image_plugin.cpp
+set(R3D_io_SOURCES r3d/io/atomic_file.cpp r3d/io/image_io.cpp r3d/io/png_io.cpp r3d/io/png_deflate.cpp r3d/io/image_plugin.cpp
   r3d/io/mesh_io.cpp r3d/io/mapped_file.cpp r3d/io/stl_io.cpp r3d/io/dxf_io.cpp r3d/io/obj_io.cpp r3d/io/off_io.cpp r3d/io/ply_io.cpp r3d/io/molecule_io.cpp
   r3d/io/dem_io.cpp r3d/io/npz_io.cpp r3d/io/animation_io.cpp r3d/io/texture_file.cpp)
 set(R3D_shading_SOURCES r3d/shading/lighting.cpp r3d/shading/lighting_batch.cpp r3d/shading/shadow_map.cpp

@@ -27,6 +27,7 @@ add_executable(r3d_unit_tests
   unit/image/compare_test.cpp
   unit/image/image_test.cpp
   unit/io/image_io_test.cpp
+  unit/io/png_write_test.cpp
   unit/io/mesh_io_test.cpp
   unit/io/ply_io_test.cpp
   unit/io/obj_io_test.cpp
@@ -83,7 +84,9 @@ target_compile_options(r3d_unit_tests PRIVATE -Wall -Wextra)
 # main.cpp defines CATCH_CONFIG_MAIN before including it, so it cannot take the shared one.
 target_precompile_headers(r3d_unit_tests PRIVATE <catch2/catch.hpp> <string> <vector>)
 set_source_files_properties(unit/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
-target_link_libraries(r3d_unit_tests PRIVATE render3d::render3d Catch2::Catch2)
+# libpng reads back what the PNG writer wrote (unit/io/png_write_test.cpp).
+find_package(PNG REQUIRED)
+target_link_libraries(r3d_unit_tests PRIVATE render3d::render3d Catch2::Catch2 PNG::PNG)
 
 # Test names become ctest names: avoid ';' in them (CMake splits the name into two tests).
 # "-w NoTests" makes a name that matches nothing fail instead of passing silently.

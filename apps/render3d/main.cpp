@@ -98,7 +98,8 @@ int run_render(const cli::RenderArgs& args) {
     std::vector<std::pair<std::unique_ptr<ImageRowWriter>, Image RenderResult::*>> writers;
     auto open = [&](const std::string& path, int channels, bool data, Image RenderResult::*member) {
       if (!path.empty())
-        writers.emplace_back(std::make_unique<ImageRowWriter>(path, opt.width, opt.height, channels, data), member);
+        writers.emplace_back(std::make_unique<ImageRowWriter>(path, opt.width, opt.height, channels, data, opt.threads),
+                             member);
     };
     open(aov.depth, 1, true, &RenderResult::depth);
     open(aov.id, 1, true, &RenderResult::id);

@@ -10,3 +10,6 @@ target_link_libraries(bvh_bench PRIVATE render3d::render3d)
 # The stages of rendering a mesh file, timed in one process (docs/performance.md, "Mesh files").
 add_executable(mesh_stage_bench mesh_stage_bench.cpp)
 target_link_libraries(mesh_stage_bench PRIVATE render3d::render3d)
+# The PNG writer's filters and zlib levels on existing PNGs (docs/performance.md, "PNG writing").
+add_executable(png_write_bench png_write_bench.cpp)
+target_link_libraries(png_write_bench PRIVATE render3d::render3d)

@@ -67,7 +67,12 @@ class Cli(unittest.TestCase):
             p = run(os.path.join(SCENES, "sphere.obj"), "-o", out, "--imgsize", "400,300",
                     "--aa", "2", "--threads", threads, *extra)
             self.assertEqual(p.returncode, 0, p.stderr)
-            digests.add(hashlib.sha256(open(out, "rb").read()).hexdigest())
+            data = open(out, "rb").read()
+            digests.add(hashlib.sha256(data).hexdigest())
+            # The image data in several row groups (io/png_deflate.h), each deflated on its
+            # own: every group but the last ends with a sync flush's empty stored block.
+            stream = b"".join(body for kind, body in pngfile.chunks(data) if kind == b"IDAT")
+            self.assertGreaterEqual(stream.count(b"\x00\x00\xff\xff"), 3)
         self.assertEqual(len(digests), 1)
 
     def test_transparency_same_bytes_and_shows_what_is_behind(self):

@@ -32,12 +32,14 @@ const image_plugin::Api& format_api(const std::string& path, const std::string& 
   return lower_extension(path) == ".png" ? png_api() : image_plugin::load(action);
 }
 
-// Opens `file` for writing in the format of `path` (its final name).
+// Opens `file` for writing in the format of `path` (its final name); a PNG's image data is
+// deflated on `threads` threads.
 std::unique_ptr<image_plugin::Writer> open_writer(const std::string& path, const std::string& file,
-                                                  const Layout& layout) {
+                                                  const Layout& layout, unsigned threads = 1) {
   const std::string action = "cannot write '" + path + "'";
   std::string error;
-  auto writer = format_api(path, action).open_writer(path, file, layout, error);
+  auto writer = lower_extension(path) == ".png" ? open_png_file(file, layout, threads, error)
+                                                : format_api(path, action).open_writer(path, file, layout, error);
   if (!writer) throw IoError(action + ": " + error);
   return writer;
 }
@@ -89,6 +91,12 @@ void encode_srgb8(const FilePlan& p, const float* src, std::size_t begin, std::s
   const int nc = p.in_channels, out_nc = p.layout.channels;
   for (std::size_t i = begin; i < end; ++i) {
     const float* px = src + i * nc;
+    // A pixel that repeats the one before (a background) has its codes: the conversion is a
+    // function of the values alone. A third of a 1080p mesh render's encoding.
+    if (i > begin && std::memcmp(px, px - nc, sizeof(float) * std::size_t(nc)) == 0) {
+      std::memcpy(out + i * out_nc, out + (i - 1) * out_nc, std::size_t(out_nc));
+      continue;
+    }
     const float a = nc == 4 ? px[3] : 1.0f;
     for (int c = 0; c < std::min(nc, 3); ++c) {
       // Straight alpha in the file; JPEG has no alpha and gets the colour as composited.
@@ -131,7 +139,7 @@ void write_whole(const Image& image, const std::string& path, bool data, unsigne
   std::vector<unsigned char> bytes;
   encode(plan, image.data(), std::size_t(image.width()) * image.height(), bytes, threads);
   write_atomically(path, [&](const std::string& temp) {
-    auto out = open_writer(path, temp, plan.layout);
+    auto out = open_writer(path, temp, plan.layout, threads);
     const bool ok = out->write_rows(0, image.height(), bytes.data());
     const bool closed = out->close();
     if (!ok || !closed) throw IoError("cannot write '" + path + "': " + out->error());
@@ -158,18 +166,21 @@ struct ImageRowWriter::Impl {
   FilePlan plan;
   std::unique_ptr<image_plugin::Writer> out;
   int next_row = 0;
+  unsigned threads = 1;
   bool done = false;
   std::vector<unsigned char> bytes;
 };
 
-ImageRowWriter::ImageRowWriter(const std::string& path, int width, int height, int channels, bool data)
+ImageRowWriter::ImageRowWriter(const std::string& path, int width, int height, int channels, bool data,
+                               unsigned threads)
     : impl_(std::make_unique<Impl>()) {
   if (!is_writable_image_path(path))
     throw IoError("cannot write '" + path + "': unsupported image format (use .png .jpg .tif .exr)");
   impl_->path = path;
   impl_->temp = std::make_unique<TemporaryFile>(path);
   impl_->plan = plan_file(path, width, height, channels, data);
-  impl_->out = open_writer(path, impl_->temp->path(), impl_->plan.layout);
+  impl_->out = open_writer(path, impl_->temp->path(), impl_->plan.layout, threads);
+  impl_->threads = threads;
 }
 
 ImageRowWriter::~ImageRowWriter() {
@@ -178,7 +189,7 @@ ImageRowWriter::~ImageRowWriter() {
 
 void ImageRowWriter::write_rows(const Image& block, int rows) {
   Impl& m = *impl_;
-  encode(m.plan, block.data(), std::size_t(block.width()) * rows, m.bytes);
+  encode(m.plan, block.data(), std::size_t(block.width()) * rows, m.bytes, m.threads);
   if (!m.out->write_rows(m.next_row, m.next_row + rows, m.bytes.data()))
     throw IoError("cannot write '" + m.path + "': " + m.out->error());
   m.next_row += rows;

@@ -35,8 +35,10 @@ ImageSize read_image_size(const std::string& path);
 // before that removes what was written. Throws IoError.
 class ImageRowWriter {
  public:
-  // data: raw values as write_data_image, else colour as write_image.
-  ImageRowWriter(const std::string& path, int width, int height, int channels, bool data = false);
+  // data: raw values as write_data_image, else colour as write_image. A PNG's rows are
+  // encoded on `threads` threads (0 = all), the same bytes for any count.
+  ImageRowWriter(const std::string& path, int width, int height, int channels, bool data = false,
+                 unsigned threads = 1);
   ~ImageRowWriter();
   ImageRowWriter(const ImageRowWriter&) = delete;
   ImageRowWriter& operator=(const ImageRowWriter&) = delete;

@@ -1,5 +1,7 @@
 #include "r3d/io/png_io.h"
 
+#include "r3d/io/png_deflate.h"
+
 #include <png.h>
 #include <zlib.h>
 
@@ -8,6 +10,8 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <new>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,14 +39,12 @@ struct FileCloser {
 };
 using File = std::unique_ptr<std::FILE, FileCloser>;
 
-// The chunks and compression OpenImageIO used before libpng was called directly, so that
-// every PNG keeps its bytes: an sRGB image is tagged sRGB (with the matching gAMA and cHRM)
-// and, as OpenImageIO's own text, "oiio:ColorSpace"; every image carries a zero offset
-// (oFFs); deflate's default strategy, where libpng would choose Z_FILTERED.
+// The chunks OpenImageIO wrote before libpng was called directly, so that every PNG keeps
+// them: an sRGB image is tagged sRGB (with the matching gAMA and cHRM) and, as OpenImageIO's
+// own text, "oiio:ColorSpace"; every image carries a zero offset (oFFs).
 bool write_header(png_structp png, png_infop info, std::FILE* file, const Layout& l) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_init_io(png, file);
-  png_set_compression_strategy(png, Z_DEFAULT_STRATEGY);
   static const int colour_types[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_COLOR_TYPE_RGB,
                                      PNG_COLOR_TYPE_RGB_ALPHA};
   png_set_IHDR(png, info, png_uint_32(l.width), png_uint_32(l.height), l.type == PixelType::uint16 ? 16 : 8,
@@ -58,19 +60,16 @@ bool write_header(png_structp png, png_infop info, std::FILE* file, const Layout
   }
   png_set_oFFs(png, info, 0, 0, PNG_OFFSET_PIXEL);
   png_write_info(png, info);
-  if (l.type == PixelType::uint16 && std::endian::native == std::endian::little) png_set_swap(png);
   return true;
 }
 
-bool write_png_rows(png_structp png, const unsigned char* rows, int count, std::size_t row_bytes) {
+// The image data goes out as IDAT chunks through png_write_chunk rather than png_write_row:
+// libpng filters and deflates one row at a time on one thread, where png_deflate.h does row
+// groups on all of them. libpng still writes every chunk (its header chunks, CRCs and I/O
+// errors as before); png_write_end is not called, as it knows of no IDAT written this way.
+bool write_chunk(png_structp png, const char* type, const unsigned char* data, std::size_t size) {
   if (setjmp(png_jmpbuf(png))) return false;
-  for (int i = 0; i < count; ++i) png_write_row(png, rows + std::size_t(i) * row_bytes);
-  return true;
-}
-
-bool write_end(png_structp png) {
-  if (setjmp(png_jmpbuf(png))) return false;
-  png_write_end(png, nullptr);
+  png_write_chunk(png, reinterpret_cast<png_const_bytep>(type), data, size);
   return true;
 }
 
@@ -78,7 +77,7 @@ class PngWriter final : public image_plugin::Writer {
  public:
   ~PngWriter() override { png_destroy_write_struct(&png_, &info_); }
 
-  bool open(const std::string& file, const Layout& l) {
+  bool open(const std::string& file, const Layout& l, unsigned threads) {
     if (l.channels < 1 || l.channels > 4 || (l.type != PixelType::uint8 && l.type != PixelType::uint16)) {
       error_ = "PNG holds 1 to 4 channels of 8 or 16 bits";
       return false;
@@ -94,17 +93,31 @@ class PngWriter final : public image_plugin::Writer {
       error_ = "out of memory";
       return false;
     }
-    row_bytes_ = std::size_t(l.width) * l.channels * (l.type == PixelType::uint16 ? 2 : 1);
+    encoder_.emplace(l.width, l.height, l.channels, l.type == PixelType::uint16 ? 2 : 1, threads);
     return write_header(png_, info_, file_.get(), l);
   }
 
   bool write_rows(int begin, int end, const void* pixels) override {
-    return write_png_rows(png_, static_cast<const unsigned char*>(pixels), end - begin, row_bytes_);
+    try {
+      encoder_->add_rows(static_cast<const unsigned char*>(pixels), end - begin, data_);
+    } catch (const std::bad_alloc&) {
+      error_ = "out of memory";
+      return false;
+    }
+    // Whole chunks only until the end: their sizes depend on the stream, never on the bands.
+    std::size_t written = 0;
+    for (; data_.size() - written >= kChunkBytes; written += kChunkBytes)
+      if (!write_chunk(png_, "IDAT", data_.data() + written, kChunkBytes)) return false;
+    data_.erase(data_.begin(), data_.begin() + std::ptrdiff_t(written));
+    return true;
   }
 
   bool close() override {
     if (!file_) return true;
-    const bool ended = write_end(png_);
+    bool ended = encoder_->finished();
+    if (!ended) error_ = "incomplete image";
+    ended = ended && (data_.empty() || write_chunk(png_, "IDAT", data_.data(), data_.size())) &&
+            write_chunk(png_, "IEND", nullptr, 0);
     // fclose flushes: a full disk shows here.
     const bool closed = std::fclose(file_.release()) == 0;
     if (ended && !closed) error_ = std::strerror(errno);
@@ -114,19 +127,18 @@ class PngWriter final : public image_plugin::Writer {
   std::string error() const override { return error_; }
 
  private:
+  static constexpr std::size_t kChunkBytes = std::size_t(1) << 18;
   File file_;
   png_structp png_ = nullptr;
   png_infop info_ = nullptr;
-  std::size_t row_bytes_ = 0;
+  std::optional<png_deflate::Encoder> encoder_;
+  std::vector<unsigned char> data_;  // zlib bytes not yet in a chunk
   std::string error_;
 };
 
 std::unique_ptr<image_plugin::Writer> open_png_writer(const std::string&, const std::string& file,
                                                       const Layout& layout, std::string& error) {
-  auto writer = std::make_unique<PngWriter>();
-  if (writer->open(file, layout)) return writer;
-  error = writer->error();
-  return nullptr;
+  return open_png_file(file, layout, 1, error);
 }
 
 // What the reader gives after its transformations (png_read_update_info).
@@ -219,6 +231,14 @@ bool read_png(const std::string& path, ReadResult& out, std::string& error) {
 }
 
 }  // namespace
+
+std::unique_ptr<image_plugin::Writer> open_png_file(const std::string& file, const image_plugin::Layout& layout,
+                                                    unsigned threads, std::string& error) {
+  auto writer = std::make_unique<PngWriter>();
+  if (writer->open(file, layout, threads)) return writer;
+  error = writer->error();
+  return nullptr;
+}
 
 const image_plugin::Api& png_api() {
   // No write_animation: animated PNGs are assembled by io/animation_io.cpp from the frames' data.

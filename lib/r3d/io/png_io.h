@@ -11,4 +11,9 @@ namespace r3d {
 // text (never printed).
 const image_plugin::Api& png_api();
 
+// The Api's writer, with the image data filtered and deflated on up to `threads` threads (0 =
+// all); the bytes are the same for any count. Null with the reason in `error` on failure.
+std::unique_ptr<image_plugin::Writer> open_png_file(const std::string& file, const image_plugin::Layout& layout,
+                                                    unsigned threads, std::string& error);
+
 }  // namespace r3d

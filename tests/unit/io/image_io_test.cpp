@@ -117,9 +117,11 @@ TEST_CASE("PNG alpha: straight in the file, premultiplied in memory", "[io][imag
   }
 }
 
-TEST_CASE("PNG bytes are those OpenImageIO wrote: same chunks, same compression", "[io][image]") {
-  // Golden files from OpenImageIO 2.4 (uint8 sRGB RGBA with straight alpha; a uint16 data
-  // image), which wrote every PNG before libpng was called directly: the gallery's bytes.
+TEST_CASE("PNG bytes: OpenImageIO's chunks, then the row groups' image data", "[io][image]") {
+  // The chunks before the image data are those OpenImageIO 2.4 wrote (uint8 sRGB RGBA with
+  // straight alpha; a uint16 data image), which wrote every PNG before libpng was called
+  // directly; the image data is io/png_deflate's (Paeth, Sub or Up per row, run lengths). Any
+  // change to these bytes changes the gallery's.
   TempDir dir;
   Image im(4, 3, 4);
   for (int y = 0; y < 3; ++y)
@@ -130,20 +132,23 @@ TEST_CASE("PNG bytes are those OpenImageIO wrote: same chunks, same compression"
       im.at(x, y, 3) = a;
     }
   write_image(im, dir.file("rgba.png"));
+  const std::string rgba_header =
+      from_hex("89504e470d0a1a0a0000000d4948445200000004000000030806000000b4f4aec60000000467414d"
+               "410000b18f0bfc610500000001735247420337c74d53000000206348524d00007a26000080840000"
+               "fa00000080e8000075300000ea6000003a98000017709cba513c000000096f464673000000000000"
+               "000000da2ab6ce00000014744558746f69696f3a436f6c6f72537061636500735247425e2d4bbb");
   CHECK(file_bytes(dir.file("rgba.png")) ==
-        from_hex("89504e470d0a1a0a0000000d4948445200000004000000030806000000b4f4aec60000000467414d"
-                 "410000b18f0bfc610500000001735247420337c74d53000000206348524d00007a26000080840000"
-                 "fa00000080e8000075300000ea6000003a98000017709cba513c000000096f464673000000000000"
-                 "000000da2ab6ce00000014744558746f69696f3a436f6c6f72537061636500735247425e2d4bbb00"
-                 "00001f4944415408996364f8cff0dfe61c03030cb38830a430883030c031ba402300fef9070f9444"
-                 "955e0000000049454e44ae426082"));
+        rgba_header + from_hex("0000002949444154780105c1011100200804b07967848f431c8a58904ab81d6b6ba8a1861b2d08"
+                               "821b2d08c2fbfef9070fcb377d220000000049454e44ae426082"));
   Image ids(3, 2, 1);
   for (int i = 0; i < 6; ++i) ids.data()[i] = float(i * 12345);
   write_data_image(ids, dir.file("ids.png"));
+  const std::string ids_header =
+      from_hex("89504e470d0a1a0a0000000d4948445200000003000000021000000000e88fe585000000096f4646"
+               "73000000000000000000da2ab6ce");
   CHECK(file_bytes(dir.file("ids.png")) ==
-        from_hex("89504e470d0a1a0a0000000d4948445200000003000000021000000000e88fe585000000096f4646"
-                 "73000000000000000000da2ab6ce0000001649444154089963646030b034b06498b0fac0938fb200"
-                 "164004c11e5783a80000000049454e44ae426082"));
+        ids_header + from_hex("0000001649444154780163646030b034b0649cb0dac0d2d0120010a202e3c00e31c80000000049"
+                              "454e44ae426082"));
 }
 
 TEST_CASE("PNG reading expands palettes, low bit depths, transparency and interlacing", "[io][image]") {
