@@ -9,6 +9,8 @@
 namespace r3d {
 
 // Asks for 2 MB pages over [p, p + bytes) before it is first touched; nothing below 4 MB.
+// From 8 MB of whole 2 MB pages on, they are also faulted in, in parallel: the kernel's
+// clearing of them is then off the thread that first touches them.
 void advise_huge_pages(const void* p, std::size_t bytes);
 
 // v.reserve(n), the new buffer advised for 2 MB pages (before resize() touches it).

@@ -158,11 +158,19 @@ Mesh normals_by_fans(const Mesh& mesh, const std::vector<std::uint32_t>& opposit
   });
   const double cos_crease = std::cos(radians(std::min(crease_degrees, 180.0)));
   auto unit = [](vec3 v) { double l = glm::length(v); return l > 0 ? v / l : v; };
-  auto smooth_across = [&](std::uint32_t h) {
-    if (opposite[h] == kNoCorner) return false;
-    if (crease_degrees >= 180.0) return true;
-    return glm::dot(unit(weighted[h / 3]), unit(weighted[opposite[h] / 3])) >= cos_crease;
-  };
+  // Whether the fans go on across each half-edge, decided for all of them at once in
+  // parallel: the walk below, serial, then only follows the half-edges (the two unit
+  // normals and their dot product per step were most of its time).
+  UninitVector<std::uint8_t> smooth;
+  reserve_huge(smooth, 3 * n);
+  smooth.resize(3 * n);
+  parallel_ranges(3 * n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t h = begin; h < end; ++h)
+      smooth[h] = opposite[h] != kNoCorner &&
+                  (crease_degrees >= 180.0 ||
+                   glm::dot(unit(weighted[h / 3]), unit(weighted[opposite[h] / 3])) >= cos_crease);
+  });
+  auto smooth_across = [&](std::uint32_t h) { return smooth[h] != 0; };
   auto prev = [](std::uint32_t h) { return h - h % 3 + (h % 3 + 2) % 3; };
   auto next = [](std::uint32_t h) { return h - h % 3 + (h % 3 + 1) % 3; };
   Mesh out;
@@ -173,7 +181,9 @@ Mesh normals_by_fans(const Mesh& mesh, const std::vector<std::uint32_t>& opposit
   UninitVector<std::uint32_t> corner_vertex;
   reserve_huge(corner_vertex, 3 * n);
   corner_vertex.resize(3 * n);
-  std::fill(corner_vertex.begin(), corner_vertex.end(), kNoCorner);
+  parallel_ranges(3 * n, [&](std::size_t begin, std::size_t end) {
+    std::fill(corner_vertex.begin() + long(begin), corner_vertex.begin() + long(end), kNoCorner);
+  });
   std::vector<std::uint32_t> fan;
   for (std::size_t i = 0; i < n; ++i) {
     if ((i & 0xFFFF) == 0) check_cancelled();
