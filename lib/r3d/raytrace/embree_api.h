@@ -8,28 +8,51 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 namespace r3d::embree {
 
 // Bumped whenever Api or the types below change: a stale plugin is refused, not called.
-inline constexpr int abi_version = 2;
+inline constexpr int abi_version = 3;
 
-// World units, single precision (Embree's). A ray covers org + t * dir for t in [tnear, tfar].
-struct Ray {
+// A ray, laid out as Embree's RTCRay (the plugin checks it), so that arrays of rays go to
+// Embree as they are, without a copy each way. World units, single precision. It covers
+// org + t * dir for t in [tnear, tfar]; after `occluded`, tfar is -inf when something lies
+// on it. Make rays with make_ray (the other fields as Embree wants them).
+struct alignas(16) Ray {
   float org[3];
+  float tnear;
   float dir[3];
-  float tnear, tfar;
+  float time;
+  float tfar;
+  std::uint32_t mask, id, flags;
 };
 
 inline constexpr std::uint32_t kNoHit = ~0u;
 
-struct Hit {
-  float t = 0;
-  float u = 0, v = 0;           // barycentrics of the triangle's 2nd and 3rd vertex
+// A ray and, after `intersect`, its nearest hit: Embree's RTCRayHit (one instance level).
+struct alignas(16) RayHit {
+  Ray ray;           // tfar: the hit's distance
+  float ng[3];       // unnormalised geometric normal (unused by the library)
+  float u, v;        // barycentrics of the triangle's 2nd and 3rd vertex
+  std::uint32_t triangle;
   std::uint32_t mesh = kNoHit;  // index of the mesh in the list given to build; kNoHit: missed
-  std::uint32_t triangle = 0;
+  std::uint32_t instance;
+  bool hit() const { return mesh != kNoHit; }
 };
+
+inline Ray make_ray(float ox, float oy, float oz, float dx, float dy, float dz, float tnear, float tfar) {
+  return Ray{{ox, oy, oz}, tnear, {dx, dy, dz}, 0.0f, tfar, ~0u, 0u, 0u};
+}
+inline RayHit make_query(const Ray& r) {
+  RayHit q;
+  q.ray = r;
+  q.mesh = kNoHit;
+  q.instance = kNoHit;
+  return q;
+}
+inline bool blocked(const Ray& r) { return r.tfar == -std::numeric_limits<float>::infinity(); }
 
 // A triangle mesh: positions x, y, z per vertex (with 4 floats of padding after the last, as
 // Embree reads 16 bytes at a time), three vertex indices per triangle. The arrays are
@@ -53,10 +76,11 @@ struct Api {
   void* (*build)(const MeshView* meshes, std::size_t count, unsigned threads, BuildQuality quality,
                  std::string& error);
   void (*release)(void* scene);
-  // The nearest hit of each ray.
-  void (*intersect)(const void* scene, const Ray* rays, Hit* hits, std::size_t count);
-  // Whether anything lies on each ray (any hit, not the nearest).
-  void (*occluded)(const void* scene, const Ray* rays, bool* blocked, std::size_t count);
+  // The nearest hit of each ray, in place. Many rays at once are taken as coherent (a row
+  // of camera rays, shadow rays of neighbouring points): Embree traces them as packets.
+  void (*intersect)(const void* scene, RayHit* rays, std::size_t count);
+  // Whether anything lies on each ray (any hit, not the nearest), in place: blocked(ray).
+  void (*occluded)(const void* scene, Ray* rays, std::size_t count);
 };
 
 // The plugin's file (core/plugin.h says where it is looked for) and its one exported symbol.

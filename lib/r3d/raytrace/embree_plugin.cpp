@@ -4,7 +4,7 @@
 
 #include <embree3/rtcore.h>
 
-#include <limits>
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,74 +64,39 @@ void* build(const MeshView* meshes, std::size_t count, unsigned threads, BuildQu
 
 void release(void* scene) { delete static_cast<Scene*>(scene); }
 
-RTCRay to_rtc(const Ray& r) {
-  RTCRay out;
-  out.org_x = r.org[0];
-  out.org_y = r.org[1];
-  out.org_z = r.org[2];
-  out.dir_x = r.dir[0];
-  out.dir_y = r.dir[1];
-  out.dir_z = r.dir[2];
-  out.tnear = r.tnear;
-  out.tfar = r.tfar;
-  out.time = 0;
-  out.mask = ~0u;
-  out.id = 0;
-  out.flags = 0;
-  return out;
-}
+// The library's rays are Embree's, field for field: handed over without a copy.
+static_assert(sizeof(Ray) == sizeof(RTCRay) && alignof(Ray) == alignof(RTCRay));
+static_assert(offsetof(Ray, tnear) == offsetof(RTCRay, tnear) && offsetof(Ray, dir) == offsetof(RTCRay, dir_x) &&
+              offsetof(Ray, tfar) == offsetof(RTCRay, tfar) && offsetof(Ray, flags) == offsetof(RTCRay, flags));
+static_assert(sizeof(RayHit) == sizeof(RTCRayHit) && offsetof(RayHit, u) == offsetof(RTCRayHit, hit.u) &&
+              offsetof(RayHit, triangle) == offsetof(RTCRayHit, hit.primID) &&
+              offsetof(RayHit, mesh) == offsetof(RTCRayHit, hit.geomID) &&
+              offsetof(RayHit, instance) == offsetof(RTCRayHit, hit.instID));
 
-Hit to_hit(const RTCRayHit& rh) {
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return Hit{};
-  return Hit{rh.ray.tfar, rh.hit.u, rh.hit.v, rh.hit.geomID, rh.hit.primID};
-}
-
-void intersect(const void* scene, const Ray* rays, Hit* hits, std::size_t count) {
+void intersect(const void* scene, RayHit* rays, std::size_t count) {
   const RTCScene s = static_cast<const Scene*>(scene)->scene;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  auto setup = [](const Ray& r, RTCRayHit& rh) {
-    rh.ray = to_rtc(r);
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  };
+  auto* rh = reinterpret_cast<RTCRayHit*>(rays);
   if (count == 1) {
-    RTCRayHit rh;
-    setup(rays[0], rh);
-    rtcIntersect1(s, &context, &rh);
-    hits[0] = to_hit(rh);
+    rtcIntersect1(s, &context, rh);
     return;
   }
-  // Many rays at once are a row of camera rays: coherent, traced as packets.
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  thread_local std::vector<RTCRayHit> stream;
-  stream.resize(count);
-  for (std::size_t i = 0; i < count; ++i) setup(rays[i], stream[i]);
-  rtcIntersect1M(s, &context, stream.data(), unsigned(count), sizeof(RTCRayHit));
-  for (std::size_t i = 0; i < count; ++i) hits[i] = to_hit(stream[i]);
+  rtcIntersect1M(s, &context, rh, unsigned(count), sizeof(RTCRayHit));
 }
 
-// Embree marks an occluded ray by setting tfar to -inf.
-bool marked_occluded(const RTCRay& r) { return r.tfar == -std::numeric_limits<float>::infinity(); }
-
-void occluded(const void* scene, const Ray* rays, bool* blocked, std::size_t count) {
+void occluded(const void* scene, Ray* rays, std::size_t count) {
   const RTCScene s = static_cast<const Scene*>(scene)->scene;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
+  auto* r = reinterpret_cast<RTCRay*>(rays);
   if (count == 1) {
-    RTCRay r = to_rtc(rays[0]);
-    rtcOccluded1(s, &context, &r);
-    blocked[0] = marked_occluded(r);
+    rtcOccluded1(s, &context, r);
     return;
   }
-  // Many rays at once are an area light's: from one point to a small square, so coherent,
-  // which Embree's stream traversal turns into packets.
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  thread_local std::vector<RTCRay> stream;
-  stream.resize(count);
-  for (std::size_t i = 0; i < count; ++i) stream[i] = to_rtc(rays[i]);
-  rtcOccluded1M(s, &context, stream.data(), unsigned(count), sizeof(RTCRay));
-  for (std::size_t i = 0; i < count; ++i) blocked[i] = marked_occluded(stream[i]);
+  rtcOccluded1M(s, &context, r, unsigned(count), sizeof(RTCRay));
 }
 
 const Api api{abi_version, build, release, intersect, occluded};

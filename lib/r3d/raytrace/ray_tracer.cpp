@@ -24,8 +24,10 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 // uint32 each, Embree's index layout, so shared rather than copied).
 struct MeshData {
   std::vector<float> pos;
+  std::vector<float> nrm;  // the vertex normals in float, when smooth shaded (else empty)
   const uvec3* tri = nullptr;
   glm::vec3 position(std::uint32_t i) const { return {pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]}; }
+  glm::vec3 normal(std::uint32_t i) const { return {nrm[3 * i], nrm[3 * i + 1], nrm[3 * i + 2]}; }
 };
 static_assert(sizeof(uvec3) == 3 * sizeof(std::uint32_t), "Embree reads the triangles in place");
 
@@ -93,41 +95,57 @@ struct RayTracer::Impl {
   float ao_distance = 1;
   mat4 clip_to_world{1.0};
 
-  embree::Hit intersect(const TraceRay& r) const {
-    const embree::Ray q{{r.org.x, r.org.y, r.org.z}, {r.dir.x, r.dir.y, r.dir.z}, r.tnear, r.tfar};
-    embree::Hit h;
-    api->intersect(scene, &q, &h, 1);
-    return h;
+  embree::RayHit intersect(const TraceRay& r) const {
+    embree::RayHit q = embree::make_query(query(r));
+    api->intersect(scene, &q, 1);
+    return q;
   }
 
   bool occluded(const TraceRay& r) const {
-    const embree::Ray q{{r.org.x, r.org.y, r.org.z}, {r.dir.x, r.dir.y, r.dir.z}, r.tnear, r.tfar};
-    bool blocked = false;
-    api->occluded(scene, &q, &blocked, 1);
-    return blocked;
+    embree::Ray q = query(r);
+    api->occluded(scene, &q, 1);
+    return embree::blocked(q);
   }
 
-  Surface surface(const TraceRay& r, const embree::Hit& h) const;
+  static embree::Ray query(const TraceRay& r) {
+    return embree::make_ray(r.org.x, r.org.y, r.org.z, r.dir.x, r.dir.y, r.dir.z, r.tnear, r.tfar);
+  }
+  // A light whose shadow at a point is one ray (a point or directional light, shadowed, in an
+  // opaque scene): the camera hits' shadow rays are then traced together.
+  bool one_shadow_ray(const TraceLight& l) const {
+    return l.light.shadows && !see_through &&
+           (l.light.directional || l.samples <= 1 || (l.axis1 == glm::vec3(0) && l.axis2 == glm::vec3(0)));
+  }
+
+  Surface surface(const TraceRay& r, const embree::RayHit& h) const;
   glm::vec3 shading_normal(const Surface& sf, const glm::vec3& bary, float side) const;
   void meet_offsets(const TraceRay& r, Surface& sf) const;
   glm::vec3 surface_color(const Surface& sf) const;
   void offsets_reflected(const TraceRay& r, const Surface& sf, TraceRay& out) const;
   void offsets_through(const TraceRay& r, const Surface& sf, float eta, TraceRay& out) const;
   float transmittance(TraceRay r) const;
+  bool shadow_ray(const TraceLight& l, const Surface& sf, TraceRay& out) const;
   float light_visibility(const TraceLight& l, const Surface& sf) const;
   void occluded_grid(const TraceLight& l, const Surface& sf, int n, float* grid) const;
   float ambient_visibility(const Surface& sf, std::uint32_t sx, std::uint32_t sy) const;
+  template <class AddLight>
+  void light_terms(const Surface& sf, const Material& m, const glm::vec3& c, const Viewer& viewer, bool ao,
+                   std::uint32_t sx, std::uint32_t sy, glm::vec3& out, AddLight&& add) const;
   glm::vec3 shade(const Surface& sf, const Material& m, const glm::vec3& c, const Viewer& viewer, bool ao,
                   std::uint32_t sx, std::uint32_t sy) const;
-  // `known`: the ray's nearest hit when already found (camera rays, a row at a time).
   glm::vec4 trace(const TraceRay& r, const Viewer& viewer, int depth, float weight, std::uint32_t sx,
-                  std::uint32_t sy, Surface* first, const embree::Hit* known = nullptr) const;
+                  std::uint32_t sy) const;
+  // What follows a hit lit `own`: the rays it reflects and transmits, traced.
+  glm::vec4 onward(const TraceRay& r, const Surface& sf, const Material& m, const glm::vec3& own,
+                   const Viewer& viewer, int depth, float weight, std::uint32_t sx, std::uint32_t sy) const;
+  struct CameraChunk;
+  void camera_samples(CameraChunk& c) const;
 };
 
-Surface RayTracer::Impl::surface(const TraceRay& r, const embree::Hit& h) const {
+Surface RayTracer::Impl::surface(const TraceRay& r, const embree::RayHit& h) const {
   Surface sf;
   sf.object = h.mesh;
-  sf.t = h.t;
+  sf.t = h.ray.tfar;
   const MeshData& md = meshes[h.mesh];
   sf.tri = md.tri[h.triangle];
   sf.bary = glm::vec3(1.0f - h.u - h.v, h.u, h.v);
@@ -147,11 +165,9 @@ Surface RayTracer::Impl::surface(const TraceRay& r, const embree::Hit& h) const 
 // The unit shading normal at barycentrics `bary` of the hit's triangle, turned by `side`
 // (the face normal where the mesh's normals are not drawn).
 glm::vec3 RayTracer::Impl::shading_normal(const Surface& sf, const glm::vec3& bary, float side) const {
-  const TraceObject& o = s.objects[sf.object];
-  if (smooth_shaded(o.material) && o.mesh->has_normals()) {
-    const auto& nr = o.mesh->normals;
-    const glm::vec3 sn =
-        bary.x * glm::vec3(nr[sf.tri.x]) + bary.y * glm::vec3(nr[sf.tri.y]) + bary.z * glm::vec3(nr[sf.tri.z]);
+  const MeshData& md = meshes[sf.object];
+  if (!md.nrm.empty()) {
+    const glm::vec3 sn = bary.x * md.normal(sf.tri.x) + bary.y * md.normal(sf.tri.y) + bary.z * md.normal(sf.tri.z);
     const float sl = glm::length(sn);
     if (sl > 0) return side * sn / sl;
   }
@@ -200,14 +216,14 @@ float RayTracer::Impl::transmittance(TraceRay r) const {
   if (!see_through) return occluded(r) ? 0.0f : 1.0f;
   float t = 1.0f;
   for (int crossed = 0; crossed < 4096; ++crossed) {
-    const embree::Hit h = intersect(r);
-    if (h.mesh == embree::kNoHit) return t;
+    const embree::RayHit h = intersect(r);
+    if (!h.hit()) return t;
     const TraceObject& o = s.objects[h.mesh];
     const float a = o.casts_shadows ? o.material.color.a : 0.0f;
     if (a >= 1.0f) return 0.0f;
     t *= 1.0f - a;
     if (t <= 0.0f) return 0.0f;
-    r.tnear = h.t + eps;
+    r.tnear = h.ray.tfar + eps;
   }
   return t;
 }
@@ -226,7 +242,7 @@ void RayTracer::Impl::occluded_grid(const TraceLight& l, const Surface& sf, int 
   const std::size_t count = std::size_t(n) * n;
   thread_local std::vector<float> fu, fv, d[3], len;
   thread_local std::vector<embree::Ray> rays;
-  thread_local std::vector<char> blocked;
+  thread_local std::vector<char> on_light;
   thread_local int table_n = 0;
   if (table_n != n) {  // each point's fractions of the square's sides
     fu.resize(count);
@@ -240,7 +256,7 @@ void RayTracer::Impl::occluded_grid(const TraceLight& l, const Surface& sf, int 
   }
   for (auto* a : {&d[0], &d[1], &d[2], &len}) a->resize(count);
   rays.resize(count);
-  blocked.resize(count);
+  on_light.resize(count);
   const float* const pu = fu.data();
   const float* const pv = fv.data();
   for (int c = 0; c < 3; ++c) {
@@ -255,8 +271,9 @@ void RayTracer::Impl::occluded_grid(const TraceLight& l, const Surface& sf, int 
   const float two_eps = 2 * eps;
   for (std::size_t k = 0; k < count; ++k) {
     embree::Ray& r = rays[k];
-    if (!(dist[k] > two_eps)) {  // the point is on the light: lit, the ray is not traced
-      r = {{sf.p.x, sf.p.y, sf.p.z}, {0, 0, 1}, 0.0f, 0.0f};
+    on_light[k] = !(dist[k] > two_eps);
+    if (on_light[k]) {  // the point is on the light: lit, whatever the ray meets
+      r = embree::make_ray(sf.p.x, sf.p.y, sf.p.z, 0, 0, 1, 0.0f, 0.0f);
       continue;
     }
     const float x = dx[k] / dist[k], y = dy[k] / dist[k], z = dz[k] / dist[k];
@@ -269,20 +286,39 @@ void RayTracer::Impl::occluded_grid(const TraceLight& l, const Surface& sf, int 
     r.dir[2] = z;
     r.tnear = 0.0f;
     r.tfar = dist[k] - two_eps;
+    r.time = 0.0f;
+    r.mask = ~0u;
+    r.id = r.flags = 0;
   }
-  static_assert(sizeof(bool) == sizeof(char));
-  api->occluded(scene, rays.data(), reinterpret_cast<bool*>(blocked.data()), count);
-  for (std::size_t k = 0; k < count; ++k) grid[k] = rays[k].tfar == 0.0f || !blocked[k] ? 1.0f : 0.0f;
+  api->occluded(scene, rays.data(), count);
+  for (std::size_t k = 0; k < count; ++k) grid[k] = on_light[k] || !embree::blocked(rays[k]) ? 1.0f : 0.0f;
+}
+
+// The shadow ray from the surface to point q, stopping short of it; false when the surface
+// is at q (lit, no ray).
+bool ray_toward(const Surface& sf, const glm::vec3& q, float eps, TraceRay& out) {
+  const glm::vec3 d = q - sf.p;
+  const float dist = glm::length(d);
+  if (!(dist > 2 * eps)) return false;
+  out = ray_from(sf, d / dist, eps, dist - 2 * eps);
+  return true;
+}
+
+// The one shadow ray of a point or directional light (one_shadow_ray); false: lit, no ray.
+bool RayTracer::Impl::shadow_ray(const TraceLight& l, const Surface& sf, TraceRay& out) const {
+  if (l.light.directional) {
+    out = ray_from(sf, l.light.direction, eps);
+    return true;
+  }
+  return ray_toward(sf, l.light.position, eps, out);
 }
 
 float RayTracer::Impl::light_visibility(const TraceLight& l, const Surface& sf) const {
   if (!l.light.shadows) return 1.0f;
   if (l.light.directional) return transmittance(ray_from(sf, l.light.direction, eps));
   auto toward = [&](const glm::vec3& q) {
-    const glm::vec3 d = q - sf.p;
-    const float dist = glm::length(d);
-    if (!(dist > 2 * eps)) return 1.0f;
-    return transmittance(ray_from(sf, d / dist, eps, dist - 2 * eps));
+    TraceRay r;
+    return ray_toward(sf, q, eps, r) ? transmittance(r) : 1.0f;
   };
   const int n = l.samples;
   if (n <= 1 || (l.axis1 == glm::vec3(0) && l.axis2 == glm::vec3(0))) return toward(l.light.position);
@@ -329,41 +365,51 @@ float RayTracer::Impl::ambient_visibility(const Surface& sf, std::uint32_t sx, s
   return float(open) / float(s.ao_samples);
 }
 
+// Calls add(out, light index, term) for each light's non-zero term, in the lights' order,
+// after setting out to the ambient term: add weighs the term by the light's visibility.
+template <class AddLight>
+void RayTracer::Impl::light_terms(const Surface& sf, const Material& m, const glm::vec3& c, const Viewer& viewer,
+                                  bool ao, std::uint32_t sx, std::uint32_t sy, glm::vec3& out, AddLight&& add) const {
+  const float ambient = ao && s.ao_samples > 0 ? ambient_visibility(sf, sx, sy) : 1.0f;
+  // Textured surfaces are lit per point, as the rasterizer lights them (Phong for Gouraud).
+  const bool textured = textures[sf.object].texture != nullptr;
+  const MeshData& md = meshes[sf.object];
+  if (m.lighting == Lighting::gouraud && !textured && !md.nrm.empty()) {
+    // Gouraud: each light's term lit at the vertices (their own normals, as the rasterizer's
+    // vertex stage) and interpolated, then weighed by the light's visibility at the point.
+    glm::vec3 vp[3], vn[3], vv[3];
+    for (int i = 0; i < 3; ++i) {
+      vp[i] = md.position(sf.tri[i]);
+      vn[i] = md.normal(sf.tri[i]);
+      vv[i] = viewer.view(vp[i]);
+    }
+    out = ambient * m.ambient * c;
+    for (std::size_t li = 0; li < s.lights.size(); ++li) {
+      glm::vec3 term(0);
+      for (int i = 0; i < 3; ++i) term += sf.bary[i] * light_term(m, c, s.lights[li].light, vp[i], vn[i], vv[i]);
+      if (term == glm::vec3(0)) continue;
+      add(out, li, term);
+    }
+    return;
+  }
+  const glm::vec3 v = viewer.view(sf.p);
+  out = ambient * m.ambient * c;
+  for (std::size_t li = 0; li < s.lights.size(); ++li) {
+    const glm::vec3 term = light_term(m, c, s.lights[li].light, sf.p, sf.n, v);
+    if (term == glm::vec3(0)) continue;  // the light does not reach this side: no shadow ray
+    add(out, li, term);
+  }
+}
+
 // The surface's own colour at the hit: the rasterizer's lighting model with each light weighed
 // by its visibility. A see-through surface is lit with its colour times alpha (so ambient and
 // diffuse are weighted by the opacity, highlights not: POV-Ray's transmit).
 glm::vec3 RayTracer::Impl::shade(const Surface& sf, const Material& m, const glm::vec3& c, const Viewer& viewer,
                                  bool ao, std::uint32_t sx, std::uint32_t sy) const {
-  const float ambient = ao && s.ao_samples > 0 ? ambient_visibility(sf, sx, sy) : 1.0f;
-  // Textured surfaces are lit per point, as the rasterizer lights them (Phong for Gouraud).
-  const bool textured = textures[sf.object].texture != nullptr;
-  if (m.lighting == Lighting::gouraud && !textured && smooth_shaded(m) && s.objects[sf.object].mesh->has_normals()) {
-    // Gouraud: each light's term lit at the vertices (their own normals, as the rasterizer's
-    // vertex stage) and interpolated, then weighed by the light's visibility at the point.
-    const auto& nr = s.objects[sf.object].mesh->normals;
-    const MeshData& md = meshes[sf.object];
-    glm::vec3 vp[3], vn[3], vv[3];
-    for (int i = 0; i < 3; ++i) {
-      vp[i] = md.position(sf.tri[i]);
-      vn[i] = glm::vec3(nr[sf.tri[i]]);
-      vv[i] = viewer.view(vp[i]);
-    }
-    glm::vec3 out = ambient * m.ambient * c;
-    for (const TraceLight& l : s.lights) {
-      glm::vec3 term(0);
-      for (int i = 0; i < 3; ++i) term += sf.bary[i] * light_term(m, c, l.light, vp[i], vn[i], vv[i]);
-      if (term == glm::vec3(0)) continue;
-      out += light_visibility(l, sf) * term;
-    }
-    return out;
-  }
-  const glm::vec3 v = viewer.view(sf.p);
-  glm::vec3 out = ambient * m.ambient * c;
-  for (const TraceLight& l : s.lights) {
-    const glm::vec3 term = light_term(m, c, l.light, sf.p, sf.n, v);
-    if (term == glm::vec3(0)) continue;  // the light does not reach this side: no shadow ray
-    out += light_visibility(l, sf) * term;
-  }
+  glm::vec3 out;
+  light_terms(sf, m, c, viewer, ao, sx, sy, out, [&](glm::vec3& o, std::size_t li, const glm::vec3& term) {
+    o += light_visibility(s.lights[li], sf) * term;
+  });
   return out;
 }
 
@@ -425,15 +471,19 @@ void RayTracer::Impl::offsets_through(const TraceRay& r, const Surface& sf, floa
 }
 
 // The colour along r (premultiplied; alpha is the coverage seen through see-through surfaces).
-// `first`, when given, gets the nearest surface (for the AOVs).
 glm::vec4 RayTracer::Impl::trace(const TraceRay& r, const Viewer& viewer, int depth, float weight, std::uint32_t sx,
-                                 std::uint32_t sy, Surface* first, const embree::Hit* known) const {
-  const embree::Hit h = known ? *known : intersect(r);
-  if (h.mesh == embree::kNoHit) return s.background;
+                                 std::uint32_t sy) const {
+  const embree::RayHit h = intersect(r);
+  if (!h.hit()) return s.background;
   const Surface sf = surface(r, h);
-  if (first) *first = sf;
   const Material& m = s.objects[sf.object].material;
-  glm::vec4 out(shade(sf, m, surface_color(sf), viewer, depth == 0, sx, sy), 1.0f);
+  return onward(r, sf, m, shade(sf, m, surface_color(sf), viewer, depth == 0, sx, sy), viewer, depth, weight, sx, sy);
+}
+
+glm::vec4 RayTracer::Impl::onward(const TraceRay& r, const Surface& sf, const Material& m, const glm::vec3& own,
+                                  const Viewer& viewer, int depth, float weight, std::uint32_t sx,
+                                  std::uint32_t sy) const {
+  glm::vec4 out(own, 1.0f);
   const float a = m.color.a;
   float reflect = std::clamp(m.reflect, 0.0f, 1.0f);
   float transmit = 1.0f - std::clamp(a, 0.0f, 1.0f);
@@ -460,7 +510,7 @@ glm::vec4 RayTracer::Impl::trace(const TraceRay& r, const Viewer& viewer, int de
       const Viewer& next = through == r.dir ? viewer : from_hit;
       TraceRay on = ray_from(sf, through, eps);
       if (sf.has_offsets) offsets_through(r, sf, bent_eta, on);
-      behind = trace(on, next, depth + 1, weight * transmit, sx, sy, nullptr);
+      behind = trace(on, next, depth + 1, weight * transmit, sx, sy);
     }
     out += glm::vec4(transmit * glm::vec3(behind), 0.0f);
     out.a = 1.0f - transmit * (1.0f - behind.a);
@@ -468,7 +518,7 @@ glm::vec4 RayTracer::Impl::trace(const TraceRay& r, const Viewer& viewer, int de
   if (reflect > 0 && depth < s.max_depth && weight * reflect >= kRayBailout) {
     TraceRay mirrored = ray_from(sf, reflected(r.dir, sf.n, sf.face), eps);
     if (sf.has_offsets) offsets_reflected(r, sf, mirrored);
-    const glm::vec4 seen = trace(mirrored, from_hit, depth + 1, weight * reflect, sx, sy, nullptr);
+    const glm::vec4 seen = trace(mirrored, from_hit, depth + 1, weight * reflect, sx, sy);
     out += glm::vec4(reflect * glm::vec3(seen), 0.0f);
   }
   return out;
@@ -490,6 +540,11 @@ RayTracer::RayTracer(TraceSetup setup) : impl_(std::make_unique<Impl>()) {
       for (std::size_t i = c * kConvertChunk, e = std::min(n, i + kConvertChunk); i < e; ++i)
         for (int j = 0; j < 3; ++j) md.pos[3 * i + j] = float(m.positions[i][j]);
     });
+    if (smooth_shaded(I.s.objects[k].material) && m.has_normals()) {
+      md.nrm.resize(3 * n);
+      for (std::size_t i = 0; i < n; ++i)
+        for (int j = 0; j < 3; ++j) md.nrm[3 * i + j] = float(m.normals[i][j]);
+    }
     md.tri = m.triangles.data();
     views.push_back({md.pos.data(), n, reinterpret_cast<const std::uint32_t*>(md.tri), m.triangles.size()});
     bounds.add(m.bounds());
@@ -566,9 +621,116 @@ void camera_row(const vec4& near0, const vec4& far0, const vec4& step, int sw, i
 
 }  // namespace
 
+// A run of camera samples of one row, shaded together: their hits' shadow rays toward
+// one-ray lights go to Embree as one batch of neighbouring (coherent) rays. Each sample's
+// colour is the same as one at a time (the same operations in the same order).
+struct RayTracer::Impl::CameraChunk {
+  // In: the samples [first, first + count) of the row (index sy * sw + column).
+  std::size_t first = 0, count = 0;
+  int row = 0, out_row = 0, sw = 0, cols = 0;
+  const CameraRays* cam = nullptr;
+  const embree::RayHit* hits = nullptr;
+  const TraceImages* out = nullptr;
+  Viewer viewer;
+  glm::vec4* colors = nullptr;  // out: per sample
+  // Scratch, per sample of the chunk.
+  std::vector<TraceRay> rays;
+  std::vector<Surface> surfaces;
+  std::vector<glm::vec3> own;
+  // A light's term at a sample, weighed by `visibility` or, when shadow >= 0, by that ray's.
+  struct Term {
+    std::uint32_t sample;
+    int shadow;
+    float visibility;
+    glm::vec3 term;
+  };
+  std::vector<Term> terms;
+  std::vector<embree::Ray> shadows;
+};
+
+void RayTracer::Impl::camera_samples(CameraChunk& c) const {
+  const int aa = s.aa, centre = aa / 2;
+  const bool aovs = c.out->depth || c.out->id || c.out->normal;
+  c.rays.resize(c.count);
+  c.surfaces.resize(c.count);
+  c.own.resize(c.count);
+  c.terms.clear();
+  c.shadows.clear();
+  auto column = [&](std::size_t i) { return int((c.first + i) % std::size_t(c.sw)); };
+  auto sample_row = [&](std::size_t i) { return int((c.first + i) / std::size_t(c.sw)); };
+  for (std::size_t i = 0; i < c.count; ++i) {
+    const std::size_t k = c.first + i;
+    const int sy = sample_row(i), col = column(i), srow = c.row * aa + sy;
+    const bool aov = aovs && sy == centre && col % aa == centre;
+    const embree::RayHit& h = c.hits[k];
+    if (!h.hit()) {
+      c.colors[k] = s.background;
+      if (aov) {
+        const int px = col / aa;
+        if (c.out->depth) c.out->depth->at(px, c.out_row, 0) = kInf;
+        if (c.out->id) c.out->id->at(px, c.out_row, 0) = 0.0f;
+        if (c.out->normal)
+          for (int k3 = 0; k3 < 3; ++k3) c.out->normal->at(px, c.out_row, k3) = 0.0f;
+      }
+      continue;
+    }
+    const std::size_t ci = std::size_t(sy) * c.cols + col;
+    TraceRay& r = c.rays[i];
+    r = TraceRay(c.cam->org(ci), c.cam->dir(ci), 0.0f, c.cam->len[ci]);
+    if (any_textured) {
+      // The ray differential: the next sample's rays to the right and below.
+      r.has_offsets = true;
+      r.dx = {c.cam->org(ci + 1), c.cam->dir(ci + 1)};
+      r.dy = {c.cam->org(ci + c.cols), c.cam->dir(ci + c.cols)};
+    }
+    const Surface& sf = c.surfaces[i] = surface(r, h);
+    if (aov) {
+      const int px = col / aa;
+      if (c.out->depth) c.out->depth->at(px, c.out_row, 0) = glm::dot(sf.p - s.eye, s.forward);
+      if (c.out->id) c.out->id->at(px, c.out_row, 0) = float(sf.object + 1);
+      if (c.out->normal)
+        for (int k3 = 0; k3 < 3; ++k3) c.out->normal->at(px, c.out_row, k3) = sf.n[k3];
+    }
+    const Material& m = s.objects[sf.object].material;
+    light_terms(sf, m, surface_color(sf), c.viewer, true, std::uint32_t(col), std::uint32_t(srow), c.own[i],
+                [&](glm::vec3&, std::size_t li, const glm::vec3& term) {
+                  const TraceLight& l = s.lights[li];
+                  CameraChunk::Term t{std::uint32_t(i), -1, 1.0f, term};
+                  TraceRay shadow;
+                  if (!one_shadow_ray(l)) {
+                    t.visibility = light_visibility(l, sf);
+                  } else if (shadow_ray(l, sf, shadow)) {
+                    t.shadow = int(c.shadows.size());
+                    c.shadows.push_back(query(shadow));
+                  }
+                  c.terms.push_back(t);
+                });
+  }
+  if (!c.shadows.empty()) api->occluded(scene, c.shadows.data(), c.shadows.size());
+  std::size_t t = 0;
+  for (std::size_t i = 0; i < c.count; ++i) {
+    const std::size_t k = c.first + i;
+    if (!c.hits[k].hit()) continue;
+    glm::vec3 own = c.own[i];
+    for (; t < c.terms.size() && c.terms[t].sample == i; ++t) {
+      const CameraChunk::Term& term = c.terms[t];
+      const float v = term.shadow < 0 ? term.visibility : embree::blocked(c.shadows[term.shadow]) ? 0.0f : 1.0f;
+      own += v * term.term;
+    }
+    const Surface& sf = c.surfaces[i];
+    const int col = column(i), srow = c.row * s.aa + sample_row(i);
+    c.colors[k] = onward(c.rays[i], sf, s.objects[sf.object].material, own, c.viewer, 0, 1.0f, std::uint32_t(col),
+                         std::uint32_t(srow));
+  }
+}
+
+// Camera samples shaded together (CameraChunk): enough for Embree's packets, few enough that
+// the chunk's surfaces stay in the cache.
+constexpr std::size_t kCameraChunk = 128;
+
 void RayTracer::trace_row(int row, int out_row, const TraceImages& out) const {
   const Impl& I = *impl_;
-  const int aa = I.s.aa, centre = aa / 2;
+  const int aa = I.s.aa;
   const int sw = I.s.width * aa, sh = I.s.height * aa;
   const float inv = 1.0f / float(aa * aa);
   // The near and far points of the sample rays, unprojected: homogeneous points linear in the
@@ -587,46 +749,37 @@ void RayTracer::trace_row(int row, int out_row, const TraceImages& out) const {
   thread_local CameraRays cam;
   cam.resize(std::size_t(rows) * cols);
   for (int sy = 0; sy < rows; ++sy) camera_row(near0[sy], far0[sy], step_x, sw, cols, cam, std::size_t(sy) * cols);
-  thread_local std::vector<TraceRay> rays;
-  thread_local std::vector<embree::Ray> queries;
-  thread_local std::vector<embree::Hit> hits;
+  thread_local std::vector<embree::RayHit> queries;
+  thread_local std::vector<glm::vec4> colors;
   const std::size_t n = std::size_t(sw) * aa;
-  rays.resize(n);
   queries.resize(n);
-  hits.resize(n);
+  colors.resize(n);
   for (int sy = 0; sy < aa; ++sy)
     for (int col = 0; col < sw; ++col) {
-      const std::size_t k = std::size_t(sy) * sw + col, c = std::size_t(sy) * cols + col;
-      TraceRay& r = rays[k];
-      r = TraceRay(cam.org(c), cam.dir(c), 0.0f, cam.len[c]);
-      if (I.any_textured) {
-        // The ray differential: the next sample's rays to the right and below.
-        r.has_offsets = true;
-        r.dx = {cam.org(c + 1), cam.dir(c + 1)};
-        r.dy = {cam.org(c + cols), cam.dir(c + cols)};
-      }
-      queries[k] = {{r.org.x, r.org.y, r.org.z}, {r.dir.x, r.dir.y, r.dir.z}, r.tnear, r.tfar};
+      const std::size_t c = std::size_t(sy) * cols + col;
+      queries[std::size_t(sy) * sw + col] = embree::make_query(
+          embree::make_ray(cam.ox[c], cam.oy[c], cam.oz[c], cam.dx[c], cam.dy[c], cam.dz[c], 0.0f, cam.len[c]));
     }
-  I.api->intersect(I.scene, queries.data(), hits.data(), n);
-  const Viewer viewer{I.s.perspective, I.s.eye, -I.s.forward};
-  Surface first;  // the AOVs' surface (one for the row: it is large, and set per use)
+  I.api->intersect(I.scene, queries.data(), n);
+  thread_local Impl::CameraChunk chunk;
+  chunk.row = row;
+  chunk.out_row = out_row;
+  chunk.sw = sw;
+  chunk.cols = cols;
+  chunk.cam = &cam;
+  chunk.hits = queries.data();
+  chunk.out = &out;
+  chunk.viewer = Viewer{I.s.perspective, I.s.eye, -I.s.forward};
+  chunk.colors = colors.data();
+  for (std::size_t first = 0; first < n; first += kCameraChunk) {
+    chunk.first = first;
+    chunk.count = std::min(kCameraChunk, n - first);
+    I.camera_samples(chunk);
+  }
   for (int px = 0; px < I.s.width; ++px) {
     glm::vec4 sum(0);
     for (int sy = 0; sy < aa; ++sy)
-      for (int sxi = 0; sxi < aa; ++sxi) {
-        const int col = px * aa + sxi, srow = row * aa + sy;
-        const std::size_t k = std::size_t(sy) * sw + col;
-        const bool aov = sy == centre && sxi == centre && (out.depth || out.id || out.normal);
-        first.object = embree::kNoHit;
-        sum += I.trace(rays[k], viewer, 0, 1.0f, std::uint32_t(col), std::uint32_t(srow), aov ? &first : nullptr,
-                       &hits[k]);
-        if (!aov) continue;
-        const bool hit = first.object != embree::kNoHit;
-        if (out.depth) out.depth->at(px, out_row, 0) = hit ? glm::dot(first.p - I.s.eye, I.s.forward) : kInf;
-        if (out.id) out.id->at(px, out_row, 0) = hit ? float(first.object + 1) : 0.0f;
-        if (out.normal)
-          for (int k3 = 0; k3 < 3; ++k3) out.normal->at(px, out_row, k3) = hit ? first.n[k3] : 0.0f;
-      }
+      for (int sxi = 0; sxi < aa; ++sxi) sum += colors[std::size_t(sy) * sw + px * aa + sxi];
     float* rgba = out.color->pixel(px, out_row);
     for (int k = 0; k < 4; ++k) rgba[k] = aa > 1 ? sum[k] * inv : sum[k];
   }
