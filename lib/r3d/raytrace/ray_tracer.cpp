@@ -8,6 +8,7 @@
 #include "r3d/core/thread_pool.h"
 #include "r3d/raytrace/embree_api.h"
 #include "r3d/raytrace/ray_sampling.h"
+#include "r3d/raytrace/shadow_cull.h"
 #include "r3d/shading/texture_mapping.h"
 
 #include <algorithm>
@@ -92,6 +93,10 @@ struct RayTracer::Impl {
   // Some object is see-through (alpha < 1) or casts no shadows: shadow rays go surface by surface.
   bool see_through = false;
   float eps = 1e-5f;         // world units: secondary rays start this far off the surface
+  // Area lights' shadow rays culled by the objects' boxes (shadow_cull.h): in opaque scenes
+  // of few objects, where testing every box costs less than the rays it spares.
+  bool cull = false;
+  std::vector<detail::CullBox> cull_boxes;
   float ao_distance = 1;
   mat4 clip_to_world{1.0};
 
@@ -125,6 +130,7 @@ struct RayTracer::Impl {
   void offsets_through(const TraceRay& r, const Surface& sf, float eta, TraceRay& out) const;
   float transmittance(TraceRay r) const;
   bool shadow_ray(const TraceLight& l, const Surface& sf, TraceRay& out) const;
+  bool grid_open(const TraceLight& l, const Surface& sf) const;
   float light_visibility(const TraceLight& l, const Surface& sf) const;
   void occluded_grid(const TraceLight& l, const Surface& sf, int n, float* grid) const;
   float ambient_visibility(const Surface& sf, std::uint32_t sx, std::uint32_t sy) const;
@@ -304,6 +310,36 @@ bool ray_toward(const Surface& sf, const glm::vec3& q, float eps, TraceRay& out)
   return true;
 }
 
+// Slack of the culling test, in eps: the rays' float ends lie within this of the hull's points.
+constexpr double kCullSlack = 0.25;  // at the surface (where the rays start, eps off it)
+constexpr double kCullFar = 4;       // at an area light's corners (rays stop 2 eps short)
+// Objects' boxes are tested when there are at most this many (each hit tests all). Only area
+// lights' rays are culled so: for a single shadow ray the test costs about what Embree does.
+constexpr std::size_t kCullMaxObjects = 16;
+
+// Whether all of an area light's rays from the surface (to its n x n points, occluded_grid's)
+// meet no object's box: the pyramid from where they start to the light's square.
+bool RayTracer::Impl::grid_open(const TraceLight& l, const Surface& sf) const {
+  if (!cull) return false;
+  const glm::dvec3 p(sf.p), o(sf.outward), c(l.light.position), a1(l.axis1), a2(l.axis2);
+  const glm::dvec3 corner[4] = {c - 0.5 * a1 - 0.5 * a2, c + 0.5 * a1 - 0.5 * a2, c + 0.5 * a1 + 0.5 * a2,
+                                c - 0.5 * a1 + 0.5 * a2};
+  // Rays start eps off the surface on the side they leave to: all on the outward side when
+  // the whole square is clearly there, else either side.
+  bool all_out = true;
+  for (const glm::dvec3& q : corner) all_out = all_out && glm::dot(q - p, o) > 1e-4 * glm::length(q - p);
+  detail::HullPoint hull[6];
+  int n = 0;
+  const glm::dvec3 off = double(eps) * o;
+  hull[n++] = {p + off, kCullSlack * eps};
+  if (!all_out) hull[n++] = {p - off, kCullSlack * eps};
+  for (const glm::dvec3& q : corner) hull[n++] = {q, kCullFar * eps};
+  glm::dvec3 axes[5];
+  for (int i = 0; i < 4; ++i) axes[i] = glm::cross(corner[i] - p, corner[(i + 1) % 4] - p);
+  axes[4] = glm::cross(a1, a2);
+  return detail::hull_apart(hull, n, axes, 5, cull_boxes);
+}
+
 // The one shadow ray of a point or directional light (one_shadow_ray); false: lit, no ray.
 bool RayTracer::Impl::shadow_ray(const TraceLight& l, const Surface& sf, TraceRay& out) const {
   if (l.light.directional) {
@@ -336,6 +372,8 @@ float RayTracer::Impl::light_visibility(const TraceLight& l, const Surface& sf) 
   if (see_through) {
     for (int u = 0; u < n; ++u)
       for (int v = 0; v < n; ++v) grid[std::size_t(u) * n + v] = toward(point(u, v));
+  } else if (grid_open(l, sf)) {
+    std::fill(grid.begin(), grid.end(), 1.0f);
   } else {
     occluded_grid(l, sf, n, grid.data());
   }
@@ -562,6 +600,19 @@ RayTracer::RayTracer(TraceSetup setup) : impl_(std::make_unique<Impl>()) {
   // Well above float rounding of positions (about 1e-7 of the scene's size), well below a pixel.
   I.eps = 1e-5f * std::max(radius, float(glm::length(glm::max(glm::abs(bounds.min), glm::abs(bounds.max)))));
   I.ao_distance = I.s.ao_distance > 0 ? I.s.ao_distance : 0.2f * radius;
+  I.cull = !I.see_through && I.meshes.size() <= kCullMaxObjects;
+  if (I.cull)
+    for (const MeshData& md : I.meshes) {
+      const std::size_t n = (md.pos.size() - 4) / 3;  // without Embree's padding
+      if (n == 0) continue;
+      glm::dvec3 lo(INFINITY), hi(-INFINITY);
+      for (std::size_t i = 0; i < n; ++i) {
+        const glm::dvec3 q(md.position(std::uint32_t(i)));
+        lo = glm::min(lo, q);
+        hi = glm::max(hi, q);
+      }
+      I.cull_boxes.push_back({0.5 * (lo + hi), 0.5 * (hi - lo)});
+    }
   I.clip_to_world = glm::inverse(I.s.world_to_clip);
   std::string error;
   I.scene = I.api->build(views.data(), views.size(), I.s.threads, build_quality(I.s.bvh), error);
