@@ -115,10 +115,11 @@ struct RayTracer::Impl {
   static embree::Ray query(const TraceRay& r) {
     return embree::make_ray(r.org.x, r.org.y, r.org.z, r.dir.x, r.dir.y, r.dir.z, r.tnear, r.tfar);
   }
-  // A light whose shadow at a point is one ray (a point or directional light, shadowed, in an
-  // opaque scene): the camera hits' shadow rays are then traced together.
+  // A light whose shadow at a point is one ray (a point or directional light, shadowed): the
+  // camera hits' shadow rays are then traced together (in a see-through scene, their first
+  // crossings).
   bool one_shadow_ray(const TraceLight& l) const {
-    return l.light.shadows && !see_through &&
+    return l.light.shadows &&
            (l.light.directional || l.samples <= 1 || (l.axis1 == glm::vec3(0) && l.axis2 == glm::vec3(0)));
   }
 
@@ -128,7 +129,8 @@ struct RayTracer::Impl {
   glm::vec3 surface_color(const Surface& sf) const;
   void offsets_reflected(const TraceRay& r, const Surface& sf, TraceRay& out) const;
   void offsets_through(const TraceRay& r, const Surface& sf, float eta, TraceRay& out) const;
-  float transmittance(TraceRay r) const;
+  // `first`: the ray's nearest hit when already found.
+  float transmittance(TraceRay r, const embree::RayHit* first = nullptr) const;
   bool shadow_ray(const TraceLight& l, const Surface& sf, TraceRay& out) const;
   bool grid_open(const TraceLight& l, const Surface& sf) const;
   float light_visibility(const TraceLight& l, const Surface& sf) const;
@@ -139,8 +141,19 @@ struct RayTracer::Impl {
                    std::uint32_t sx, std::uint32_t sy, glm::vec3& out, AddLight&& add) const;
   glm::vec3 shade(const Surface& sf, const Material& m, const glm::vec3& c, const Viewer& viewer, bool ao,
                   std::uint32_t sx, std::uint32_t sy) const;
+  // `known`: r's nearest hit when already found (rays traced in batches).
   glm::vec4 trace(const TraceRay& r, const Viewer& viewer, int depth, float weight, std::uint32_t sx,
-                  std::uint32_t sy) const;
+                  std::uint32_t sy, const embree::RayHit* known = nullptr) const;
+  // The rays a hit spawns (transmitted and reflected), with their weights, before tracing.
+  struct Spawned {
+    float reflect = 0, transmit = 0;
+    bool trace_through = false, trace_mirror = false;
+    bool straight = false;  // the transmitted ray goes on unbent: seen from the same viewer
+    TraceRay through, mirror;
+  };
+  Spawned spawn(const TraceRay& r, const Surface& sf, const Material& m, int depth, float weight) const;
+  // The hit's colour from its own and what its rays found (`behind` unused unless traced).
+  static glm::vec4 combine(const glm::vec3& own, const Spawned& sp, const glm::vec4& behind, const glm::vec4& seen);
   // What follows a hit lit `own`: the rays it reflects and transmits, traced.
   glm::vec4 onward(const TraceRay& r, const Surface& sf, const Material& m, const glm::vec3& own,
                    const Viewer& viewer, int depth, float weight, std::uint32_t sx, std::uint32_t sy) const;
@@ -218,11 +231,11 @@ glm::vec3 RayTracer::Impl::surface_color(const Surface& sf) const {
 
 // The light that passes along r: 0 behind an opaque surface, else the product of (1 - alpha)
 // over the see-through surfaces crossed (POV-Ray's transmit; rays are not bent).
-float RayTracer::Impl::transmittance(TraceRay r) const {
+float RayTracer::Impl::transmittance(TraceRay r, const embree::RayHit* first) const {
   if (!see_through) return occluded(r) ? 0.0f : 1.0f;
   float t = 1.0f;
   for (int crossed = 0; crossed < 4096; ++crossed) {
-    const embree::RayHit h = intersect(r);
+    const embree::RayHit h = crossed == 0 && first ? *first : intersect(r);
     if (!h.hit()) return t;
     const TraceObject& o = s.objects[h.mesh];
     const float a = o.casts_shadows ? o.material.color.a : 0.0f;
@@ -510,24 +523,23 @@ void RayTracer::Impl::offsets_through(const TraceRay& r, const Surface& sf, floa
 
 // The colour along r (premultiplied; alpha is the coverage seen through see-through surfaces).
 glm::vec4 RayTracer::Impl::trace(const TraceRay& r, const Viewer& viewer, int depth, float weight, std::uint32_t sx,
-                                 std::uint32_t sy) const {
-  const embree::RayHit h = intersect(r);
+                                 std::uint32_t sy, const embree::RayHit* known) const {
+  const embree::RayHit h = known ? *known : intersect(r);
   if (!h.hit()) return s.background;
   const Surface sf = surface(r, h);
   const Material& m = s.objects[sf.object].material;
   return onward(r, sf, m, shade(sf, m, surface_color(sf), viewer, depth == 0, sx, sy), viewer, depth, weight, sx, sy);
 }
 
-glm::vec4 RayTracer::Impl::onward(const TraceRay& r, const Surface& sf, const Material& m, const glm::vec3& own,
-                                  const Viewer& viewer, int depth, float weight, std::uint32_t sx,
-                                  std::uint32_t sy) const {
-  glm::vec4 out(own, 1.0f);
+RayTracer::Impl::Spawned RayTracer::Impl::spawn(const TraceRay& r, const Surface& sf, const Material& m, int depth,
+                                                 float weight) const {
+  Spawned sp;
   const float a = m.color.a;
-  float reflect = std::clamp(m.reflect, 0.0f, 1.0f);
-  float transmit = 1.0f - std::clamp(a, 0.0f, 1.0f);
+  sp.reflect = std::clamp(m.reflect, 0.0f, 1.0f);
+  sp.transmit = 1.0f - std::clamp(a, 0.0f, 1.0f);
   glm::vec3 through = r.dir;
   float bent_eta = 0;  // refracted: the near side's index over the far side's
-  if (transmit > 0 && m.ior != 1.0f) {
+  if (sp.transmit > 0 && m.ior != 1.0f) {
     // A dielectric (POV-Ray: reflection { reflect, 1 fresnel on } conserve_energy, interior
     // { ior }): the reflected fraction rises from `reflect` to 1 by Fresnel's law, and what
     // is reflected is not transmitted. Entering where the ray meets the outside of the mesh.
@@ -535,31 +547,48 @@ glm::vec4 RayTracer::Impl::onward(const TraceRay& r, const Surface& sf, const Ma
     const float eta = entering ? 1.0f / m.ior : m.ior;  // near side's index over far side's
     const float c = -glm::dot(r.dir, sf.n);
     const float f = fresnel(c, 1.0f / eta);
-    reflect = f + (1.0f - f) * reflect;
-    transmit *= 1.0f - reflect;
-    if (!refracted(r.dir, sf.n, eta, through)) transmit = 0.0f;
+    sp.reflect = f + (1.0f - f) * sp.reflect;
+    sp.transmit *= 1.0f - sp.reflect;
+    if (!refracted(r.dir, sf.n, eta, through)) sp.transmit = 0.0f;
     bent_eta = eta;
   }
+  // Past the depth bound or the bailout a ray is not traced (black behind, as POV-Ray).
+  sp.trace_through = sp.transmit > 0 && depth < s.max_depth && weight * sp.transmit >= kRayBailout;
+  if (sp.trace_through) {
+    sp.straight = through == r.dir;
+    sp.through = ray_from(sf, through, eps);
+    if (sf.has_offsets) offsets_through(r, sf, bent_eta, sp.through);
+  }
+  sp.trace_mirror = sp.reflect > 0 && depth < s.max_depth && weight * sp.reflect >= kRayBailout;
+  if (sp.trace_mirror) {
+    sp.mirror = ray_from(sf, reflected(r.dir, sf.n, sf.face), eps);
+    if (sf.has_offsets) offsets_reflected(r, sf, sp.mirror);
+  }
+  return sp;
+}
+
+glm::vec4 RayTracer::Impl::combine(const glm::vec3& own, const Spawned& sp, const glm::vec4& behind,
+                                   const glm::vec4& seen) {
+  glm::vec4 out(own, 1.0f);
+  if (sp.transmit > 0) {
+    out += glm::vec4(sp.transmit * glm::vec3(behind), 0.0f);
+    out.a = 1.0f - sp.transmit * (1.0f - behind.a);
+  }
+  if (sp.trace_mirror) out += glm::vec4(sp.reflect * glm::vec3(seen), 0.0f);
+  return out;
+}
+
+glm::vec4 RayTracer::Impl::onward(const TraceRay& r, const Surface& sf, const Material& m, const glm::vec3& own,
+                                  const Viewer& viewer, int depth, float weight, std::uint32_t sx,
+                                  std::uint32_t sy) const {
+  const Spawned sp = spawn(r, sf, m, depth, weight);
   // What a secondary ray finds is seen from this hit (straight on, from where this ray was).
   const Viewer from_hit{true, sf.p, {}};
-  if (transmit > 0) {
-    glm::vec4 behind(0, 0, 0, 1);  // past the depth bound or the bailout: black, as POV-Ray
-    if (depth < s.max_depth && weight * transmit >= kRayBailout) {
-      const Viewer& next = through == r.dir ? viewer : from_hit;
-      TraceRay on = ray_from(sf, through, eps);
-      if (sf.has_offsets) offsets_through(r, sf, bent_eta, on);
-      behind = trace(on, next, depth + 1, weight * transmit, sx, sy);
-    }
-    out += glm::vec4(transmit * glm::vec3(behind), 0.0f);
-    out.a = 1.0f - transmit * (1.0f - behind.a);
-  }
-  if (reflect > 0 && depth < s.max_depth && weight * reflect >= kRayBailout) {
-    TraceRay mirrored = ray_from(sf, reflected(r.dir, sf.n, sf.face), eps);
-    if (sf.has_offsets) offsets_reflected(r, sf, mirrored);
-    const glm::vec4 seen = trace(mirrored, from_hit, depth + 1, weight * reflect, sx, sy);
-    out += glm::vec4(reflect * glm::vec3(seen), 0.0f);
-  }
-  return out;
+  glm::vec4 behind(0, 0, 0, 1), seen(0);
+  if (sp.trace_through)
+    behind = trace(sp.through, sp.straight ? viewer : from_hit, depth + 1, weight * sp.transmit, sx, sy);
+  if (sp.trace_mirror) seen = trace(sp.mirror, from_hit, depth + 1, weight * sp.reflect, sx, sy);
+  return combine(own, sp, behind, seen);
 }
 
 RayTracer::RayTracer(TraceSetup setup) : impl_(std::make_unique<Impl>()) {
@@ -696,7 +725,11 @@ struct RayTracer::Impl::CameraChunk {
     glm::vec3 term;
   };
   std::vector<Term> terms;
-  std::vector<embree::Ray> shadows;
+  std::vector<embree::Ray> shadows;          // opaque scenes: whether blocked
+  std::vector<TraceRay> crossing_rays;       // see-through scenes: what they cross first
+  std::vector<embree::RayHit> crossings;
+  std::vector<Spawned> spawned;
+  std::vector<embree::RayHit> next;  // the spawned rays of the chunk, in order, traced together
 };
 
 void RayTracer::Impl::camera_samples(CameraChunk& c) const {
@@ -707,6 +740,8 @@ void RayTracer::Impl::camera_samples(CameraChunk& c) const {
   c.own.resize(c.count);
   c.terms.clear();
   c.shadows.clear();
+  c.crossing_rays.clear();
+  c.crossings.clear();
   auto column = [&](std::size_t i) { return int((c.first + i) % std::size_t(c.sw)); };
   auto sample_row = [&](std::size_t i) { return int((c.first + i) / std::size_t(c.sw)); };
   for (std::size_t i = 0; i < c.count; ++i) {
@@ -750,7 +785,12 @@ void RayTracer::Impl::camera_samples(CameraChunk& c) const {
                   TraceRay shadow;
                   if (!one_shadow_ray(l)) {
                     t.visibility = light_visibility(l, sf);
-                  } else if (shadow_ray(l, sf, shadow)) {
+                  } else if (!shadow_ray(l, sf, shadow)) {
+                  } else if (see_through) {
+                    t.shadow = int(c.crossings.size());
+                    c.crossing_rays.push_back(shadow);
+                    c.crossings.push_back(embree::make_query(query(shadow)));
+                  } else {
                     t.shadow = int(c.shadows.size());
                     c.shadows.push_back(query(shadow));
                   }
@@ -758,20 +798,42 @@ void RayTracer::Impl::camera_samples(CameraChunk& c) const {
                 });
   }
   if (!c.shadows.empty()) api->occluded(scene, c.shadows.data(), c.shadows.size());
+  if (!c.crossings.empty()) api->intersect(scene, c.crossings.data(), c.crossings.size());
+  auto visibility = [&](const CameraChunk::Term& term) {
+    if (term.shadow < 0) return term.visibility;
+    if (see_through) return transmittance(c.crossing_rays[term.shadow], &c.crossings[term.shadow]);
+    return embree::blocked(c.shadows[term.shadow]) ? 0.0f : 1.0f;
+  };
+  // The hits' reflected and transmitted rays, found together too (neighbouring samples'
+  // rays off one mirror or through one glass are coherent); deeper ones one at a time.
+  c.spawned.resize(c.count);
+  c.next.clear();
   std::size_t t = 0;
   for (std::size_t i = 0; i < c.count; ++i) {
     const std::size_t k = c.first + i;
     if (!c.hits[k].hit()) continue;
-    glm::vec3 own = c.own[i];
+    glm::vec3& own = c.own[i];
     for (; t < c.terms.size() && c.terms[t].sample == i; ++t) {
-      const CameraChunk::Term& term = c.terms[t];
-      const float v = term.shadow < 0 ? term.visibility : embree::blocked(c.shadows[term.shadow]) ? 0.0f : 1.0f;
-      own += v * term.term;
+      own += visibility(c.terms[t]) * c.terms[t].term;
     }
     const Surface& sf = c.surfaces[i];
-    const int col = column(i), srow = c.row * s.aa + sample_row(i);
-    c.colors[k] = onward(c.rays[i], sf, s.objects[sf.object].material, own, c.viewer, 0, 1.0f, std::uint32_t(col),
-                         std::uint32_t(srow));
+    const Spawned& sp = c.spawned[i] = spawn(c.rays[i], sf, s.objects[sf.object].material, 0, 1.0f);
+    if (sp.trace_through) c.next.push_back(embree::make_query(query(sp.through)));
+    if (sp.trace_mirror) c.next.push_back(embree::make_query(query(sp.mirror)));
+  }
+  if (!c.next.empty()) api->intersect(scene, c.next.data(), c.next.size());
+  std::size_t q = 0;
+  for (std::size_t i = 0; i < c.count; ++i) {
+    const std::size_t k = c.first + i;
+    if (!c.hits[k].hit()) continue;
+    const Spawned& sp = c.spawned[i];
+    const std::uint32_t col = std::uint32_t(column(i)), srow = std::uint32_t(c.row * s.aa + sample_row(i));
+    const Viewer from_hit{true, c.surfaces[i].p, {}};
+    glm::vec4 behind(0, 0, 0, 1), seen(0);
+    if (sp.trace_through)
+      behind = trace(sp.through, sp.straight ? c.viewer : from_hit, 1, sp.transmit, col, srow, &c.next[q++]);
+    if (sp.trace_mirror) seen = trace(sp.mirror, from_hit, 1, sp.reflect, col, srow, &c.next[q++]);
+    c.colors[k] = combine(c.own[i], sp, behind, seen);
   }
 }
 
