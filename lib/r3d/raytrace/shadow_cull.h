@@ -29,8 +29,8 @@ inline bool apart_along(const HullPoint* points, int count, const CullBox& box, 
   double lo = INFINITY, hi = -INFINITY;
   for (int i = 0; i < count; ++i) {
     const double c = glm::dot(points[i].p, axis), r = points[i].radius * len;
-    lo = std::fmin(lo, c - r);
-    hi = std::fmax(hi, c + r);
+    lo = c - r < lo ? c - r : lo;  // not std::fmin: a libm call here
+    hi = c + r > hi ? c + r : hi;
   }
   const double c = glm::dot(box.centre, axis);
   const double e = box.half.x * std::abs(axis.x) + box.half.y * std::abs(axis.y) + box.half.z * std::abs(axis.z);
