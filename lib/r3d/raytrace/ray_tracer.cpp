@@ -286,6 +286,11 @@ void RayTracer::Impl::occluded_grid(const TraceLight& l, const Surface& sf, int 
   const float *const dx = d[0].data(), *const dy = d[1].data(), *const dz = d[2].data();
   float* const dist = len.data();
   for (std::size_t k = 0; k < count; ++k) dist[k] = std::sqrt((dx[k] * dx[k] + dy[k] * dy[k]) + dz[k] * dz[k]);
+  // The unit directions, in place (a point on the light gives a NaN, not used).
+  for (int c = 0; c < 3; ++c) {
+    float* const dc = d[c].data();
+    for (std::size_t k = 0; k < count; ++k) dc[k] = dc[k] / dist[k];
+  }
   const glm::vec3 o = sf.outward, off = eps * o;
   const float two_eps = 2 * eps;
   for (std::size_t k = 0; k < count; ++k) {
@@ -295,7 +300,7 @@ void RayTracer::Impl::occluded_grid(const TraceLight& l, const Surface& sf, int 
       r = embree::make_ray(sf.p.x, sf.p.y, sf.p.z, 0, 0, 1, 0.0f, 0.0f);
       continue;
     }
-    const float x = dx[k] / dist[k], y = dy[k] / dist[k], z = dz[k] / dist[k];
+    const float x = dx[k], y = dy[k], z = dz[k];
     const bool out = (x * o.x + y * o.y) + z * o.z >= 0;  // ray_from's side
     r.org[0] = sf.p.x + (out ? off.x : -off.x);
     r.org[1] = sf.p.y + (out ? off.y : -off.y);
@@ -391,6 +396,26 @@ float RayTracer::Impl::light_visibility(const TraceLight& l, const Surface& sf) 
     occluded_grid(l, sf, n, grid.data());
   }
   auto at = [&](int u, int v) { return grid[std::size_t(u) * n + v]; };
+  if (n >= 2 && ((n - 1) & (n - 2)) == 0) {
+    // n - 1 cells a side, a power of two: the recursion below is a quadtree, evaluated
+    // bottom-up level by level (the same sums in the same order, without the calls).
+    thread_local std::vector<float> level;
+    int m = n - 1;
+    level.resize(std::size_t(m) * m);
+    for (int u = 0; u < m; ++u)
+      for (int v = 0; v < m; ++v)
+        level[std::size_t(u) * m + v] = 0.25f * (at(u, v) + at(u + 1, v) + at(u, v + 1) + at(u + 1, v + 1));
+    for (; m > 1; m /= 2) {
+      const int h = m / 2;  // in place: each parent's index precedes its children's
+      for (int u = 0; u < h; ++u)
+        for (int v = 0; v < h; ++v) {
+          const float* c0 = &level[std::size_t(2 * u) * m + 2 * v];
+          const float* c1 = c0 + m;  // u + 1
+          level[std::size_t(u) * h + v] = 0.25f * (c0[0] + c1[0] + c0[1] + c1[1]);
+        }
+    }
+    return level[0];
+  }
   auto region = [&](auto&& self, int u1, int v1, int u2, int v2) -> float {
     if (u2 - u1 > 1 || v2 - v1 > 1) {
       const int ul = (u1 + u2) / 2, uh = (u1 + u2 + 1) / 2, vl = (v1 + v2) / 2, vh = (v1 + v2 + 1) / 2;
