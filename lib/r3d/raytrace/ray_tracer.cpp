@@ -5,6 +5,7 @@
 #include "r3d/raytrace/ray_tracer.h"
 
 #include "r3d/core/error.h"
+#include "r3d/core/simd_clones.h"
 #include "r3d/core/thread_pool.h"
 #include "r3d/raytrace/embree_api.h"
 #include "r3d/raytrace/ray_sampling.h"
@@ -695,8 +696,9 @@ struct CameraRays {
 // sample's x: base + x * step), divided out, their difference normalised. In double, a
 // component at a time in a loop the compiler vectorizes (the divisions dominate; the same
 // IEEE operations as one ray at a time).
-// Kept out of line, with locals and unaliased outputs, so that the loop vectorizes.
-[[gnu::noinline]] void camera_row_into(double n0x, double n0y, double n0z, double n0w, double f0x, double f0y,
+// Kept out of line, with locals and unaliased outputs, so that the loop vectorizes (an AVX2
+// clone where the CPU has it: 4 doubles a division instead of 2).
+[[gnu::noinline]] R3D_CLONES void camera_row_into(double n0x, double n0y, double n0z, double n0w, double f0x, double f0y,
                                        double f0z, double f0w, double sx, double sy, double sz, double sw,
                                        double samples, int cols, float* __restrict ox, float* __restrict oy,
                                        float* __restrict oz, float* __restrict dx, float* __restrict dy,

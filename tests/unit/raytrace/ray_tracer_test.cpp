@@ -153,6 +153,32 @@ TEST_CASE("ray traced: an area light's penumbra lies between umbra and full ligh
   CHECK(penumbra > 50);
 }
 
+TEST_CASE("ray traced: area light rays culled by the objects' boxes change no byte", "[raytrace]") {
+  // Up to 16 objects, an opaque scene: rays shown apart from every box are not traced. With
+  // 16 more small cubes inside the cube (hidden, and behind its faces for every shadow ray;
+  // the scene's bounds unchanged) nothing is culled, and the image must be the same,
+  // penumbra included.
+  Light light;
+  light.kind = Light::Kind::point;
+  light.position = {1, -1, 6};
+  light.size = 1.5;
+  light.samples = 9;
+  const Scene culled = floor_and_cube(light);
+  Scene traced_all = culled;
+  for (int i = 0; i < 16; ++i) traced_all.add(make_cube(0.02, {-0.3 + 0.04 * i, 0, 1.5}), lambert_white());
+  RenderOptions opt = traced(options_for(camera_down_z(10, Projection::perspective, 50), 64, 48));
+  opt.view.camera->eye = {3, -6, 7};
+  const RenderResult a = render(culled, opt), b = render(traced_all, opt);
+  CHECK(a.color == b.color);
+  int penumbra = 0;  // the comparison covers soft shadow, not only open floor
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const float v = a.color.at(x, y, 0);
+      penumbra += v > 0.12f && v < 0.5f;
+    }
+  CHECK(penumbra > 20);
+}
+
 TEST_CASE("ray traced: a mirror adds reflect times what it mirrors", "[raytrace]") {
   // A black mirror (no light of its own) facing +z, seen from straight above: it shows the
   // background, weighted by reflect.
