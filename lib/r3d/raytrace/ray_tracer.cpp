@@ -124,7 +124,13 @@ struct RayTracer::Impl {
            (l.light.directional || l.samples <= 1 || (l.axis1 == glm::vec3(0) && l.axis2 == glm::vec3(0)));
   }
 
-  Surface surface(const TraceRay& r, const embree::RayHit& h) const;
+  Surface surface(const TraceRay& r, const embree::RayHit& h) const {
+    Surface sf;
+    surface_into(r, h, sf);
+    return sf;
+  }
+  // Sets every field of sf that shading reads (sf reused: no copy of a whole Surface).
+  void surface_into(const TraceRay& r, const embree::RayHit& h, Surface& sf) const;
   glm::vec3 shading_normal(const Surface& sf, const glm::vec3& bary, float side) const;
   void meet_offsets(const TraceRay& r, Surface& sf) const;
   glm::vec3 surface_color(const Surface& sf) const;
@@ -152,7 +158,8 @@ struct RayTracer::Impl {
     bool straight = false;  // the transmitted ray goes on unbent: seen from the same viewer
     TraceRay through, mirror;
   };
-  Spawned spawn(const TraceRay& r, const Surface& sf, const Material& m, int depth, float weight) const;
+  // Sets sp's weights and flags, and the rays that are traced (sp reused: no copy).
+  void spawn(const TraceRay& r, const Surface& sf, const Material& m, int depth, float weight, Spawned& sp) const;
   // The hit's colour from its own and what its rays found (`behind` unused unless traced).
   static glm::vec4 combine(const glm::vec3& own, const Spawned& sp, const glm::vec4& behind, const glm::vec4& seen);
   // What follows a hit lit `own`: the rays it reflects and transmits, traced.
@@ -162,8 +169,7 @@ struct RayTracer::Impl {
   void camera_samples(CameraChunk& c) const;
 };
 
-Surface RayTracer::Impl::surface(const TraceRay& r, const embree::RayHit& h) const {
-  Surface sf;
+void RayTracer::Impl::surface_into(const TraceRay& r, const embree::RayHit& h, Surface& sf) const {
   sf.object = h.mesh;
   sf.t = h.ray.tfar;
   const MeshData& md = meshes[h.mesh];
@@ -178,8 +184,8 @@ Surface RayTracer::Impl::surface(const TraceRay& r, const embree::RayHit& h) con
   const float side = glm::dot(sf.outward, r.dir) > 0 ? -1.0f : 1.0f;
   sf.face = side * sf.outward;
   sf.n = shading_normal(sf, sf.bary, side);
+  sf.has_offsets = false;
   if (r.has_offsets) meet_offsets(r, sf);
-  return sf;
 }
 
 // The unit shading normal at barycentrics `bary` of the hit's triangle, turned by `side`
@@ -557,9 +563,8 @@ glm::vec4 RayTracer::Impl::trace(const TraceRay& r, const Viewer& viewer, int de
   return onward(r, sf, m, shade(sf, m, surface_color(sf), viewer, depth == 0, sx, sy), viewer, depth, weight, sx, sy);
 }
 
-RayTracer::Impl::Spawned RayTracer::Impl::spawn(const TraceRay& r, const Surface& sf, const Material& m, int depth,
-                                                 float weight) const {
-  Spawned sp;
+void RayTracer::Impl::spawn(const TraceRay& r, const Surface& sf, const Material& m, int depth, float weight,
+                            Spawned& sp) const {
   const float a = m.color.a;
   sp.reflect = std::clamp(m.reflect, 0.0f, 1.0f);
   sp.transmit = 1.0f - std::clamp(a, 0.0f, 1.0f);
@@ -590,7 +595,6 @@ RayTracer::Impl::Spawned RayTracer::Impl::spawn(const TraceRay& r, const Surface
     sp.mirror = ray_from(sf, reflected(r.dir, sf.n, sf.face), eps);
     if (sf.has_offsets) offsets_reflected(r, sf, sp.mirror);
   }
-  return sp;
 }
 
 glm::vec4 RayTracer::Impl::combine(const glm::vec3& own, const Spawned& sp, const glm::vec4& behind,
@@ -607,7 +611,8 @@ glm::vec4 RayTracer::Impl::combine(const glm::vec3& own, const Spawned& sp, cons
 glm::vec4 RayTracer::Impl::onward(const TraceRay& r, const Surface& sf, const Material& m, const glm::vec3& own,
                                   const Viewer& viewer, int depth, float weight, std::uint32_t sx,
                                   std::uint32_t sy) const {
-  const Spawned sp = spawn(r, sf, m, depth, weight);
+  Spawned sp;
+  spawn(r, sf, m, depth, weight, sp);
   // What a secondary ray finds is seen from this hit (straight on, from where this ray was).
   const Viewer from_hit{true, sf.p, {}};
   glm::vec4 behind(0, 0, 0, 1), seen(0);
@@ -741,6 +746,8 @@ struct RayTracer::Impl::CameraChunk {
   Viewer viewer;
   glm::vec4* colors = nullptr;  // out: per sample
   // Scratch, per sample of the chunk.
+  std::vector<int> sample_cols, sample_rows;  // column and row in samples
+  std::vector<char> aov;               // the sample nearest its pixel's centre, AOVs wanted
   std::vector<TraceRay> rays;
   std::vector<Surface> surfaces;
   std::vector<glm::vec3> own;
@@ -769,12 +776,28 @@ void RayTracer::Impl::camera_samples(CameraChunk& c) const {
   c.shadows.clear();
   c.crossing_rays.clear();
   c.crossings.clear();
-  auto column = [&](std::size_t i) { return int((c.first + i) % std::size_t(c.sw)); };
-  auto sample_row = [&](std::size_t i) { return int((c.first + i) / std::size_t(c.sw)); };
+  // Each sample's column, sample row and whether it gives its pixel's AOVs, by counting
+  // (not a division per sample).
+  c.sample_cols.resize(c.count);
+  c.sample_rows.resize(c.count);
+  c.aov.resize(c.count);
+  {
+    int sy = int(c.first / std::size_t(c.sw)), col = int(c.first % std::size_t(c.sw)), sxi = col % aa;
+    for (std::size_t i = 0; i < c.count; ++i) {
+      c.sample_cols[i] = col;
+      c.sample_rows[i] = c.row * aa + sy;
+      c.aov[i] = aovs && sy == centre && sxi == centre;
+      if (++sxi == aa) sxi = 0;
+      if (++col == c.sw) {
+        col = sxi = 0;
+        ++sy;
+      }
+    }
+  }
   for (std::size_t i = 0; i < c.count; ++i) {
     const std::size_t k = c.first + i;
-    const int sy = sample_row(i), col = column(i), srow = c.row * aa + sy;
-    const bool aov = aovs && sy == centre && col % aa == centre;
+    const int col = c.sample_cols[i], sy = c.sample_rows[i] - c.row * aa, srow = c.sample_rows[i];
+    const bool aov = c.aov[i];
     const embree::RayHit& h = c.hits[k];
     if (!h.hit()) {
       c.colors[k] = s.background;
@@ -788,15 +811,20 @@ void RayTracer::Impl::camera_samples(CameraChunk& c) const {
       continue;
     }
     const std::size_t ci = std::size_t(sy) * c.cols + col;
-    TraceRay& r = c.rays[i];
-    r = TraceRay(c.cam->org(ci), c.cam->dir(ci), 0.0f, c.cam->len[ci]);
+    TraceRay& r = c.rays[i];  // set field by field: the offsets only with textures
+    r.org = c.cam->org(ci);
+    r.dir = c.cam->dir(ci);
+    r.tnear = 0.0f;
+    r.tfar = c.cam->len[ci];
+    r.has_offsets = false;
     if (any_textured) {
       // The ray differential: the next sample's rays to the right and below.
       r.has_offsets = true;
       r.dx = {c.cam->org(ci + 1), c.cam->dir(ci + 1)};
       r.dy = {c.cam->org(ci + c.cols), c.cam->dir(ci + c.cols)};
     }
-    const Surface& sf = c.surfaces[i] = surface(r, h);
+    Surface& sf = c.surfaces[i];
+    surface_into(r, h, sf);
     if (aov) {
       const int px = col / aa;
       if (c.out->depth) c.out->depth->at(px, c.out_row, 0) = glm::dot(sf.p - s.eye, s.forward);
@@ -844,7 +872,8 @@ void RayTracer::Impl::camera_samples(CameraChunk& c) const {
       own += visibility(c.terms[t]) * c.terms[t].term;
     }
     const Surface& sf = c.surfaces[i];
-    const Spawned& sp = c.spawned[i] = spawn(c.rays[i], sf, s.objects[sf.object].material, 0, 1.0f);
+    Spawned& sp = c.spawned[i];
+    spawn(c.rays[i], sf, s.objects[sf.object].material, 0, 1.0f, sp);
     if (sp.trace_through) c.next.push_back(embree::make_query(query(sp.through)));
     if (sp.trace_mirror) c.next.push_back(embree::make_query(query(sp.mirror)));
   }
@@ -854,7 +883,7 @@ void RayTracer::Impl::camera_samples(CameraChunk& c) const {
     const std::size_t k = c.first + i;
     if (!c.hits[k].hit()) continue;
     const Spawned& sp = c.spawned[i];
-    const std::uint32_t col = std::uint32_t(column(i)), srow = std::uint32_t(c.row * s.aa + sample_row(i));
+    const std::uint32_t col = std::uint32_t(c.sample_cols[i]), srow = std::uint32_t(c.sample_rows[i]);
     const Viewer from_hit{true, c.surfaces[i].p, {}};
     glm::vec4 behind(0, 0, 0, 1), seen(0);
     if (sp.trace_through)
