@@ -11,6 +11,7 @@
 #include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -132,6 +133,14 @@ int main(int argc, char** argv) {
     }
     std::printf("%s %.2f %.2f\n", name.c_str(), median(ms), median(cpu));
     std::fflush(stdout);
-    if (!dump.empty()) write_image(r.color, dump + "/" + name + ".png");
+    if (!dump.empty()) {
+      write_image(r.color, dump + "/" + name + ".png");
+      // The float frame's bits, to check a change leaves them alone (FNV-1a).
+      std::uint64_t h = 1469598103934665603ull;
+      const auto* bytes = reinterpret_cast<const unsigned char*>(r.color.data());
+      for (std::size_t i = 0; i < std::size_t(r.color.width()) * r.color.height() * 4 * sizeof(float); ++i)
+        h = (h ^ bytes[i]) * 1099511628211ull;
+      std::fprintf(stderr, "%s float frame %016llx\n", name.c_str(), (unsigned long long)h);
+    }
   }
 }

@@ -4,6 +4,7 @@
 // then all flat and Phong samples of the row are lit as one vectorized batch.
 #include "r3d/render/frame.h"
 
+#include "r3d/core/simd_clones.h"
 #include "r3d/shading/lighting_batch.h"
 
 #include <algorithm>
@@ -86,10 +87,15 @@ struct RowScratch {
   std::vector<glm::vec3> at, right, below;  // textures: the entries' places (texture_colors)
   // Runs of batch entries sharing a material: (first entry, material).
   std::vector<std::pair<std::size_t, const Material*>> runs;
+  // Pieces of a run whose entries are consecutive columns, so that their colours are
+  // stored into the row in one loop: (first entry, its column). Each run starts a piece.
+  std::vector<std::pair<std::size_t, int>> pieces;
 
   // Room for `count` entries of material m for columns col, col + 1, ...; returns the first.
   std::size_t add(const Material* m, std::uint32_t triangle, int col, int count = 1) {
-    if (runs.empty() || runs.back().second != m) runs.emplace_back(batch.size, m);
+    const bool new_run = runs.empty() || runs.back().second != m;
+    if (new_run) runs.emplace_back(batch.size, m);
+    if (new_run || column[batch.size - 1] + 1 != col) pieces.emplace_back(batch.size, col);
     const std::size_t first = batch.size;
     for (int k = 0; k < count; ++k) column[first + k] = col + k;
     std::fill_n(prim.begin() + std::ptrdiff_t(first), count, triangle);
@@ -214,10 +220,46 @@ void put(float* rgba, const glm::vec4& c) {
   rgba[3] = c.a;
 }
 
+// n pixels of one colour (the loop vectorizes: the colour is in locals, not behind a pointer
+// that could alias the row).
+R3D_CLONES void fill_rgba(float* __restrict rgba, std::size_t n, float r, float g, float b, float a) {
+  for (std::size_t i = 0; i < n; ++i) {
+    rgba[4 * i] = r;
+    rgba[4 * i + 1] = g;
+    rgba[4 * i + 2] = b;
+    rgba[4 * i + 3] = a;
+  }
+}
+
+// The lit colours of n consecutive columns of material alpha a over the background bg:
+// (r a, g a, b a, a) + bg (1 - a), the very operations of put(glm::vec4(...) + bg * (1 - a)).
+R3D_CLONES void store_over(float* __restrict rgba, std::size_t n, const float* __restrict r,
+                           const float* __restrict g, const float* __restrict b, float a, float br, float bg,
+                           float bb, float ba) {
+  const float t = 1.0f - a, kr = br * t, kg = bg * t, kb = bb * t, ka = a + ba * t;
+  for (std::size_t i = 0; i < n; ++i) {
+    rgba[4 * i] = r[i] * a + kr;
+    rgba[4 * i + 1] = g[i] * a + kg;
+    rgba[4 * i + 2] = b[i] * a + kb;
+    rgba[4 * i + 3] = ka;
+  }
+}
+
+// A layer's colours (premultiplied already) of n consecutive columns, as they are.
+R3D_CLONES void store_layer(float* __restrict rgba, std::size_t n, const float* __restrict r,
+                            const float* __restrict g, const float* __restrict b, float a) {
+  for (std::size_t i = 0; i < n; ++i) {
+    rgba[4 * i] = r[i];
+    rgba[4 * i + 1] = g[i];
+    rgba[4 * i + 2] = b[i];
+    rgba[4 * i + 3] = a;
+  }
+}
+
 // Columns [begin, end) of the row are background, colour bg.
 void fill_background(const glm::vec4& bg, float* rgba, const RowAovs& aovs, int begin, int end) {
   if (begin >= end) return;
-  for (int c = begin; c < end; ++c) put(rgba + 4 * c, bg);
+  fill_rgba(rgba + 4 * begin, std::size_t(end - begin), bg.r, bg.g, bg.b, bg.a);
   if (aovs.depth) std::fill(aovs.depth + begin, aovs.depth + end, std::numeric_limits<float>::infinity());
   if (aovs.id) std::fill(aovs.id + begin, aovs.id + end, 0.0f);
   if (aovs.normal) std::fill(aovs.normal + begin, aovs.normal + end, glm::vec3(0));
@@ -233,6 +275,7 @@ void shade_row(const Frame& f, const VisKey* keys, int row, RowSpan covered, flo
   if (scratch.column.size() < std::size_t(f.width)) scratch.column.resize(f.width), scratch.prim.resize(f.width);
   bt.clear();
   scratch.runs.clear();
+  scratch.pieces.clear();
   TriangleCache tc;
   const float sy = 1.0f - (row + 0.5f) / f.height * 2.0f;
   const int first = std::clamp(covered.first, 0, f.width), last = std::clamp(covered.last + 1, first, f.width);
@@ -300,6 +343,7 @@ void shade_row(const Frame& f, const VisKey* keys, int row, RowSpan covered, flo
     bt.px[i] = p.x; bt.py[i] = p.y; bt.pz[i] = p.z; bt.pw[i] = 1.0f;
     bt.nx[i] = n.x; bt.ny[i] = n.y; bt.nz[i] = n.z;
   }
+  std::size_t piece = 0;
   for (std::size_t r = 0; r < scratch.runs.size(); ++r) {
     const std::size_t begin = scratch.runs[r].first;
     const std::size_t end = r + 1 < scratch.runs.size() ? scratch.runs[r + 1].first : bt.size;
@@ -308,11 +352,17 @@ void shade_row(const Frame& f, const VisKey* keys, int row, RowSpan covered, flo
     if (textured) texture_run(f, scratch, begin, end, row);
     light_batch(bt, begin, end, m, f.lights, f.perspective, f.eye, -f.forward, textured);
     const float a = m.color.a;
-    if (layer)
-      for (std::size_t i = begin; i < end; ++i) put(rgba + 4 * scratch.column[i], glm::vec4(bt.r[i], bt.g[i], bt.b[i], a));
-    else
-      for (std::size_t i = begin; i < end; ++i)
-        put(rgba + 4 * scratch.column[i], glm::vec4(bt.r[i] * a, bt.g[i] * a, bt.b[i] * a, a) + f.background * (1.0f - a));
+    // The run's pieces of consecutive columns, each stored in one loop.
+    while (piece < scratch.pieces.size() && scratch.pieces[piece].first < end) {
+      const std::size_t p0 = scratch.pieces[piece].first;
+      const std::size_t p1 = ++piece < scratch.pieces.size() ? std::min(scratch.pieces[piece].first, end) : end;
+      float* out = rgba + 4 * std::size_t(scratch.pieces[piece - 1].second);
+      if (layer)
+        store_layer(out, p1 - p0, bt.r.data() + p0, bt.g.data() + p0, bt.b.data() + p0, a);
+      else
+        store_over(out, p1 - p0, bt.r.data() + p0, bt.g.data() + p0, bt.b.data() + p0, a, f.background.r,
+                   f.background.g, f.background.b, f.background.a);
+    }
   }
 }
 
