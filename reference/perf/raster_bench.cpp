@@ -1,8 +1,10 @@
 // render3d's side of the rasterization benchmark: the same four scenes as llvmpipe_bench.c
 // (identical vertices and triangles, camera, light and Blinn-Phong finish), rendered by
-// r3d::render at 1920x1080 with back-face culling and depth test. Prints
+// r3d::render at 1920x1080 with back-face culling and depth test, into linear float RGBA or,
+// with --srgb8, 8-bit sRGB RGBA (as llvmpipe's RGBA8 target). Prints
 // "<scene> <median_ms> <median_cpu_ms>": wall time per frame, and the process's CPU time per
 // frame (all threads), which a shared machine's load disturbs less than the wall time.
+#include "r3d/image/color.h"
 #include "r3d/io/image_io.h"
 #include "r3d/render/renderer.h"
 
@@ -60,6 +62,13 @@ Mesh grid(int nx, int nz) {
   return m;
 }
 
+std::uint64_t fnv1a(const void* data, std::size_t n) {
+  std::uint64_t h = 1469598103934665603ull;
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+  return h;
+}
+
 double cpu_ms() {
   timespec t;
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
@@ -105,11 +114,13 @@ int main(int argc, char** argv) {
   int frames = 15;
   unsigned threads = 2;
   std::string dump;
+  bool srgb8 = false;  // the frame as 8-bit sRGB (RenderOptions::srgb8), llvmpipe's RGBA8 analogue
   std::vector<std::string> scenes;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) frames = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = unsigned(std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--dump") && i + 1 < argc) dump = argv[++i];
+    else if (!std::strcmp(argv[i], "--srgb8")) srgb8 = true;
     else scenes.push_back(argv[i]);
   }
   if (scenes.empty()) scenes = {"sphere_1k", "sphere_100k", "sphere_1m", "grid_1m"};
@@ -118,6 +129,7 @@ int main(int argc, char** argv) {
   opt.height = kHeight;
   opt.threads = threads;
   opt.background = {0, 0, 0, 1};
+  opt.srgb8 = srgb8;
   for (const auto& name : scenes) {
     const Scene scene = make_scene(name);
     std::vector<double> ms, cpu;
@@ -134,13 +146,17 @@ int main(int argc, char** argv) {
     std::printf("%s %.2f %.2f\n", name.c_str(), median(ms), median(cpu));
     std::fflush(stdout);
     if (!dump.empty()) {
-      write_image(r.color, dump + "/" + name + ".png");
-      // The float frame's bits, to check a change leaves them alone (FNV-1a).
-      std::uint64_t h = 1469598103934665603ull;
-      const auto* bytes = reinterpret_cast<const unsigned char*>(r.color.data());
-      for (std::size_t i = 0; i < std::size_t(r.color.width()) * r.color.height() * 4 * sizeof(float); ++i)
-        h = (h ^ bytes[i]) * 1099511628211ull;
-      std::fprintf(stderr, "%s float frame %016llx\n", name.c_str(), (unsigned long long)h);
+      // Checksums of the frame's bits, to check a change leaves them alone; the 8-bit frame's
+      // is the same with --srgb8 as without (there taken from the float frame).
+      if (!opt.srgb8) {
+        write_image(r.color, dump + "/" + name + ".png");
+        std::fprintf(stderr, "%s float frame %016llx\n", name.c_str(),
+                     (unsigned long long)fnv1a(r.color.data(), std::size_t(kWidth) * kHeight * 4 * sizeof(float)));
+        r.srgb8.resize(std::size_t(kWidth) * kHeight * 4);
+        premultiplied_to_srgb8(r.color.data(), std::size_t(kWidth) * kHeight, r.srgb8.data());
+      }
+      std::fprintf(stderr, "%s 8-bit frame %016llx\n", name.c_str(),
+                   (unsigned long long)fnv1a(r.srgb8.data(), r.srgb8.size()));
     }
   }
 }

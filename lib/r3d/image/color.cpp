@@ -5,7 +5,11 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <string_view>
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 namespace r3d {
 
@@ -90,13 +94,131 @@ glm::vec4 from_srgb_hex(std::uint32_t rgb, float alpha) {
 
 }  // namespace
 
-std::uint8_t linear_to_srgb8(float v) {
+namespace {
+
+const Srgb8Table& srgb8_table() {
   static const Srgb8Table table;
+  return table;
+}
+
+inline std::uint8_t srgb8_code(const Srgb8Table& table, float v) {
   if (!(v > 0.0f)) return 0;  // also catches NaN
   v = std::min(v, 1.0f);
   int code = table.start[int(v * Srgb8Table::buckets)];  // exact: a power of two
   while (v >= table.thresholds[code + 1]) ++code;
   return std::uint8_t(code);
+}
+
+}  // namespace
+
+std::uint8_t linear_to_srgb8(float v) { return srgb8_code(srgb8_table(), v); }
+
+namespace {
+
+// linear_to_srgb8 for a value already known to be in [0, 1] (0 for what it maps to 0): its
+// bucket's code, raised by one where the value is past the next threshold (a bucket holds at
+// most one threshold: the codes are over 1/8192 apart everywhere).
+inline std::uint32_t srgb8_code_in_range(const Srgb8Table& table, float v) {
+  const int code = table.start[int(v * Srgb8Table::buckets)];
+  return std::uint32_t(code + (v >= table.thresholds[code + 1]));
+}
+
+std::uint32_t srgb8_pixel(const Srgb8Table& table, const float* px) {
+  const float a = px[3];
+  std::uint32_t out = a == 1.0f ? 255u << 24 : std::uint32_t(std::lround(std::clamp(a, 0.0f, 1.0f) * 255.0f)) << 24;
+#if defined(__SSE2__)
+  // The three colours at once up to the table look-ups; x / 1 is x, so opaque pixels skip it.
+  __m128 v = _mm_loadu_ps(px);
+  if (a > 0.0f && a != 1.0f) v = _mm_div_ps(v, _mm_set1_ps(a));
+  const __m128 positive = _mm_cmpgt_ps(v, _mm_setzero_ps());  // false for NaN, as !(v > 0)
+  v = _mm_and_ps(_mm_min_ps(v, _mm_set1_ps(1.0f)), positive);
+  const float c[3] = {_mm_cvtss_f32(v), _mm_cvtss_f32(_mm_shuffle_ps(v, v, 1)), _mm_cvtss_f32(_mm_shuffle_ps(v, v, 2))};
+#else
+  float c[3];
+  for (int k = 0; k < 3; ++k) {
+    const float v = a > 0.0f ? px[k] / a : px[k];
+    c[k] = v > 0.0f ? std::min(v, 1.0f) : 0.0f;
+  }
+#endif
+  for (int k = 0; k < 3; ++k) out |= srgb8_code_in_range(table, c[k]) << (8 * k);
+  return out;
+}
+
+#if defined(__SSE2__)
+// Four pixels at once, as srgb8_pixel each: the arithmetic on the four pixels' channels side
+// by side, then the table look-ups.
+// Returns the last pixel's code (built in registers: reading back the bytes just stored would
+// stall on the store).
+std::uint32_t srgb8_four(const Srgb8Table& table, const float* px, std::uint8_t* out) {
+  __m128 r = _mm_loadu_ps(px), g = _mm_loadu_ps(px + 4), b = _mm_loadu_ps(px + 8), a = _mm_loadu_ps(px + 12);
+  _MM_TRANSPOSE4_PS(r, g, b, a);
+  const __m128 one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps();
+  const bool opaque = _mm_movemask_ps(_mm_cmpeq_ps(a, one)) == 0xf;
+  if (!opaque) {
+    // a > 0 ? v / a : v, as v / 1 is v.
+    const __m128 positive = _mm_cmpgt_ps(a, zero);
+    const __m128 denom = _mm_or_ps(_mm_and_ps(positive, a), _mm_andnot_ps(positive, one));
+    r = _mm_div_ps(r, denom);
+    g = _mm_div_ps(g, denom);
+    b = _mm_div_ps(b, denom);
+  }
+  alignas(16) float v[12];
+  alignas(16) std::int32_t bucket[12];
+  const __m128 scale = _mm_set1_ps(float(Srgb8Table::buckets));
+  const __m128 channel[3] = {r, g, b};
+  for (int c = 0; c < 3; ++c) {
+    // !(v > 0) (NaN too) gives 0; min(NaN, 1) is 1, masked to 0 with it.
+    const __m128 x = _mm_and_ps(_mm_min_ps(channel[c], one), _mm_cmpgt_ps(channel[c], zero));
+    _mm_store_ps(v + 4 * c, x);
+    _mm_store_si128(reinterpret_cast<__m128i*>(bucket + 4 * c), _mm_cvttps_epi32(_mm_mul_ps(x, scale)));
+  }
+  std::uint32_t codes[4];
+  for (int j = 0; j < 4; ++j) {
+    std::uint32_t bytes =
+        opaque ? 255u : std::uint32_t(std::uint8_t(std::lround(std::clamp(px[4 * j + 3], 0.0f, 1.0f) * 255.0f)));
+    for (int c = 2; c >= 0; --c) {
+      const int code = table.start[bucket[4 * c + j]];
+      bytes = bytes << 8 | std::uint32_t(code + (v[4 * c + j] >= table.thresholds[code + 1]));
+    }
+    codes[j] = bytes;  // little-endian: r, g, b, a
+  }
+  std::memcpy(out, codes, sizeof codes);
+  return codes[3];
+}
+
+#endif
+
+}  // namespace
+
+void premultiplied_to_srgb8(const float* rgba, std::size_t pixels, std::uint8_t* out) {
+  const Srgb8Table& table = srgb8_table();
+  if (pixels == 0) return;
+  // Runs of one colour (the background) are encoded once.
+  std::uint32_t code = srgb8_pixel(table, rgba);
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  __m128i last = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rgba));
+  const auto* in = reinterpret_cast<const __m128i*>(rgba);
+  for (; i + 4 <= pixels; i += 4) {
+    const __m128i same = _mm_and_si128(_mm_and_si128(_mm_cmpeq_epi32(_mm_loadu_si128(in + i), last),
+                                                     _mm_cmpeq_epi32(_mm_loadu_si128(in + i + 1), last)),
+                                       _mm_and_si128(_mm_cmpeq_epi32(_mm_loadu_si128(in + i + 2), last),
+                                                     _mm_cmpeq_epi32(_mm_loadu_si128(in + i + 3), last)));
+    if (_mm_movemask_epi8(same) != 0xffff) {
+      code = srgb8_four(table, rgba + 4 * i, out + 4 * i);
+      last = _mm_loadu_si128(in + i + 3);
+      continue;
+    }
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 4 * i), _mm_set1_epi32(int(code)));
+  }
+#endif
+  for (; i < pixels; ++i) {
+    if (i > 0 && std::memcmp(rgba + 4 * i, rgba + 4 * (i - 1), 4 * sizeof(float)) != 0)
+      code = srgb8_pixel(table, rgba + 4 * i);
+    const std::uint8_t bytes[4] = {std::uint8_t(code), std::uint8_t(code >> 8), std::uint8_t(code >> 16),
+                                   std::uint8_t(code >> 24)};
+    std::memcpy(out + 4 * i, bytes, 4);
+  }
 }
 
 std::optional<glm::vec4> parse_color(const std::string& text) {

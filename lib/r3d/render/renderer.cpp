@@ -12,12 +12,14 @@
 #include "r3d/core/progress.h"
 #include "r3d/core/thread_pool.h"
 #include "r3d/geometry/edges.h"
+#include "r3d/image/color.h"
 #include "r3d/raster/clip.h"
 #include "r3d/raster/lines.h"
 #include "r3d/shading/lighting.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <utility>
@@ -295,17 +297,37 @@ void fit_image(Image& im, bool wanted, int width, int rows, int channels) {
     im = Image::uninitialized(width, rows, channels);
 }
 
+// The output images of `rows` rows for opt, reusing their memory: the colour as floats or
+// as sRGB bytes, and the AOVs asked for.
+void fit_outputs(RenderResult& r, const RenderOptions& opt, int rows) {
+  fit_image(r.color, !opt.srgb8, opt.width, rows, 4);
+  if (opt.srgb8) r.srgb8.resize(std::size_t(opt.width) * rows * 4);
+  else r.srgb8 = {};
+  fit_image(r.depth, opt.want_depth, opt.width, rows, 1);
+  fit_image(r.id, opt.want_id, opt.width, rows, 1);
+  fit_image(r.normal, opt.want_normal, opt.width, rows, 3);
+}
+
 // Copies finished pixels to the output image with non-temporal stores where the CPU has
 // them: the frame is written once and not read back, so it need not pass through the caches
 // (which would first read every line of it from memory).
-void stream_copy(float* dst, const float* src, std::size_t n) {
+void stream_copy(void* dst, const void* src, std::size_t bytes) {
 #if defined(__SSE2__)
-  if ((reinterpret_cast<std::uintptr_t>(dst) & 15) == 0 && n % 4 == 0) {
-    for (std::size_t i = 0; i < n; i += 4) _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
+  if ((reinterpret_cast<std::uintptr_t>(dst) & 15) == 0 && bytes % 16 == 0) {
+    auto* d = static_cast<__m128i*>(dst);
+    const auto* s = static_cast<const __m128i*>(src);
+    for (std::size_t i = 0; i < bytes / 16; ++i) _mm_stream_si128(d + i, _mm_loadu_si128(s + i));
     return;
   }
 #endif
-  std::copy_n(src, n, dst);
+  std::memcpy(dst, src, bytes);
+}
+
+// The ray tracer draws floats: with options.srgb8 its rows [0, rows) are encoded afterwards.
+void encode_traced(RenderResult& r, const RenderOptions& opt, int rows) {
+  if (!opt.srgb8) return;
+  r.srgb8.resize(std::size_t(opt.width) * rows * 4);
+  premultiplied_to_srgb8(r.color.data(), std::size_t(opt.width) * rows, r.srgb8.data());
 }
 
 // Puts the see-through fragments [begin, end) of one sample row (sorted by column, nearest
@@ -428,7 +450,6 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
   for (int py = y0 / aa; py < y1 / aa; ++py) {
     check_cancelled();  // per pixel row: aa x aa samples each
     const int oy = py - first_row;
-    float* rgba_out = out.color.pixel(0, oy);
     for (int sy = 0; sy < aa; ++sy) {
       const int row = py * aa + sy;
       const bool aov_row = sy == centre;
@@ -466,7 +487,15 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
       }
     }
     // Without supersampling the samples are the pixels.
-    stream_copy(rgba_out, aa > 1 ? pixels.data() : samples.data(), std::size_t(opt.width) * 4);
+    const float* resolved = aa > 1 ? pixels.data() : samples.data();
+    if (opt.srgb8) {
+      thread_local std::vector<std::uint8_t> bytes;
+      bytes.resize(std::size_t(opt.width) * 4);
+      premultiplied_to_srgb8(resolved, std::size_t(opt.width), bytes.data());
+      stream_copy(out.srgb8.data() + std::size_t(oy) * opt.width * 4, bytes.data(), bytes.size());
+    } else {
+      stream_copy(out.color.pixel(0, oy), resolved, std::size_t(opt.width) * 4 * sizeof(float));
+    }
     if (opt.want_depth || opt.want_id || opt.want_normal)
       for (int px = 0; px < opt.width; ++px) {
         const int c = px * aa + centre;
@@ -483,10 +512,7 @@ void render_band(const Frame& f, const RenderOptions& opt, std::size_t b, Render
 
 void render_into(const Scene& scene, const RenderOptions& opt, RenderResult& result) {
   if (opt.scanline) {
-    fit_image(result.color, true, opt.width, opt.height, 4);
-    fit_image(result.depth, opt.want_depth, opt.width, opt.height, 1);
-    fit_image(result.id, opt.want_id, opt.width, opt.height, 1);
-    fit_image(result.normal, opt.want_normal, opt.width, opt.height, 3);
+    fit_outputs(result, opt, opt.height);
     render_rows(scene, opt, [&](int first_row, int rows, const RenderResult& block) {
       result.camera = block.camera;
       auto copy = [&](Image& dst, const Image& src) {
@@ -498,6 +524,8 @@ void render_into(const Scene& scene, const RenderOptions& opt, RenderResult& res
       copy(result.depth, block.depth);
       copy(result.id, block.id);
       copy(result.normal, block.normal);
+      const std::size_t row_bytes = std::size_t(opt.width) * 4;
+      if (opt.srgb8) std::copy_n(block.srgb8.data(), row_bytes * rows, result.srgb8.data() + row_bytes * first_row);
     });
     return;
   }
@@ -505,20 +533,17 @@ void render_into(const Scene& scene, const RenderOptions& opt, RenderResult& res
   if (opt.renderer == RendererKind::raytrace) {
     std::vector<std::unique_ptr<Object>> extra;
     const auto tracer = prepare_ray_tracer(scene, opt, threads, result.camera, extra);
+    fit_outputs(result, opt, opt.height);
     fit_image(result.color, true, opt.width, opt.height, 4);
-    fit_image(result.depth, opt.want_depth, opt.width, opt.height, 1);
-    fit_image(result.id, opt.want_id, opt.width, opt.height, 1);
-    fit_image(result.normal, opt.want_normal, opt.width, opt.height, 3);
     Progress progress(opt.progress, std::size_t((opt.height + kRayBandRows - 1) / kRayBandRows), "render", "bands");
     trace_bands(*tracer, opt, 0, opt.height, result, threads, &progress);
+    encode_traced(result, opt, opt.height);
+    if (opt.srgb8) result.color = Image();
     return;
   }
   Frame f;
   prepare_frame(scene, opt, threads, result.camera, f);
-  fit_image(result.color, true, opt.width, opt.height, 4);
-  fit_image(result.depth, opt.want_depth, opt.width, opt.height, 1);
-  fit_image(result.id, opt.want_id, opt.width, opt.height, 1);
-  fit_image(result.normal, opt.want_normal, opt.width, opt.height, 3);
+  fit_outputs(result, opt, opt.height);
   Progress progress(opt.progress, std::size_t(f.bands), "render", "bands");
   parallel_for(std::size_t(f.bands), threads, [&](std::size_t b) {
     render_band(f, opt, b, result, 0);
@@ -537,14 +562,13 @@ void render_rows(const Scene& scene, const RenderOptions& opt, const RowSink& si
     RenderResult block;
     const auto tracer = prepare_ray_tracer(scene, opt, threads, block.camera, extra);
     const int rows = int(2 * threads) * kBandPixelRows;
+    fit_outputs(block, opt, rows);
     fit_image(block.color, true, opt.width, rows, 4);
-    fit_image(block.depth, opt.want_depth, opt.width, rows, 1);
-    fit_image(block.id, opt.want_id, opt.width, rows, 1);
-    fit_image(block.normal, opt.want_normal, opt.width, rows, 3);
     Progress progress(opt.progress, std::size_t((opt.height + rows - 1) / rows), "render", "blocks");
     for (int first = 0; first < opt.height; first += rows) {
       const int n = std::min(rows, opt.height - first);
       trace_bands(*tracer, opt, first, n, block, threads, nullptr);
+      encode_traced(block, opt, n);
       progress.step();
       sink(first, n, block);
     }
@@ -556,10 +580,7 @@ void render_rows(const Scene& scene, const RenderOptions& opt, const RowSink& si
   // A window of two bands per thread at a time, emitted top to bottom.
   const int window = int(2 * threads);
   const int band_pixels = kBandPixelRows;
-  fit_image(block.color, true, opt.width, window * band_pixels, 4);
-  fit_image(block.depth, opt.want_depth, opt.width, window * band_pixels, 1);
-  fit_image(block.id, opt.want_id, opt.width, window * band_pixels, 1);
-  fit_image(block.normal, opt.want_normal, opt.width, window * band_pixels, 3);
+  fit_outputs(block, opt, window * band_pixels);
   Progress progress(opt.progress, std::size_t(f.bands), "render", "bands");
   for (int first = 0; first < f.bands; first += window) {
     const int last = std::min(f.bands, first + window);

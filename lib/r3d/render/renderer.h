@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -44,6 +45,10 @@ struct RenderOptions {
   bool want_depth = false;   // distance along the view direction, world units; +inf on background
   bool want_id = false;      // object index + 1; 0 on background
   bool want_normal = false;  // world-space unit shading normal; 0 on background
+  // The colour as 8-bit sRGB with straight alpha (RenderResult::srgb8), the very bytes
+  // write_image puts in a PNG, instead of the linear float image: a quarter of the memory
+  // written per frame. result.color is then left empty.
+  bool srgb8 = false;
   // The ray tracer (renderer = raytrace, docs/pipeline.md "Ray tracing"): it also draws
   // materials' reflect and ior and area lights, and traces exact shadows (no shadow maps).
   RendererKind renderer = RendererKind::raster;
@@ -57,7 +62,9 @@ struct RenderOptions {
 RendererKind parse_renderer(std::string_view name, std::string_view what);
 
 struct RenderResult {
-  Image color;   // width x height x 4, linear, alpha premultiplied
+  Image color;   // width x height x 4, linear, alpha premultiplied (empty with options.srgb8)
+  // With options.srgb8: width x height x 4 bytes, sRGB, straight alpha (premultiplied_to_srgb8).
+  std::vector<std::uint8_t> srgb8;
   Image depth;   // x 1, when asked for
   Image id;      // x 1
   Image normal;  // x 3

@@ -3,7 +3,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 using namespace r3d;
 
@@ -109,4 +112,37 @@ TEST_CASE("linear_to_srgb8 steps exactly where a code's half-way value decodes",
   CHECK(linear_to_srgb8(1.0f) == 255);
   CHECK(linear_to_srgb8(std::nextafter(1.0f, 2.0f)) == 255);
   CHECK(linear_to_srgb8(1e-30f) == 0);
+}
+
+TEST_CASE("premultiplied_to_srgb8 is linear_to_srgb8 of the straight colour, alpha in 255ths", "[color]") {
+  // Values around every code threshold, a sweep of [0, 1.25], and what must clamp or be 0.
+  std::vector<float> values{0.0f, -0.0f, -1.0f, 1.0f, 2.0f, INFINITY, -INFINITY, NAN, 1e-30f};
+  for (int i = 0; i < 256; ++i) {
+    float t = srgb_to_linear((i + 0.5f) / 255.0f);
+    for (int k = 0; k < 3; ++k) t = std::nextafter(t, 0.0f);
+    for (int k = 0; k < 7; ++k, t = std::nextafter(t, 2.0f)) values.push_back(t);
+  }
+  for (int i = 0; i <= 5000; ++i) values.push_back(1.25f * float(i) / 5000);
+  const float alphas[] = {1.0f, 1.0f, 0.5f, 0.3f, 0.0f, -0.25f, 1.5f, NAN, 0.999f};
+  std::vector<float> rgba;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const float a = alphas[i % 9];
+    // Runs of repeated pixels too (the encoder encodes a repeated pixel once).
+    for (int repeat = 0; repeat < 1 + int(i % 7 == 0) * 6; ++repeat)
+      for (float c : {values[i] * a, values[(i * 7 + 3) % values.size()], values[(i * 13 + 5) % values.size()], a})
+        rgba.push_back(c);
+  }
+  rgba.resize(rgba.size() - 4);  // not a multiple of four pixels
+  const std::size_t pixels = rgba.size() / 4;
+  std::vector<std::uint8_t> out(rgba.size());
+  premultiplied_to_srgb8(rgba.data(), pixels, out.data());
+  std::size_t wrong = 0;
+  for (std::size_t p = 0; p < pixels; ++p) {
+    const float* px = &rgba[4 * p];
+    const float a = px[3];
+    for (int c = 0; c < 3; ++c) wrong += out[4 * p + c] != linear_to_srgb8(a > 0.0f ? px[c] / a : px[c]);
+    wrong += out[4 * p + 3] != std::uint8_t(std::lround(std::clamp(a, 0.0f, 1.0f) * 255.0f));
+  }
+  CHECK(pixels > 10000);
+  CHECK(wrong == 0);
 }

@@ -93,6 +93,28 @@ TEST_CASE("PNG round trip: 8-bit sRGB within half a code", "[io][image]") {
   CHECK(dir.entries() == 1);  // no temporary left beside it
 }
 
+TEST_CASE("a PNG holds the bytes premultiplied_to_srgb8 gives (the renderer's 8-bit output)", "[io][image]") {
+  TempDir dir;
+  Image im(37, 5, 4);
+  std::uint32_t seed = 12345;
+  auto next = [&] { return (seed = seed * 1664525u + 1013904223u) >> 8; };
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 37; ++x) {
+      const float a = (x % 3 == 0) ? 1.0f : float(next() % 1000) / 999.0f;
+      for (int c = 0; c < 3; ++c) im.at(x, y, c) = a * float(next() % 100000) / 90000.0f;
+      im.at(x, y, 3) = a;
+    }
+  write_image(im, dir.file("a.png"));
+  std::vector<std::uint8_t> bytes(std::size_t(37) * 5 * 4);
+  premultiplied_to_srgb8(im.data(), std::size_t(37) * 5, bytes.data());
+  const Image raw = read_data_image(dir.file("a.png"));
+  std::size_t wrong = 0;
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 37; ++x)
+      for (int c = 0; c < 4; ++c) wrong += raw.at(x, y, c) != float(bytes[(std::size_t(y) * 37 + x) * 4 + c]);
+  CHECK(wrong == 0);
+}
+
 TEST_CASE("PNG alpha: straight in the file, premultiplied in memory", "[io][image]") {
   TempDir dir;
   Image im(4, 1, 4);

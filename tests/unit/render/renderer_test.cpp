@@ -2,6 +2,7 @@
 #include "r3d/render/renderer.h"
 
 #include "r3d/core/error.h"
+#include "r3d/image/color.h"
 #include "render/render_util.h"
 #include "test_meshes.h"
 
@@ -71,6 +72,34 @@ TEST_CASE("the image does not depend on threads, scanline mode or band order", "
         CHECK(same_bytes(r.depth, ref.depth));
         CHECK(same_bytes(r.id, ref.id));
         CHECK(same_bytes(r.normal, ref.normal));
+      }
+  }
+}
+
+TEST_CASE("8-bit output: the sRGB bytes of the float image, at any thread count and in scanline mode",
+          "[render][determinism]") {
+  Scene scene = busy_scene();
+  Material clear;  // see-through layers composited over the row before it is encoded
+  clear.color = {0.2f, 0.3f, 0.9f, 0.4f};
+  scene.add(make_cube(0.5, {-0.8, -1.2, 0.2}), clear);
+  for (int aa : {1, 2}) {
+    RenderOptions opt;
+    opt.width = 97;
+    opt.height = 61;
+    opt.aa = aa;
+    opt.threads = 1;
+    const RenderResult ref = render(scene, opt);
+    std::vector<std::uint8_t> want(std::size_t(97) * 61 * 4);
+    premultiplied_to_srgb8(ref.color.data(), std::size_t(97) * 61, want.data());
+    opt.srgb8 = true;
+    for (unsigned threads : {1u, 2u, 3u})
+      for (bool scanline : {false, true}) {
+        INFO("aa " << aa << " threads " << threads << " scanline " << scanline);
+        opt.threads = threads;
+        opt.scanline = scanline;
+        const RenderResult r = render(scene, opt);
+        CHECK(r.color.empty());
+        CHECK(r.srgb8 == want);
       }
   }
 }
