@@ -115,6 +115,9 @@ int run_render(const cli::RenderArgs& args) {
     guard.committed = true;
     return 0;
   }
+  // An 8-bit colour file gets its bytes from the render itself (the same bytes write_image
+  // would encode), without a float frame in between.
+  opt.srgb8 = stores_srgb8_rgba(args.output);
   const RenderResult result = render(loaded.scene, opt);
   auto write_aov = [&](const std::string& path, const Image& im, bool data) {
     if (path.empty()) return;
@@ -124,7 +127,8 @@ int run_render(const cli::RenderArgs& args) {
   write_aov(aov.depth, result.depth, true);
   write_aov(aov.id, result.id, true);
   write_aov(aov.normal, result.normal, true);
-  write_image(result.color, args.output, opt.threads);
+  if (opt.srgb8) write_srgb8_image(result.srgb8.data(), opt.width, opt.height, args.output);
+  else write_image(result.color, args.output, opt.threads);
   guard.add(args.output);
   cli::write_deps_file(args, loaded.files);
   guard.committed = true;

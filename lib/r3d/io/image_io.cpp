@@ -146,6 +146,23 @@ void write_image(const Image& image, const std::string& path, unsigned threads) 
   write_whole(image, path, false, threads);
 }
 
+bool stores_srgb8_rgba(const std::string& path) {
+  if (!is_writable_image_path(path)) return false;
+  const FilePlan plan = plan_file(path, 1, 1, 4, false);
+  return plan.encoding == FilePlan::Encoding::srgb8 && plan.layout.straight_alpha;
+}
+
+void write_srgb8_image(const std::uint8_t* rgba, int width, int height, const std::string& path) {
+  if (!stores_srgb8_rgba(path)) throw IoError("cannot write '" + path + "': not an 8-bit RGBA format");
+  const FilePlan plan = plan_file(path, width, height, 4, false);
+  write_atomically(path, [&](const std::string& temp) {
+    auto out = open_writer(path, temp, plan.layout);
+    const bool ok = out->write_rows(0, height, rgba);
+    const bool closed = out->close();
+    if (!ok || !closed) throw IoError("cannot write '" + path + "': " + out->error());
+  });
+}
+
 void write_data_image(const Image& image, const std::string& path) {
   if (!is_writable_image_path(path))
     throw IoError("cannot write '" + path + "': unsupported image format (use .png .tif .exr)");

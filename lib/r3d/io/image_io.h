@@ -4,6 +4,7 @@
 
 #include "r3d/image/image.h"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -14,6 +15,15 @@ namespace r3d {
 // threads (0 = all) share the colour encoding; the bytes are the same for any number.
 // Throws IoError.
 void write_image(const Image& image, const std::string& path, unsigned threads = 0);
+
+// Whether write_image stores a 4-channel image in this format as 8-bit sRGB with straight
+// alpha (PNG, TIFF): the bytes RenderOptions::srgb8 renders, which write_srgb8_image writes.
+bool stores_srgb8_rgba(const std::string& path);
+
+// Writes width x height RGBA bytes (sRGB, straight alpha: premultiplied_to_srgb8's) to a
+// format for which stores_srgb8_rgba holds: the file write_image would write for the float
+// image they encode. Throws IoError.
+void write_srgb8_image(const std::uint8_t* rgba, int width, int height, const std::string& path);
 
 // Writes raw values without colour encoding: ids and other data images (PNG: 16-bit).
 void write_data_image(const Image& image, const std::string& path);

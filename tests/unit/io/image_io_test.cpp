@@ -113,6 +113,18 @@ TEST_CASE("a PNG holds the bytes premultiplied_to_srgb8 gives (the renderer's 8-
     for (int x = 0; x < 37; ++x)
       for (int c = 0; c < 4; ++c) wrong += raw.at(x, y, c) != float(bytes[(std::size_t(y) * 37 + x) * 4 + c]);
   CHECK(wrong == 0);
+  // write_srgb8_image of those bytes is the very file.
+  CHECK(stores_srgb8_rgba(dir.file("b.png")));
+  CHECK(stores_srgb8_rgba(dir.file("b.tif")));
+  CHECK_FALSE(stores_srgb8_rgba(dir.file("b.jpg")));
+  CHECK_FALSE(stores_srgb8_rgba(dir.file("b.exr")));
+  CHECK_THROWS_AS(write_srgb8_image(bytes.data(), 37, 5, dir.file("b.jpg")), IoError);
+  write_srgb8_image(bytes.data(), 37, 5, dir.file("b.png"));
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  CHECK(slurp(dir.file("a.png")) == slurp(dir.file("b.png")));
 }
 
 TEST_CASE("PNG alpha: straight in the file, premultiplied in memory", "[io][image]") {
