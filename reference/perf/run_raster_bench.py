@@ -2,7 +2,9 @@
 """Runs the rasterization benchmark side by side: Mesa llvmpipe (llvmpipe_bench) and render3d
 (raster_bench), the same four scenes, 2 threads each, in one run; prints a Markdown table of the
 medians and the ratios render3d / llvmpipe, of wall time and of CPU time (all threads) per
-frame, then the 1 -> 2 thread scaling of both on sphere_1m.
+frame, then the 1 -> 2 thread scaling of both on sphere_1m. render3d runs twice: into its
+linear float RGBA frame, and with --srgb8 into 8-bit sRGB RGBA (the bytes of a PNG), the
+analogue of llvmpipe's RGBA8 target.
 
     python3 reference/perf/run_raster_bench.py build/reference/perf [frames] [rounds] [--before OTHER_RASTER_BENCH]
 
@@ -46,10 +48,13 @@ def main():
     def r3d(threads, scene, exe=r3d_exe):
         return medians([exe, "--frames", frames, "--threads", str(threads), scene])[scene]
 
+    def r3d8(threads, scene):
+        return medians([r3d_exe, "--srgb8", "--frames", frames, "--threads", str(threads), scene])[scene]
+
     def before(threads, scene):
         return r3d(threads, scene, before_exe)
 
-    sides = [("gl", gl), ("r3d", r3d)] + ([("before", before)] if before_exe else [])
+    sides = [("gl", gl), ("r3d", r3d), ("r3d8", r3d8)] + ([("before", before)] if before_exe else [])
 
     # Alternate the two renderers so that a change in machine load hits both alike; with
     # several rounds, the median of the rounds' medians.
@@ -68,11 +73,13 @@ def main():
     print(f"1920x1080, per-pixel Blinn-Phong, depth test, back-face culling, 2 threads; {cpu}, "
           f"{os.cpu_count()} cores, load average {load:.1f}; {rounds} round(s) of {frames} frames")
     print()
-    print("| scene | triangles | llvmpipe ms | render3d ms | render3d / llvmpipe | llvmpipe CPU ms | render3d CPU ms | CPU ratio |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| scene | triangles | llvmpipe ms | render3d float ms | ratio | 8-bit ms | ratio "
+          "| llvmpipe CPU ms | float CPU ms | CPU ratio | 8-bit CPU ms | CPU ratio |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for s in SCENES:
-        (gw, gc), (rw, rc) = m[("gl", s)], m[("r3d", s)]
-        print(f"| {s} | {TRIANGLES[s]} | {gw:.1f} | {rw:.1f} | {rw / gw:.2f} | {gc:.1f} | {rc:.1f} | {rc / gc:.2f} |")
+        (gw, gc), (rw, rc), (ew, ec) = m[("gl", s)], m[("r3d", s)], m[("r3d8", s)]
+        print(f"| {s} | {TRIANGLES[s]} | {gw:.1f} | {rw:.1f} | {rw / gw:.2f} | {ew:.1f} | {ew / gw:.2f} "
+              f"| {gc:.1f} | {rc:.1f} | {rc / gc:.2f} | {ec:.1f} | {ec / gc:.2f} |")
     if before_exe:
         print()
         print("| scene | before ms | before / llvmpipe | before CPU ms | CPU ratio | after / before, wall | CPU |")
@@ -83,7 +90,8 @@ def main():
     print()
     print("| sphere_1m | 1 thread ms | 2 threads ms | 1 -> 2 scaling |")
     print("|---|---|---|---|")
-    for name, key in (("llvmpipe", "gl"), ("render3d", "r3d")) + ((("render3d before", "before"),) if before_exe else ()):
+    for name, key in (("llvmpipe", "gl"), ("render3d float", "r3d"), ("render3d 8-bit", "r3d8")) + (
+            (("render3d before", "before"),) if before_exe else ()):
         one, two = m[(key, 1)][0], m[(key, 2)][0]
         print(f"| {name} | {one:.1f} | {two:.1f} | {one / two:.2f}x |")
 

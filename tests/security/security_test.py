@@ -178,7 +178,8 @@ class Security(unittest.TestCase):
         self.assertEqual(p.returncode, 0, p.stderr)
 
     # 7. Out of memory is a message and exit 1, in text and JSON, and no file (a 1 GiB
-    # address space for a frame of 8000 x 8000 float samples).
+    # address space for a PNG frame of 16000 x 16000 pixels: 1 GiB of RGBA bytes, which the
+    # renderer writes for an 8-bit file instead of floats).
     def test_out_of_memory_is_reported(self):
         scene = self.write("s.scad", "sphere(1, $fn=64);\n")
         out = self.path("out.png")
@@ -188,7 +189,7 @@ class Security(unittest.TestCase):
 
         for extra, expected in (([], "render3d: error: out of memory\n"),
                                 (["--diagnostics", "json"], None)):
-            p = subprocess.run([R3D, scene, "-o", out, "--imgsize", "8000,8000", *extra], capture_output=True,
+            p = subprocess.run([R3D, scene, "-o", out, "--imgsize", "16000,16000", *extra], capture_output=True,
                                text=True, preexec_fn=limit_memory, timeout=120)
             if "AddressSanitizer" in p.stderr:
                 self.skipTest("AddressSanitizer reserves its shadow memory past any address-space limit "

@@ -108,6 +108,40 @@ bool batched(const PreparedObject& o) {
   return o.material.draw == DrawMode::surface && (o.material.lighting != Lighting::gouraud || o.lit.empty());
 }
 
+// Whether a sample of the run of n samples from column col has a zero weight, the sum of its
+// edge values taken directly or stepped from the first (the per-sample path handles those).
+bool has_zero_weight(const glm::vec3* ed, float sum_base, float sum_step, int col, int n, float sy, int width) {
+  int zeros = 0;
+  for (int j = 0; j < n; ++j) {
+    const float sx = (col + j + 0.5f) / width * 2.0f - 1.0f;
+    const float sum = (sx * ed[0].x + sy * ed[0].y + ed[0].z) + (sx * ed[1].x + sy * ed[1].y + ed[1].z) +
+                      (sx * ed[2].x + sy * ed[2].y + ed[2].z);
+    const float w = sum_base + float(j) * sum_step;
+    zeros += (sum == 0.0f) | (w == 0.0f);
+  }
+  return zeros != 0;
+}
+
+// A cheap proof that has_zero_weight is false: both weights are linear along the run, so
+// when each is of one sign at the run's two ends, and further from 0 there than its rounding
+// error could reach (a few units in the last place of its terms' sizes; 1e-4 of them here),
+// no sample in between is 0. False (and the loop decides) when in doubt, NaN included.
+bool clear_of_zero(const glm::vec3* ed, float sum_base, float sum_step, int col, int n, float sy, int width) {
+  const float sx_last = (col + n - 1 + 0.5f) / width * 2.0f - 1.0f;
+  const float sum_last = (sx_last * ed[0].x + sy * ed[0].y + ed[0].z) + (sx_last * ed[1].x + sy * ed[1].y + ed[1].z) +
+                         (sx_last * ed[2].x + sy * ed[2].y + ed[2].z);
+  float size = 0;  // sx is within [-1, 1]
+  for (int i = 0; i < 3; ++i) size += std::abs(ed[i].x) * 1.01f + std::abs(sy * ed[i].y) + std::abs(ed[i].z);
+  const float w_last = sum_base + float(n - 1) * sum_step;
+  const float w_size = std::abs(sum_base) + float(n - 1) * std::abs(sum_step);
+  constexpr float margin = 1e-4f;
+  if (!(size > 1e-30f && w_size > 1e-30f)) return false;  // no relative bound among subnormals
+  return ((sum_base > 0 && sum_last > 0) || (sum_base < 0 && sum_last < 0)) &&
+         std::min(std::abs(sum_base), std::abs(sum_last)) > margin * size &&
+         ((sum_base > 0 && w_last > 0) || (sum_base < 0 && w_last < 0)) &&
+         std::min(std::abs(sum_base), std::abs(w_last)) > margin * w_size;
+}
+
 // The common case, for the whole run of samples of the triangle starting at `col`: positions
 // and normals stepped from the run's first sample, without a division or square root (the
 // batch divides the position by w and normalises the normal, vectorized), in loops the compiler
@@ -128,15 +162,9 @@ int batch_run(const Frame& f, TriangleCache& tc, const VisKey* keys, int col, fl
   const glm::vec3 e(sx0 * ed[0].x + sy * ed[0].y + ed[0].z, sx0 * ed[1].x + sy * ed[1].y + ed[1].z,
                     sx0 * ed[2].x + sy * ed[2].y + ed[2].z);
   const float sum_base = e.x + e.y + e.z;
-  int zeros = 0;
-  for (int j = 0; j < n; ++j) {
-    const float sx = (col + j + 0.5f) / f.width * 2.0f - 1.0f;
-    const float sum = (sx * ed[0].x + sy * ed[0].y + ed[0].z) + (sx * ed[1].x + sy * ed[1].y + ed[1].z) +
-                      (sx * ed[2].x + sy * ed[2].y + ed[2].z);
-    const float w = sum_base + float(j) * sum_step;
-    zeros += (sum == 0.0f) | (w == 0.0f);
-  }
-  if (zeros) return 0;
+  if (!clear_of_zero(ed, sum_base, sum_step, col, n, sy, f.width) &&
+      has_zero_weight(ed, sum_base, sum_step, col, n, sy, f.width))
+    return 0;
   // The edge values and everything linear in them (the unnormalised position and normal)
   // change by a constant step per column: value(col + j) = base + j * step.
   const uvec3 t = tc.tri;
