@@ -82,23 +82,28 @@ float edge_distance(const glm::vec4 v[3], std::uint8_t edge_bits, float px, floa
 
 struct RowScratch {
   LightingBatch batch;
-  std::vector<int> column;  // sample column of each batch entry
-  std::vector<std::uint32_t> prim;  // triangle of each batch entry
+  // Sample column and triangle of each batch entry of a textured material (texture_run).
+  std::vector<int> column;
+  std::vector<std::uint32_t> prim;
   std::vector<glm::vec3> at, right, below;  // textures: the entries' places (texture_colors)
   // Runs of batch entries sharing a material: (first entry, material).
   std::vector<std::pair<std::size_t, const Material*>> runs;
   // Pieces of a run whose entries are consecutive columns, so that their colours are
   // stored into the row in one loop: (first entry, its column). Each run starts a piece.
   std::vector<std::pair<std::size_t, int>> pieces;
+  int next_col = -1;  // the column after the last entry's
 
   // Room for `count` entries of material m for columns col, col + 1, ...; returns the first.
   std::size_t add(const Material* m, std::uint32_t triangle, int col, int count = 1) {
     const bool new_run = runs.empty() || runs.back().second != m;
     if (new_run) runs.emplace_back(batch.size, m);
-    if (new_run || column[batch.size - 1] + 1 != col) pieces.emplace_back(batch.size, col);
+    if (new_run || next_col != col) pieces.emplace_back(batch.size, col);
+    next_col = col + count;
     const std::size_t first = batch.size;
-    for (int k = 0; k < count; ++k) column[first + k] = col + k;
-    std::fill_n(prim.begin() + std::ptrdiff_t(first), count, triangle);
+    if (m->texture) {
+      for (int k = 0; k < count; ++k) column[first + k] = col + k;
+      std::fill_n(prim.begin() + std::ptrdiff_t(first), count, triangle);
+    }
     batch.size += std::size_t(count);
     return first;
   }
@@ -304,6 +309,7 @@ void shade_row(const Frame& f, const VisKey* keys, int row, RowSpan covered, flo
   bt.clear();
   scratch.runs.clear();
   scratch.pieces.clear();
+  scratch.next_col = -1;
   TriangleCache tc;
   const float sy = 1.0f - (row + 0.5f) / f.height * 2.0f;
   const int first = std::clamp(covered.first, 0, f.width), last = std::clamp(covered.last + 1, first, f.width);
