@@ -23,6 +23,9 @@ constexpr float kLineDarkening = 0.15f;  // lines are the material colour, darke
 struct PreparedObject {
   const Object* object = nullptr;
   std::shared_ptr<const Mesh> mesh;  // with vertex normals when the shading needs them
+  // mesh->triangles' data: the shading loads a triangle per run of samples, and each pointer
+  // less to follow on the way is a dependent load less.
+  const uvec3* triangles = nullptr;
   Material material;
   CullMode cull = CullMode::back;
   bool casts_shadows = true;

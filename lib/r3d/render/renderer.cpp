@@ -67,6 +67,7 @@ void prepare_objects(const Scene& scene, const RenderOptions& opt, Frame& f) {
     }
     if (p.material.draw == DrawMode::surface && p.material.texture) prepare_texture(p);
     p.first_prim = prim;
+    p.triangles = p.mesh->triangles.data();
     prim += std::uint32_t(p.mesh->triangles.size());
     f.objects.push_back(std::move(p));
   }

@@ -49,7 +49,7 @@ void load_triangle(const Frame& f, std::uint32_t prim, TriangleCache& c) {
                     f.objects.begin() - 1);
   c.obj = &f.objects[k];
   c.obj_index = std::uint32_t(k);
-  c.tri = c.obj->mesh->triangles[prim - c.obj->first_prim];
+  c.tri = c.obj->triangles[prim - c.obj->first_prim];
   for (int i = 0; i < 3; ++i) c.clip[i] = c.obj->clip[c.tri[i]];
   const glm::vec3 va(c.clip[0].x, c.clip[0].y, c.clip[0].w), vb(c.clip[1].x, c.clip[1].y, c.clip[1].w),
       vc(c.clip[2].x, c.clip[2].y, c.clip[2].w);
