@@ -38,7 +38,9 @@ def contact_sheet(render3d, examples, out, work, quick):
     with open(thumbs / "results.jsonl") as f:
         done = [thumbs / r["output"] for r in map(json.loads, f) if r["ok"]]
     rows = -(-len(done) // COLUMNS)
-    if run(["oiiotool", *done, "--mosaic:pad=2", f"{min(COLUMNS, len(done))}x{rows}", "-o", out]) != 0:
+    # --nosoftwareattrib: no command line (with its temporary folder) in the file, so that the
+    # same thumbnails give the same bytes.
+    if run(["oiiotool", "--nosoftwareattrib", *done, "--mosaic:pad=2", f"{min(COLUMNS, len(done))}x{rows}", "-o", out]) != 0:
         sys.exit("oiiotool --mosaic failed")
 
 
