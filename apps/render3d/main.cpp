@@ -128,7 +128,7 @@ int run_render(const cli::RenderArgs& args) {
   write_aov(aov.depth, result.depth, true);
   write_aov(aov.id, result.id, true);
   write_aov(aov.normal, result.normal, true);
-  if (opt.srgb8) write_srgb8_image(result.srgb8.data(), opt.width, opt.height, args.output);
+  if (opt.srgb8) write_srgb8_image(result.srgb8.data(), opt.width, opt.height, args.output, opt.threads);
   else write_image(result.color, args.output, opt.threads);
   guard.add(args.output);
   cli::write_deps_file(args, loaded.files);

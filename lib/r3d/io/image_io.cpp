@@ -160,11 +160,12 @@ bool stores_srgb8_rgba(const std::string& path) {
   return plan.encoding == FilePlan::Encoding::srgb8 && plan.layout.straight_alpha;
 }
 
-void write_srgb8_image(const std::uint8_t* rgba, int width, int height, const std::string& path) {
+void write_srgb8_image(const std::uint8_t* rgba, int width, int height, const std::string& path,
+                       unsigned threads) {
   if (!stores_srgb8_rgba(path)) throw IoError("cannot write '" + path + "': not an 8-bit RGBA format");
   const FilePlan plan = plan_file(path, width, height, 4, false);
   write_atomically(path, [&](const std::string& temp) {
-    auto out = open_writer(path, temp, plan.layout);
+    auto out = open_writer(path, temp, plan.layout, threads);
     const bool ok = out->write_rows(0, height, rgba);
     const bool closed = out->close();
     if (!ok || !closed) throw IoError("cannot write '" + path + "': " + out->error());

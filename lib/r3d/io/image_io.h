@@ -22,8 +22,9 @@ bool stores_srgb8_rgba(const std::string& path);
 
 // Writes width x height RGBA bytes (sRGB, straight alpha: premultiplied_to_srgb8's) to a
 // format for which stores_srgb8_rgba holds: the file write_image would write for the float
-// image they encode. Throws IoError.
-void write_srgb8_image(const std::uint8_t* rgba, int width, int height, const std::string& path);
+// image they encode (a PNG deflated on `threads` threads, 0 = all). Throws IoError.
+void write_srgb8_image(const std::uint8_t* rgba, int width, int height, const std::string& path,
+                       unsigned threads = 1);
 
 // Writes raw values without colour encoding: ids and other data images (PNG: 16-bit).
 void write_data_image(const Image& image, const std::string& path);
