@@ -213,8 +213,9 @@ class Cli(unittest.TestCase):
                    "--imgsize", "4000,4000"] + (["--scanline"] if mode == "scanline" else [])
             peaks[mode] = int(subprocess.run(cmd, capture_output=True, text=True, check=True).stdout)
         self.assertEqual(open(self.out("whole.png"), "rb").read(), open(self.out("scanline.png"), "rb").read())
-        # The whole frame alone is 4000 x 4000 x 16 bytes = 256 MB; scan-line mode never holds it.
-        self.assertLess(peaks["scanline"], peaks["whole"] - 200_000, peaks)
+        # The whole frame alone is 4000 x 4000 x 4 bytes = 64 MB (a PNG's frame is rendered as
+        # 8-bit RGBA); scan-line mode never holds it. ru_maxrss is in KB.
+        self.assertLess(peaks["scanline"], peaks["whole"] - 50_000, peaks)
 
     def test_render_word_may_be_omitted(self):
         a, b = self.out("a.png"), self.out("b.png")
