@@ -4,6 +4,7 @@
 // then all flat and Phong samples of the row are lit as one vectorized batch.
 #include "r3d/render/frame.h"
 
+#include "r3d/core/simd_clones.h"
 #include "r3d/shading/lighting_batch.h"
 
 #include <algorithm>
@@ -48,7 +49,7 @@ void load_triangle(const Frame& f, std::uint32_t prim, TriangleCache& c) {
                     f.objects.begin() - 1);
   c.obj = &f.objects[k];
   c.obj_index = std::uint32_t(k);
-  c.tri = c.obj->mesh->triangles[prim - c.obj->first_prim];
+  c.tri = c.obj->triangles[prim - c.obj->first_prim];
   for (int i = 0; i < 3; ++i) c.clip[i] = c.obj->clip[c.tri[i]];
   const glm::vec3 va(c.clip[0].x, c.clip[0].y, c.clip[0].w), vb(c.clip[1].x, c.clip[1].y, c.clip[1].w),
       vc(c.clip[2].x, c.clip[2].y, c.clip[2].w);
@@ -81,18 +82,28 @@ float edge_distance(const glm::vec4 v[3], std::uint8_t edge_bits, float px, floa
 
 struct RowScratch {
   LightingBatch batch;
-  std::vector<int> column;  // sample column of each batch entry
-  std::vector<std::uint32_t> prim;  // triangle of each batch entry
+  // Sample column and triangle of each batch entry of a textured material (texture_run).
+  std::vector<int> column;
+  std::vector<std::uint32_t> prim;
   std::vector<glm::vec3> at, right, below;  // textures: the entries' places (texture_colors)
   // Runs of batch entries sharing a material: (first entry, material).
   std::vector<std::pair<std::size_t, const Material*>> runs;
+  // Pieces of a run whose entries are consecutive columns, so that their colours are
+  // stored into the row in one loop: (first entry, its column). Each run starts a piece.
+  std::vector<std::pair<std::size_t, int>> pieces;
+  int next_col = -1;  // the column after the last entry's
 
   // Room for `count` entries of material m for columns col, col + 1, ...; returns the first.
   std::size_t add(const Material* m, std::uint32_t triangle, int col, int count = 1) {
-    if (runs.empty() || runs.back().second != m) runs.emplace_back(batch.size, m);
+    const bool new_run = runs.empty() || runs.back().second != m;
+    if (new_run) runs.emplace_back(batch.size, m);
+    if (new_run || next_col != col) pieces.emplace_back(batch.size, col);
+    next_col = col + count;
     const std::size_t first = batch.size;
-    for (int k = 0; k < count; ++k) column[first + k] = col + k;
-    std::fill_n(prim.begin() + std::ptrdiff_t(first), count, triangle);
+    if (m->texture) {
+      for (int k = 0; k < count; ++k) column[first + k] = col + k;
+      std::fill_n(prim.begin() + std::ptrdiff_t(first), count, triangle);
+    }
     batch.size += std::size_t(count);
     return first;
   }
@@ -100,6 +111,40 @@ struct RowScratch {
 
 bool batched(const PreparedObject& o) {
   return o.material.draw == DrawMode::surface && (o.material.lighting != Lighting::gouraud || o.lit.empty());
+}
+
+// Whether a sample of the run of n samples from column col has a zero weight, the sum of its
+// edge values taken directly or stepped from the first (the per-sample path handles those).
+bool has_zero_weight(const glm::vec3* ed, float sum_base, float sum_step, int col, int n, float sy, int width) {
+  int zeros = 0;
+  for (int j = 0; j < n; ++j) {
+    const float sx = (col + j + 0.5f) / width * 2.0f - 1.0f;
+    const float sum = (sx * ed[0].x + sy * ed[0].y + ed[0].z) + (sx * ed[1].x + sy * ed[1].y + ed[1].z) +
+                      (sx * ed[2].x + sy * ed[2].y + ed[2].z);
+    const float w = sum_base + float(j) * sum_step;
+    zeros += (sum == 0.0f) | (w == 0.0f);
+  }
+  return zeros != 0;
+}
+
+// A cheap proof that has_zero_weight is false: both weights are linear along the run, so
+// when each is of one sign at the run's two ends, and further from 0 there than its rounding
+// error could reach (a few units in the last place of its terms' sizes; 1e-4 of them here),
+// no sample in between is 0. False (and the loop decides) when in doubt, NaN included.
+bool clear_of_zero(const glm::vec3* ed, float sum_base, float sum_step, int col, int n, float sy, int width) {
+  const float sx_last = (col + n - 1 + 0.5f) / width * 2.0f - 1.0f;
+  const float sum_last = (sx_last * ed[0].x + sy * ed[0].y + ed[0].z) + (sx_last * ed[1].x + sy * ed[1].y + ed[1].z) +
+                         (sx_last * ed[2].x + sy * ed[2].y + ed[2].z);
+  float size = 0;  // sx is within [-1, 1]
+  for (int i = 0; i < 3; ++i) size += std::abs(ed[i].x) * 1.01f + std::abs(sy * ed[i].y) + std::abs(ed[i].z);
+  const float w_last = sum_base + float(n - 1) * sum_step;
+  const float w_size = std::abs(sum_base) + float(n - 1) * std::abs(sum_step);
+  constexpr float margin = 1e-4f;
+  if (!(size > 1e-30f && w_size > 1e-30f)) return false;  // no relative bound among subnormals
+  return ((sum_base > 0 && sum_last > 0) || (sum_base < 0 && sum_last < 0)) &&
+         std::min(std::abs(sum_base), std::abs(sum_last)) > margin * size &&
+         ((sum_base > 0 && w_last > 0) || (sum_base < 0 && w_last < 0)) &&
+         std::min(std::abs(sum_base), std::abs(w_last)) > margin * w_size;
 }
 
 // The common case, for the whole run of samples of the triangle starting at `col`: positions
@@ -122,15 +167,9 @@ int batch_run(const Frame& f, TriangleCache& tc, const VisKey* keys, int col, fl
   const glm::vec3 e(sx0 * ed[0].x + sy * ed[0].y + ed[0].z, sx0 * ed[1].x + sy * ed[1].y + ed[1].z,
                     sx0 * ed[2].x + sy * ed[2].y + ed[2].z);
   const float sum_base = e.x + e.y + e.z;
-  int zeros = 0;
-  for (int j = 0; j < n; ++j) {
-    const float sx = (col + j + 0.5f) / f.width * 2.0f - 1.0f;
-    const float sum = (sx * ed[0].x + sy * ed[0].y + ed[0].z) + (sx * ed[1].x + sy * ed[1].y + ed[1].z) +
-                      (sx * ed[2].x + sy * ed[2].y + ed[2].z);
-    const float w = sum_base + float(j) * sum_step;
-    zeros += (sum == 0.0f) | (w == 0.0f);
-  }
-  if (zeros) return 0;
+  if (!clear_of_zero(ed, sum_base, sum_step, col, n, sy, f.width) &&
+      has_zero_weight(ed, sum_base, sum_step, col, n, sy, f.width))
+    return 0;
   // The edge values and everything linear in them (the unnormalised position and normal)
   // change by a constant step per column: value(col + j) = base + j * step.
   const uvec3 t = tc.tri;
@@ -214,10 +253,46 @@ void put(float* rgba, const glm::vec4& c) {
   rgba[3] = c.a;
 }
 
+// n pixels of one colour (the loop vectorizes: the colour is in locals, not behind a pointer
+// that could alias the row).
+R3D_CLONES void fill_rgba(float* __restrict rgba, std::size_t n, float r, float g, float b, float a) {
+  for (std::size_t i = 0; i < n; ++i) {
+    rgba[4 * i] = r;
+    rgba[4 * i + 1] = g;
+    rgba[4 * i + 2] = b;
+    rgba[4 * i + 3] = a;
+  }
+}
+
+// The lit colours of n consecutive columns of material alpha a over the background bg:
+// (r a, g a, b a, a) + bg (1 - a), the very operations of put(glm::vec4(...) + bg * (1 - a)).
+R3D_CLONES void store_over(float* __restrict rgba, std::size_t n, const float* __restrict r,
+                           const float* __restrict g, const float* __restrict b, float a, float br, float bg,
+                           float bb, float ba) {
+  const float t = 1.0f - a, kr = br * t, kg = bg * t, kb = bb * t, ka = a + ba * t;
+  for (std::size_t i = 0; i < n; ++i) {
+    rgba[4 * i] = r[i] * a + kr;
+    rgba[4 * i + 1] = g[i] * a + kg;
+    rgba[4 * i + 2] = b[i] * a + kb;
+    rgba[4 * i + 3] = ka;
+  }
+}
+
+// A layer's colours (premultiplied already) of n consecutive columns, as they are.
+R3D_CLONES void store_layer(float* __restrict rgba, std::size_t n, const float* __restrict r,
+                            const float* __restrict g, const float* __restrict b, float a) {
+  for (std::size_t i = 0; i < n; ++i) {
+    rgba[4 * i] = r[i];
+    rgba[4 * i + 1] = g[i];
+    rgba[4 * i + 2] = b[i];
+    rgba[4 * i + 3] = a;
+  }
+}
+
 // Columns [begin, end) of the row are background, colour bg.
 void fill_background(const glm::vec4& bg, float* rgba, const RowAovs& aovs, int begin, int end) {
   if (begin >= end) return;
-  for (int c = begin; c < end; ++c) put(rgba + 4 * c, bg);
+  fill_rgba(rgba + 4 * begin, std::size_t(end - begin), bg.r, bg.g, bg.b, bg.a);
   if (aovs.depth) std::fill(aovs.depth + begin, aovs.depth + end, std::numeric_limits<float>::infinity());
   if (aovs.id) std::fill(aovs.id + begin, aovs.id + end, 0.0f);
   if (aovs.normal) std::fill(aovs.normal + begin, aovs.normal + end, glm::vec3(0));
@@ -233,6 +308,8 @@ void shade_row(const Frame& f, const VisKey* keys, int row, RowSpan covered, flo
   if (scratch.column.size() < std::size_t(f.width)) scratch.column.resize(f.width), scratch.prim.resize(f.width);
   bt.clear();
   scratch.runs.clear();
+  scratch.pieces.clear();
+  scratch.next_col = -1;
   TriangleCache tc;
   const float sy = 1.0f - (row + 0.5f) / f.height * 2.0f;
   const int first = std::clamp(covered.first, 0, f.width), last = std::clamp(covered.last + 1, first, f.width);
@@ -300,6 +377,7 @@ void shade_row(const Frame& f, const VisKey* keys, int row, RowSpan covered, flo
     bt.px[i] = p.x; bt.py[i] = p.y; bt.pz[i] = p.z; bt.pw[i] = 1.0f;
     bt.nx[i] = n.x; bt.ny[i] = n.y; bt.nz[i] = n.z;
   }
+  std::size_t piece = 0;
   for (std::size_t r = 0; r < scratch.runs.size(); ++r) {
     const std::size_t begin = scratch.runs[r].first;
     const std::size_t end = r + 1 < scratch.runs.size() ? scratch.runs[r + 1].first : bt.size;
@@ -308,11 +386,17 @@ void shade_row(const Frame& f, const VisKey* keys, int row, RowSpan covered, flo
     if (textured) texture_run(f, scratch, begin, end, row);
     light_batch(bt, begin, end, m, f.lights, f.perspective, f.eye, -f.forward, textured);
     const float a = m.color.a;
-    if (layer)
-      for (std::size_t i = begin; i < end; ++i) put(rgba + 4 * scratch.column[i], glm::vec4(bt.r[i], bt.g[i], bt.b[i], a));
-    else
-      for (std::size_t i = begin; i < end; ++i)
-        put(rgba + 4 * scratch.column[i], glm::vec4(bt.r[i] * a, bt.g[i] * a, bt.b[i] * a, a) + f.background * (1.0f - a));
+    // The run's pieces of consecutive columns, each stored in one loop.
+    while (piece < scratch.pieces.size() && scratch.pieces[piece].first < end) {
+      const std::size_t p0 = scratch.pieces[piece].first;
+      const std::size_t p1 = ++piece < scratch.pieces.size() ? std::min(scratch.pieces[piece].first, end) : end;
+      float* out = rgba + 4 * std::size_t(scratch.pieces[piece - 1].second);
+      if (layer)
+        store_layer(out, p1 - p0, bt.r.data() + p0, bt.g.data() + p0, bt.b.data() + p0, a);
+      else
+        store_over(out, p1 - p0, bt.r.data() + p0, bt.g.data() + p0, bt.b.data() + p0, a, f.background.r,
+                   f.background.g, f.background.b, f.background.a);
+    }
   }
 }
 
