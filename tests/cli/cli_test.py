@@ -294,6 +294,17 @@ class Cli(unittest.TestCase):
         self.assertEqual(p.returncode, 0, p.stderr)
         for f in (d, i, n):
             self.assertTrue(os.path.getsize(f) > 0)
+        # Asking for AOVs changes no colour: the same PNG bytes as without them (a smooth
+        # sphere's AOV rows took another shading path, 1 pixel in 300,000 one code apart).
+        scene = self.out("ball.scad")
+        with open(scene, "w") as f:
+            f.write("$fn = 96; sphere(1); translate([1.5, 0, 0]) cube(1);\n")
+        for aa in ("1", "3"):
+            plain, with_aovs = self.out(f"plain{aa}.png"), self.out(f"aovs{aa}.png")
+            self.assertEqual(run(scene, "-o", plain, "--imgsize", "640,480", "--aa", aa).returncode, 0)
+            p = run(scene, "-o", with_aovs, "--imgsize", "640,480", "--aa", aa, "--aov", f"depth={d},normal={n}")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual(open(plain, "rb").read(), open(with_aovs, "rb").read(), f"--aa {aa}")
         pov = self.out("c.pov")
         self.assertEqual(run("export", cube, "-o", pov).returncode, 0)
         text = open(pov).read()

@@ -151,11 +151,11 @@ bool clear_of_zero(const glm::vec3* ed, float sum_base, float sum_step, int col,
 // and normals stepped from the run's first sample, without a division or square root (the
 // batch divides the position by w and normalises the normal, vectorized), in loops the compiler
 // vectorizes. Returns the samples taken: 0 when the run needs the per-sample path of
-// shade_row (AOVs, other shadings, a sample with a zero weight).
+// shade_row (other shadings, a sample with a zero weight).
 int batch_run(const Frame& f, TriangleCache& tc, const VisKey* keys, int col, float sy, const RowAovs& aovs,
               RowScratch& s) {
   const PreparedObject& o = *tc.obj;
-  if (!batched(o) || aovs.depth || aovs.normal) return 0;
+  if (!batched(o)) return 0;
   int end = col + 1;
   while (end < f.width && keys[end] != kEmptyKey && key_prim(keys[end]) == tc.prim) ++end;
   const int n = end - col;
@@ -390,7 +390,13 @@ void shade_row(const Frame& f, const VisKey* keys, int row, RowSpan covered, flo
     while (piece < scratch.pieces.size() && scratch.pieces[piece].first < end) {
       const std::size_t p0 = scratch.pieces[piece].first;
       const std::size_t p1 = ++piece < scratch.pieces.size() ? std::min(scratch.pieces[piece].first, end) : end;
-      float* out = rgba + 4 * std::size_t(scratch.pieces[piece - 1].second);
+      const int col0 = scratch.pieces[piece - 1].second;
+      float* out = rgba + 4 * std::size_t(col0);
+      // The AOVs from the very points and normals lit, so that asking for them changes no colour.
+      for (std::size_t i = p0; aovs.depth && i < p1; ++i)
+        aovs.depth[col0 + int(i - p0)] = glm::dot(glm::vec3(bt.px[i], bt.py[i], bt.pz[i]) - f.eye, f.forward);
+      for (std::size_t i = p0; aovs.normal && i < p1; ++i)
+        aovs.normal[col0 + int(i - p0)] = glm::vec3(bt.nx[i], bt.ny[i], bt.nz[i]);
       if (layer)
         store_layer(out, p1 - p0, bt.r.data() + p0, bt.g.data() + p0, bt.b.data() + p0, a);
       else
