@@ -77,6 +77,21 @@ Material textured(std::shared_ptr<const Texture> t) {
 // Pixel (x, y) of an 8 x 8 view of [0, 1]^2 has its centre at world ((x + 0.5) / 8, 1 - (y + 0.5) / 8).
 double centre(int i) { return (i + 0.5) / 8; }
 
+// The colour at (10.125, 0.375), seen from above, of the scene `src` lit by diffuse light
+// alone (every object textured): where the texture puts a cube's top corner cell.
+float colour_at_corner(const std::string& src) {
+  Diagnostics d;
+  auto r = lang::evaluate_source(src, "test.scad", {}, d);
+  Scene scene;
+  for (auto& p : csg::evaluate(r.root, d)) scene.add(std::move(p.mesh), p.material);
+  REQUIRE(!scene.objects.empty());
+  for (auto& o : scene.objects) {
+    REQUIRE(o.material.texture);
+    o.material.ambient = 0, o.material.diffuse = 1, o.material.specular = 0;
+  }
+  return render(scene, top_view(10.25, 0.25, 0.5, 2, scene)).color.at(0, 0, 0);
+}
+
 }  // namespace
 
 TEST_CASE("texture: planar and uv mappings put (u, v) = (x, y) at image (s, t) = (u, 1 - v)", "[render][texture]") {
@@ -150,18 +165,6 @@ TEST_CASE("texture: in the language, a texture moves with the object it is on", 
   // The same cube (x from 9 to 11, top face at z = 0) seen at (10.125, 0.375): in an unmoved
   // checker that is cell (10, 0, 0), colours[0]; in one moved by 11 along x, cell (-1, 0, 0),
   // colours[1].
-  const auto colour_at_corner = [](const std::string& src) {
-    Diagnostics d;
-    auto r = lang::evaluate_source(src, "test.scad", {}, d);
-    Scene scene;
-    for (auto& p : csg::evaluate(r.root, d)) scene.add(std::move(p.mesh), p.material);
-    REQUIRE(scene.objects.size() == 1);
-    REQUIRE(scene.objects[0].material.texture);
-    Material& m = scene.objects[0].material;
-    m.ambient = 0, m.diffuse = 1, m.specular = 0;
-    const Image img = render(scene, top_view(10.25, 0.25, 0.5, 2, scene)).color;
-    return img.at(0, 0, 0);
-  };
   CHECK(colour_at_corner("checker(colors = [[1, 1, 1], [0, 0, 0]]) translate([9, -1, -1]) cube([2, 2, 1]);") ==
         Approx(1.0f));
   CHECK(colour_at_corner(
@@ -173,18 +176,6 @@ TEST_CASE("texture: an inner color() keeps the pattern where the texture was app
   // The cube of the test above, its top corner cell colours[0] in the checker's own frame. An
   // inner color() (or material()) inherits the checker; transforms between the two, or inside
   // the inner one, move the cube, not the pattern. Each is cell (10, 0, 0) whatever the path.
-  const auto colour_at_corner = [](const std::string& src) {
-    Diagnostics d;
-    auto r = lang::evaluate_source(src, "test.scad", {}, d);
-    Scene scene;
-    for (auto& p : csg::evaluate(r.root, d)) scene.add(std::move(p.mesh), p.material);
-    REQUIRE(scene.objects.size() >= 1);
-    for (auto& o : scene.objects) {
-      REQUIRE(o.material.texture);
-      o.material.ambient = 0, o.material.diffuse = 1, o.material.specular = 0;
-    }
-    return render(scene, top_view(10.25, 0.25, 0.5, 2, scene)).color.at(0, 0, 0);
-  };
   const std::string checker = "checker(colors = [[1, 1, 1], [0, 0, 0]]) ";
   for (const char* inner : {"translate([9, -1, -1]) color(\"red\") cube([2, 2, 1]);",
                             "translate([8, -1, -1]) color(\"red\") translate([1, 0, 0]) cube([2, 2, 1]);",
