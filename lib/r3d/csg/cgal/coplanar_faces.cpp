@@ -44,7 +44,10 @@ struct Failed {};
 
 class Merger {
  public:
-  explicit Merger(const SurfaceMesh& sm) : sm_(sm), mat_(sm.property_map<FaceIndex, int>(kMaterialProperty)) {}
+  explicit Merger(const SurfaceMesh& sm)
+      : sm_(sm),
+        mat_(sm.property_map<FaceIndex, int>(kMaterialProperty)),
+        source_(sm.property_map<FaceIndex, std::int64_t>(kSourceFaceProperty)) {}
 
   // The merged mesh, or false when no vertex can go.
   bool run(SurfaceMesh& out) {
@@ -96,6 +99,8 @@ class Merger {
     const HalfedgeIndex o = sm_.opposite(h);
     const FaceIndex f = sm_.face(h), g = sm_.face(o);
     if (material(f) != material(g)) return false;
+    // Two pieces of one input triangle (corefinement's cut faces): flat by construction.
+    if (source_.second && source_.first[f] >= 0 && source_.first[f] == source_.first[g]) return true;
     const Point& u = point(sm_.source(h));
     const Point& v = point(sm_.target(h));
     const Point& x = point(sm_.target(sm_.next(h)));
@@ -314,6 +319,7 @@ class Merger {
 
   const SurfaceMesh& sm_;
   std::pair<SurfaceMesh::Property_map<FaceIndex, int>, bool> mat_;
+  std::pair<SourceFaceMap, bool> source_;
   std::vector<std::uint32_t> region_;                // face -> region
   std::vector<std::vector<FaceIndex>> region_faces_;  // region -> faces, in index order
   std::vector<char> redo_;                           // region is re-triangulated

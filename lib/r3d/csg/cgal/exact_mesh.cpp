@@ -1,6 +1,8 @@
 // Exact solids: input checks, corefinement booleans with per-face materials, rounding.
 // One of the files that include CGAL (see sources.cmake).
 #include "r3d/core/cancel.h"
+#include "r3d/core/thread_pool.h"
+#include "r3d/csg/cgal/box_pairs.h"
 #include "r3d/csg/cgal/exact_mesh_impl.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -10,7 +12,6 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/exceptions.h>
@@ -125,8 +126,12 @@ Bounds exact_bounds(const SurfaceMesh& sm) {
 
 // Computes the exact coordinates of every vertex: this ends the lazy construction history
 // (CGAL prunes it), so long chains of booleans neither grow memory nor re-evaluate old work.
+// In parallel pieces: CGAL's lazy numbers evaluate each node once, under a lock of its own.
 void settle(SurfaceMesh& sm) {
-  for (auto v : sm.vertices()) CGAL::exact(sm.point(v));
+  if (sm.has_garbage()) sm.collect_garbage();
+  parallel_ranges(sm.number_of_vertices(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) CGAL::exact(sm.point(SurfaceMesh::Vertex_index(std::uint32_t(i))));
+  }, 0, 4096);
 }
 
 // CGAL's corefinement and Nef booleans order their output partly by memory addresses
@@ -144,7 +149,49 @@ void canonical_order(SurfaceMesh& sm) {
   std::vector<std::uint32_t> rank(sm.number_of_vertices());
   for (std::size_t i = 0; i < order.size(); ++i) rank[order[i].idx()] = static_cast<std::uint32_t>(i);
   const MaterialMap mat = material_map(sm);
-  // Each face as its vertex ranks (from the smallest) with its material.
+  const auto source = sm.property_map<FaceIndex, std::int64_t>(kSourceFaceProperty);
+  SurfaceMesh out;
+  for (auto v : order) out.add_vertex(sm.point(v));
+  MaterialMap out_mat = material_map(out);
+  // Each face as its vertex ranks (from the smallest) with its material; triangles (all of
+  // corefinement's faces) in fixed arrays, which sort as the rings would.
+  struct Keyed {
+    std::array<std::uint32_t, 3> ring;
+    int material;
+    FaceIndex face;
+    bool operator<(const Keyed& k) const { return std::tie(ring, material) < std::tie(k.ring, k.material); }
+  };
+  std::vector<Keyed> triangles;
+  triangles.reserve(sm.number_of_faces());
+  bool all_triangles = true;
+  for (auto f : sm.faces()) {
+    Keyed k{{0, 0, 0}, mat[f], f};
+    std::size_t n = 0;
+    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) {
+      if (n < 3) k.ring[n] = rank[v.idx()];
+      ++n;
+    }
+    if (n != 3) {
+      all_triangles = false;
+      break;
+    }
+    std::rotate(k.ring.begin(), std::min_element(k.ring.begin(), k.ring.end()), k.ring.end());
+    triangles.push_back(k);
+  }
+  if (all_triangles) {
+    std::sort(triangles.begin(), triangles.end());
+    SourceFaceMap out_source;
+    if (source.second) out_source = source_face_map(out);
+    for (const auto& k : triangles) {
+      const FaceIndex f = out.add_face(SurfaceMesh::Vertex_index(k.ring[0]), SurfaceMesh::Vertex_index(k.ring[1]),
+                                       SurfaceMesh::Vertex_index(k.ring[2]));
+      if (f == SurfaceMesh::null_face()) return;  // cannot happen for a valid mesh: keep sm as it was
+      out_mat[f] = k.material;
+      if (source.second) out_source[f] = source.first[k.face];
+    }
+    sm = std::move(out);
+    return;
+  }
   std::vector<std::pair<std::vector<std::uint32_t>, int>> keyed;
   keyed.reserve(sm.number_of_faces());
   for (auto f : sm.faces()) {
@@ -154,9 +201,6 @@ void canonical_order(SurfaceMesh& sm) {
     keyed.emplace_back(std::move(ring), mat[f]);
   }
   std::sort(keyed.begin(), keyed.end());
-  SurfaceMesh out;
-  for (auto v : order) out.add_vertex(sm.point(v));
-  MaterialMap out_mat = material_map(out);
   std::vector<SurfaceMesh::Vertex_index> ring;
   for (const auto& [r, m] : keyed) {
     ring.clear();
@@ -199,11 +243,14 @@ std::shared_ptr<Impl> manifold_impl(SurfaceMesh&& sm) {
 
 // Tracks the material id of every face through corefinement: split faces pass theirs on to
 // the sub-faces, faces copied into the output keep the one of their source.
+// The input triangle of each face goes along the same way (kSourceFaceProperty).
 struct MaterialVisitor : PMP::Corefinement::Default_visitor<SurfaceMesh> {
   struct State {
     const SurfaceMesh* mesh[2] = {nullptr, nullptr};
     MaterialMap map[2];
+    SourceFaceMap source[2];
     int pending = 0;
+    std::int64_t pending_source = -1;
     std::size_t steps = 0;
   };
   State* state;
@@ -217,10 +264,22 @@ struct MaterialVisitor : PMP::Corefinement::Default_visitor<SurfaceMesh> {
     if (&tm == state->mesh[1]) return state->map[1];
     return material_map(const_cast<SurfaceMesh&>(tm));
   }
-  void before_subface_creations(FaceIndex f, SurfaceMesh& tm) { state->pending = of(tm)[f]; }
-  void after_subface_created(FaceIndex f, SurfaceMesh& tm) { of(tm)[f] = state->pending; }
+  SourceFaceMap source_of(const SurfaceMesh& tm) const {
+    if (&tm == state->mesh[0]) return state->source[0];
+    if (&tm == state->mesh[1]) return state->source[1];
+    return source_face_map(const_cast<SurfaceMesh&>(tm));
+  }
+  void before_subface_creations(FaceIndex f, SurfaceMesh& tm) {
+    state->pending = of(tm)[f];
+    state->pending_source = source_of(tm)[f];
+  }
+  void after_subface_created(FaceIndex f, SurfaceMesh& tm) {
+    of(tm)[f] = state->pending;
+    source_of(tm)[f] = state->pending_source;
+  }
   void after_face_copy(FaceIndex src_face, const SurfaceMesh& src, FaceIndex tgt_face, SurfaceMesh& tgt) {
     of(tgt)[tgt_face] = of(src)[src_face];
+    source_of(tgt)[tgt_face] = source_of(src)[src_face];
   }
   // Cancellation points inside corefinement's long loops (core/cancel.h).
   void progress_filtering_intersections(double) const { poll(); }
@@ -245,7 +304,13 @@ bool corefine(const Impl& a, const Impl& b, BoolOp op, SurfaceMesh& out) {
   state.mesh[1] = &second;
   state.map[0] = material_map(first);
   state.map[1] = material_map(second);
+  state.source[0] = source_face_map(first);
+  state.source[1] = source_face_map(second);
+  const std::int64_t offset = std::int64_t(first.number_of_faces() + first.number_of_removed_faces());
+  for (auto f : first.faces()) state.source[0][f] = std::int64_t(f.idx());
+  for (auto f : second.faces()) state.source[1][f] = offset + std::int64_t(f.idx());
   material_map(out);
+  source_face_map(out);
   MaterialVisitor visitor(&state);
   // No self-intersection test here: every operand passed from_mesh's, or is an earlier exact
   // result (or one moved by an invertible map), and so cannot cross itself. CGAL's test of
@@ -266,6 +331,8 @@ bool corefine(const Impl& a, const Impl& b, BoolOp op, SurfaceMesh& out) {
   settle(out);
   canonical_order(out);
   merge_coplanar_faces(out);  // corefinement's fans of triangles back to the solid's faces
+  if (auto source = out.property_map<FaceIndex, std::int64_t>(kSourceFaceProperty); source.second)
+    out.remove_property_map(source.first);  // only the merge uses it
   return true;
 }
 
@@ -309,46 +376,116 @@ Kernel::FT exact_volume(const std::vector<Point>& pts, const std::vector<SoupTri
   return v;
 }
 
-// CGAL's test on the doubles as they are (exact predicates, no lazy numbers).
-bool self_intersects(const std::vector<DoubleKernel::Point_3>& points, const std::vector<std::array<std::size_t, 3>>& polys) {
-  CGAL::Surface_mesh<DoubleKernel::Point_3> sm;
-  PMP::polygon_soup_to_polygon_mesh(points, polys, sm);
-  return PMP::does_self_intersect(sm);
+// Degenerate triangles plus the pairs of triangles that intersect, of welded triangles (vertex
+// indices into dpoints; pts the same points): triangles sharing vertices may touch there. The
+// inexact-constructions kernel's filtered predicates are exact on doubles, at a fraction of
+// the cost of the exact kernel's lazy numbers; the pairs are tested in parallel (box_pairs.h).
+std::size_t crossings(const std::vector<vec3>& dpoints, const std::vector<DoubleKernel::Point_3>& pts,
+                      const std::vector<std::array<std::size_t, 3>>& tris) {
+  using K = DoubleKernel;
+  std::size_t count = 0;
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+  std::vector<Box> boxes;
+  boxes.reserve(tris.size());
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    const auto& t = tris[i];
+    if (CGAL::collinear(pts[t[0]], pts[t[1]], pts[t[2]])) {
+      ++count;  // degenerate: no well-defined plane
+      continue;
+    }
+    double lo[3], hi[3];
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min({dpoints[t[0]][d], dpoints[t[1]][d], dpoints[t[2]][d]});
+      hi[d] = std::max({dpoints[t[0]][d], dpoints[t[1]][d], dpoints[t[2]][d]});
+    }
+    boxes.emplace_back(lo, hi, i);
+  }
+  auto hit = [&](const Box& ba, const Box& bb) -> std::size_t {
+    const auto& s = tris[ba.info()];
+    const auto& t = tris[bb.info()];
+    // Shared corners (by index after welding).
+    int shared = 0, si[3], ti[3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (s[i] == t[j]) {
+          si[shared] = i;
+          ti[shared] = j;
+          ++shared;
+        }
+    const K::Triangle_3 ts(pts[s[0]], pts[s[1]], pts[s[2]]), tt(pts[t[0]], pts[t[1]], pts[t[2]]);
+    if (shared == 0) return CGAL::do_intersect(ts, tt);
+    if (shared == 1) {
+      // Touching at the common corner is fine; anything else means an opposite edge crosses.
+      const K::Segment_3 es(pts[s[(si[0] + 1) % 3]], pts[s[(si[0] + 2) % 3]]);
+      const K::Segment_3 et(pts[t[(ti[0] + 1) % 3]], pts[t[(ti[0] + 2) % 3]]);
+      return CGAL::do_intersect(es, tt) || CGAL::do_intersect(et, ts);
+    }
+    if (shared == 2) {
+      // A common edge: they overlap only when coplanar with the third corners on one side.
+      const K::Point_3& p = pts[s[si[0]]];
+      const K::Point_3& q = pts[s[si[1]]];
+      const K::Point_3& r = pts[s[3 - si[0] - si[1]]];
+      const K::Point_3& u = pts[t[3 - ti[0] - ti[1]]];
+      return CGAL::coplanar(p, q, r, u) && CGAL::coplanar_orientation(p, q, r, u) == CGAL::POSITIVE;
+    }
+    return 1;  // the same triangle twice
+  };
+  return count + count_box_pairs(std::move(boxes), hit);
 }
 
 // Whether the triangles form a closed, consistently oriented 2-manifold: every directed edge
 // once, its reverse once, and the triangles at each vertex one fan. Strictly stronger than
-// CGAL's is_polygon_soup_a_polygon_mesh (which also allows borders), and a hash map instead
-// of its ordered sets: for a valid input a fraction of its time. False says nothing; the
-// caller then asks CGAL's test.
+// CGAL's is_polygon_soup_a_polygon_mesh (which also allows borders), and on flat arrays (the
+// edges leaving each vertex, sorted by their ends) instead of its ordered sets: for a valid
+// input a fraction of its time. False says nothing; the caller then asks CGAL's test.
 bool closed_oriented_manifold(std::size_t points, const std::vector<std::array<std::size_t, 3>>& polys) {
-  std::unordered_map<std::uint64_t, std::uint32_t> face_of;  // directed edge -> triangle
-  face_of.reserve(polys.size() * 3);
-  auto key = [](std::size_t a, std::size_t b) { return (std::uint64_t(a) << 32) | std::uint64_t(b); };
-  if (points >= (std::size_t(1) << 32)) return false;
-  std::vector<std::uint32_t> fans(points, 0);  // triangles at each vertex
-  for (std::size_t f = 0; f < polys.size(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      if (!face_of.emplace(key(polys[f][k], polys[f][(k + 1) % 3]), std::uint32_t(f)).second) return false;
-      ++fans[polys[f][k]];
-    }
+  if (points >= (std::size_t(1) << 32) || polys.size() >= (std::size_t(1) << 32)) return false;
+  // Edge e = 3 f + k goes from corner k of triangle f to corner k + 1.
+  std::vector<std::uint32_t> first(points + 1, 0);  // vertex -> its edges in `leaving`
+  for (const auto& t : polys)
+    for (std::size_t v : t) ++first[v + 1];
+  for (std::size_t v = 0; v < points; ++v) first[v + 1] += first[v];
+  struct Edge {
+    std::uint32_t to, face;
+    bool operator<(const Edge& e) const { return to < e.to; }
+  };
+  std::vector<Edge> leaving(polys.size() * 3);
+  {
+    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+    for (std::size_t f = 0; f < polys.size(); ++f)
+      for (int k = 0; k < 3; ++k)
+        leaving[fill[polys[f][k]]++] = {std::uint32_t(polys[f][(k + 1) % 3]), std::uint32_t(f)};
+  }
+  for (std::size_t v = 0; v < points; ++v) {
+    const auto b = leaving.begin() + first[v], e = leaving.begin() + first[v + 1];
+    std::sort(b, e);
+    for (auto it = b; it + 1 < e; ++it)
+      if (it->to == (it + 1)->to) return false;  // a directed edge twice
+  }
+  // The triangle holding a -> b, or -1.
+  auto face_of = [&](std::size_t a, std::size_t b) -> long {
+    const auto bb = leaving.begin() + first[a], e = leaving.begin() + first[a + 1];
+    const auto it = std::lower_bound(bb, e, Edge{std::uint32_t(b), 0});
+    return it != e && it->to == b ? long(it->face) : -1;
+  };
   std::vector<char> seen(points, 0);
   for (std::size_t f = 0; f < polys.size(); ++f)
     for (int k = 0; k < 3; ++k) {
       const std::size_t v = polys[f][k];
       if (seen[v]) continue;
       seen[v] = 1;
+      const std::size_t fans = first[v + 1] - first[v];  // triangles at v
       // Around v: from the triangle (v, x, y) to the one holding x -> v, until back at f.
       std::size_t g = f, steps = 0;
       do {
         const auto& t = polys[g];
         const int at = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
-        const auto it = face_of.find(key(t[(at + 1) % 3], v));
-        if (it == face_of.end()) return false;  // a border
-        g = it->second;
-        if (++steps > fans[v]) return false;
+        const long next = face_of(t[(at + 1) % 3], v);
+        if (next < 0) return false;  // a border
+        g = std::size_t(next);
+        if (++steps > fans) return false;
       } while (g != f);
-      if (steps != fans[v]) return false;  // more than one fan: a pinched vertex
+      if (steps != fans) return false;  // more than one fan: a pinched vertex
     }
   return true;
 }
@@ -390,6 +527,10 @@ FromMeshResult touching_solid(const std::vector<vec3>& dpoints, const std::vecto
 
 MaterialMap material_map(SurfaceMesh& sm) {
   return sm.add_property_map<FaceIndex, int>(kMaterialProperty, 0).first;
+}
+
+SourceFaceMap source_face_map(SurfaceMesh& sm) {
+  return sm.add_property_map<FaceIndex, std::int64_t>(kSourceFaceProperty, -1).first;
 }
 
 void collect_soup(const Impl& m, std::vector<Point>& points, std::vector<SoupTriangle>& triangles) {
@@ -462,7 +603,7 @@ FromMeshResult from_mesh(const Mesh& mesh, int material, const Origin& origin, b
       throw input_error(origin, "the mesh is not closed (" + std::to_string(border) + " edge" +
                                     (border == 1 ? " has" : "s have") + " a triangle on one side only)");
     }
-    if (!valid_by_construction && self_intersects(fast, polys)) throw input_error(origin, "the mesh intersects itself");
+    if (!valid_by_construction && crossings(dpoints, fast, polys) != 0) throw input_error(origin, "the mesh intersects itself");
     // Outward, with nested shells alternating: the orientation that bounds a volume.
     // (Comparing exact volumes before and after would cost an exact evaluation of both sums
     // when nothing changed; the corner order of the faces tells as much for free.)
@@ -646,66 +787,11 @@ std::size_t count_self_intersections(const Mesh& mesh) {
   std::vector<vec3> dpoints;
   std::vector<std::array<std::size_t, 3>> tris;
   weld(mesh, dpoints, tris);
-  // Triangles that lost a corner (repeated, or merged with another by rounding) are edges.
-  std::size_t count = mesh.triangles.size() - tris.size();
-  // Doubles in, predicates only: the inexact-constructions kernel's filtered predicates are
-  // exact on them, at a fraction of the cost of the exact kernel's lazy numbers.
-  using K = DoubleKernel;
-  std::vector<K::Point_3> pts;
+  std::vector<DoubleKernel::Point_3> pts;
   pts.reserve(dpoints.size());
   for (const auto& p : dpoints) pts.emplace_back(p.x, p.y, p.z);
-
-  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
-  std::vector<Box> boxes;
-  boxes.reserve(tris.size());
-  for (std::size_t i = 0; i < tris.size(); ++i) {
-    const auto& t = tris[i];
-    if (CGAL::collinear(pts[t[0]], pts[t[1]], pts[t[2]])) {
-      ++count;  // degenerate: no well-defined plane
-      continue;
-    }
-    double lo[3], hi[3];
-    for (int d = 0; d < 3; ++d) {
-      lo[d] = std::min({dpoints[t[0]][d], dpoints[t[1]][d], dpoints[t[2]][d]});
-      hi[d] = std::max({dpoints[t[0]][d], dpoints[t[1]][d], dpoints[t[2]][d]});
-    }
-    boxes.emplace_back(lo, hi, i);
-  }
-  auto check = [&](const Box& ba, const Box& bb) {
-    const auto& s = tris[ba.info()];
-    const auto& t = tris[bb.info()];
-    // Shared corners (by index after welding).
-    int shared = 0, si[3], ti[3];
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        if (s[i] == t[j]) {
-          si[shared] = i;
-          ti[shared] = j;
-          ++shared;
-        }
-    const K::Triangle_3 ts(pts[s[0]], pts[s[1]], pts[s[2]]), tt(pts[t[0]], pts[t[1]], pts[t[2]]);
-    bool hit = false;
-    if (shared == 0) {
-      hit = CGAL::do_intersect(ts, tt);
-    } else if (shared == 1) {
-      // Touching at the common corner is fine; anything else means an opposite edge crosses.
-      const K::Segment_3 es(pts[s[(si[0] + 1) % 3]], pts[s[(si[0] + 2) % 3]]);
-      const K::Segment_3 et(pts[t[(ti[0] + 1) % 3]], pts[t[(ti[0] + 2) % 3]]);
-      hit = CGAL::do_intersect(es, tt) || CGAL::do_intersect(et, ts);
-    } else if (shared == 2) {
-      // A common edge: they overlap only when coplanar with the third corners on one side.
-      const K::Point_3& p = pts[s[si[0]]];
-      const K::Point_3& q = pts[s[si[1]]];
-      const K::Point_3& r = pts[s[3 - si[0] - si[1]]];
-      const K::Point_3& u = pts[t[3 - ti[0] - ti[1]]];
-      hit = CGAL::coplanar(p, q, r, u) && CGAL::coplanar_orientation(p, q, r, u) == CGAL::POSITIVE;
-    } else {
-      hit = true;  // the same triangle twice
-    }
-    if (hit) ++count;
-  };
-  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), check);
-  return count;
+  // Triangles that lost a corner (repeated, or merged with another by rounding) are edges.
+  return mesh.triangles.size() - tris.size() + crossings(dpoints, pts, tris);
 }
 
 }  // namespace r3d::csg::cgal

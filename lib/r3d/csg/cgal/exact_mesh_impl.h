@@ -22,6 +22,11 @@ using MaterialMap = SurfaceMesh::Property_map<FaceIndex, int>;
 
 // Name of the per-face property holding the material id.
 inline constexpr const char* kMaterialProperty = "f:r3d_material";
+// Name of the per-face property corefinement's result carries until its faces are merged:
+// the input triangle each face lies in (a number per triangle of both operands; -1 unknown).
+// Faces of one input triangle are coplanar without an exact test.
+inline constexpr const char* kSourceFaceProperty = "f:r3d_source_face";
+using SourceFaceMap = SurfaceMesh::Property_map<FaceIndex, std::int64_t>;
 
 // A triangle of an exact soup, counter-clockwise from outside, with its material id.
 struct SoupTriangle {
@@ -50,6 +55,8 @@ struct Impl {
 
 // The material property of a mesh (adds it, default 0, when missing).
 MaterialMap material_map(SurfaceMesh& sm);
+// The source-face property of a mesh (adds it, default -1, when missing).
+SourceFaceMap source_face_map(SurfaceMesh& sm);
 
 // Merges edge-connected coplanar faces of one material into the flat polygons they form,
 // drops the vertices the solid does not need (inside a polygon, or in the middle of a straight
