@@ -14,6 +14,7 @@ add_executable(r3d_unit_tests
   unit/core/cancel_test.cpp
   unit/csg/csg_test.cpp
   unit/csg/clean_mesh_test.cpp
+  unit/csg/box_pairs_test.cpp
   unit/csg/solids_test.cpp
   unit/csg/twod_test.cpp
   unit/drawing/multiview_test.cpp
