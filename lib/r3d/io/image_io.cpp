@@ -89,6 +89,10 @@ FilePlan plan_file(const std::string& path, int w, int h, int nc, bool data) {
 // sRGB 8-bit values of pixels [begin, end).
 void encode_srgb8(const FilePlan& p, const float* src, std::size_t begin, std::size_t end, unsigned char* out) {
   const int nc = p.in_channels, out_nc = p.layout.channels;
+  if (nc == 4 && out_nc == 4 && p.layout.straight_alpha) {  // RGBA (PNG, TIFF): the renderer's own encoder
+    premultiplied_to_srgb8(src + 4 * begin, end - begin, out + 4 * begin);
+    return;
+  }
   for (std::size_t i = begin; i < end; ++i) {
     const float* px = src + i * nc;
     // A pixel that repeats the one before (a background) has its codes: the conversion is a
@@ -134,16 +138,22 @@ void encode(const FilePlan& p, const float* src, std::size_t pixels, std::vector
   }
 }
 
+// Writes `height` rows of the file's values, all at once; the file appears only when complete.
+void write_encoded(const std::string& path, const FilePlan& plan, int height, const unsigned char* bytes,
+                   unsigned threads) {
+  write_atomically(path, [&](const std::string& temp) {
+    auto out = open_writer(path, temp, plan.layout, threads);
+    const bool ok = out->write_rows(0, height, bytes);
+    const bool closed = out->close();
+    if (!ok || !closed) throw IoError("cannot write '" + path + "': " + out->error());
+  });
+}
+
 void write_whole(const Image& image, const std::string& path, bool data, unsigned threads) {
   const FilePlan plan = plan_file(path, image.width(), image.height(), image.channels(), data);
   std::vector<unsigned char> bytes;
   encode(plan, image.data(), std::size_t(image.width()) * image.height(), bytes, threads);
-  write_atomically(path, [&](const std::string& temp) {
-    auto out = open_writer(path, temp, plan.layout, threads);
-    const bool ok = out->write_rows(0, image.height(), bytes.data());
-    const bool closed = out->close();
-    if (!ok || !closed) throw IoError("cannot write '" + path + "': " + out->error());
-  });
+  write_encoded(path, plan, image.height(), bytes.data(), threads);
 }
 
 }  // namespace
@@ -163,13 +173,7 @@ bool stores_srgb8_rgba(const std::string& path) {
 void write_srgb8_image(const std::uint8_t* rgba, int width, int height, const std::string& path,
                        unsigned threads) {
   if (!stores_srgb8_rgba(path)) throw IoError("cannot write '" + path + "': not an 8-bit RGBA format");
-  const FilePlan plan = plan_file(path, width, height, 4, false);
-  write_atomically(path, [&](const std::string& temp) {
-    auto out = open_writer(path, temp, plan.layout, threads);
-    const bool ok = out->write_rows(0, height, rgba);
-    const bool closed = out->close();
-    if (!ok || !closed) throw IoError("cannot write '" + path + "': " + out->error());
-  });
+  write_encoded(path, plan_file(path, width, height, 4, false), height, rgba, threads);
 }
 
 void write_data_image(const Image& image, const std::string& path) {
