@@ -324,11 +324,14 @@ void stream_copy(void* dst, const void* src, std::size_t bytes) {
   std::memcpy(dst, src, bytes);
 }
 
-// The ray tracer draws floats: with options.srgb8 its rows [0, rows) are encoded afterwards.
-void encode_traced(RenderResult& r, const RenderOptions& opt, int rows) {
+// The ray tracer draws floats: with options.srgb8 its rows [0, rows) are encoded afterwards,
+// in fixed pieces on the render's threads (each pixel's bytes are its own).
+void encode_traced(RenderResult& r, const RenderOptions& opt, int rows, unsigned threads) {
   if (!opt.srgb8) return;
   r.srgb8.resize(std::size_t(opt.width) * rows * 4);
-  premultiplied_to_srgb8(r.color.data(), std::size_t(opt.width) * rows, r.srgb8.data());
+  parallel_ranges(std::size_t(opt.width) * rows, [&](std::size_t begin, std::size_t end) {
+    premultiplied_to_srgb8(r.color.data() + 4 * begin, end - begin, r.srgb8.data() + 4 * begin);
+  }, threads);
 }
 
 // Puts the see-through fragments [begin, end) of one sample row (sorted by column, nearest
@@ -538,7 +541,7 @@ void render_into(const Scene& scene, const RenderOptions& opt, RenderResult& res
     fit_image(result.color, true, opt.width, opt.height, 4);
     Progress progress(opt.progress, std::size_t((opt.height + kRayBandRows - 1) / kRayBandRows), "render", "bands");
     trace_bands(*tracer, opt, 0, opt.height, result, threads, &progress);
-    encode_traced(result, opt, opt.height);
+    encode_traced(result, opt, opt.height, threads);
     if (opt.srgb8) result.color = Image();
     return;
   }
@@ -569,7 +572,7 @@ void render_rows(const Scene& scene, const RenderOptions& opt, const RowSink& si
     for (int first = 0; first < opt.height; first += rows) {
       const int n = std::min(rows, opt.height - first);
       trace_bands(*tracer, opt, first, n, block, threads, nullptr);
-      encode_traced(block, opt, n);
+      encode_traced(block, opt, n, threads);
       progress.step();
       sink(first, n, block);
     }
