@@ -52,7 +52,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(DXFLIB REQUIRED dxflib)
 target_include_directories(render3d PRIVATE ${DXFLIB_INCLUDE_DIRS})
 target_link_libraries(render3d PRIVATE ${DXFLIB_LINK_LIBRARIES})
-# zlib inflates the members of NumPy .npz archives (io/npz_io.cpp); by full path, as dxflib.
+# zlib inflates the members of NumPy .npz archives (io/npz_io.cpp) and deflates PNG image data
+# in parallel row groups (io/png_deflate.cpp); by full path, as dxflib.
 find_package(ZLIB REQUIRED)
 target_include_directories(render3d PRIVATE ${ZLIB_INCLUDE_DIRS})
 target_link_libraries(render3d PRIVATE ${ZLIB_LIBRARIES})
